@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.18)
+project(liggghts_rough VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATH_SUFFIXES liggghts REQUIRED)
+find_library(LIGGGHTS_LIBRARY liggghts REQUIRED)
+find_program(LIGGGHTS_STOCK_EXECUTABLE liggghts REQUIRED)
+
+include(cmake/LiggghtsShadowHeaders.cmake)
+liggghts_shadow_headers(${LIGGGHTS_INCLUDE_DIR} ${CMAKE_BINARY_DIR}/liggghts_include)
+
+# The force law: header only, no LIGGGHTS dependency (unit tests and postprocessors use it).
+add_library(rough_law INTERFACE)
+target_include_directories(rough_law INTERFACE ${CMAKE_SOURCE_DIR}/contact_models)
+
+# The LIGGGHTS models and their registration in the run-time factories.
+add_library(liggghts_rough_models SHARED contact_models/register_rough_models.cpp)
+target_include_directories(liggghts_rough_models PUBLIC ${CMAKE_BINARY_DIR}/liggghts_include ${CMAKE_SOURCE_DIR}/contact_models)
+target_link_libraries(liggghts_rough_models PUBLIC rough_law ${LIGGGHTS_LIBRARY} MPI::MPI_CXX)
+# LIGGGHTS headers are not warning-clean; keep our own warnings visible elsewhere.
+target_compile_options(liggghts_rough_models PRIVATE -w)
+
+add_executable(liggghts-rough app/liggghts_rough_main.cpp)
+target_link_libraries(liggghts-rough PRIVATE liggghts_rough_models)
+# The executable calls into the models library only for -h; keep it linked so registration always runs.
+target_link_options(liggghts-rough PRIVATE -Wl,--no-as-needed)
+target_compile_options(liggghts-rough PRIVATE -w)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,9 @@
+// The compiled rough combinations (cohesion off, rolling friction off, surface default), for
+// `pair_style gran` and `fix wall/gran`. Each line costs compile time; add what a deck needs.
+// ROUGH_COMBINATION(normal id, tangential id)
+ROUGH_COMBINATION(ROUGH, TANGENTIAL_ROUGH)
+ROUGH_COMBINATION(ROUGH, TANGENTIAL_HISTORY)
+ROUGH_COMBINATION(ROUGH, TANGENTIAL_NO_HISTORY)
+ROUGH_COMBINATION(ROUGH_CAVARRETTA, TANGENTIAL_ROUGH)
+ROUGH_COMBINATION(ROUGH_CAVARRETTA, TANGENTIAL_HISTORY)
+ROUGH_COMBINATION(ROUGH_CAVARRETTA, TANGENTIAL_NO_HISTORY)
