@@ -32,5 +32,10 @@ target_link_libraries(liggghts-rough PRIVATE liggghts_rough_models)
 target_link_options(liggghts-rough PRIVATE -Wl,--no-as-needed)
 target_compile_options(liggghts-rough PRIVATE -w)
 
+add_executable(rough-law postproc/rough_law_tool.cpp)
+target_include_directories(rough-law PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
+target_link_libraries(rough-law PRIVATE rough_law)
+target_compile_options(rough-law PRIVATE -Wall -Wextra)
+
 enable_testing()
 add_subdirectory(tests)

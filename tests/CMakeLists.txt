@@ -1,1 +1,6 @@
-
+find_package(GTest REQUIRED)
+add_executable(test_rough_law unit/test_rough_law.cpp)
+target_link_libraries(test_rough_law PRIVATE rough_law GTest::gtest_main)
+target_compile_options(test_rough_law PRIVATE -Wall -Wextra)
+add_test(NAME unit.rough_law COMMAND test_rough_law)
+set_tests_properties(unit.rough_law PROPERTIES LABELS unit)

@@ -1,0 +1,191 @@
+// rough-law: the rough-surface force law (contact_models/rough_law.h) on the command line, and the
+// checks of LIGGGHTS output against it used by the tests and the contact demo.
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "common/cli.h"
+#include "common/table_reader.h"
+#include "rough_law.h"
+
+namespace {
+
+const char *usage = R"(usage: rough-law COMMAND [options]
+
+Commands
+  stages            print the stage constants of one contact (thresholds, exponents b and c)
+  table             print delta, N, k_N and stage for overlaps from --delta-min to --delta-max
+  check-normal      compare a (delta [m], N [N]) table written by decks/contact_normal_sweep.liggghts
+  check-tangential  compare a (x, z, F_x, F_z) table written by decks/contact_tangential_shear.liggghts
+
+Contact (SI units; defaults are the paper's: G_p = 25 GPa, nu_p = 0.2, D = 2.54 mm)
+  --E PA             Young's modulus of both bodies            (default 2 G_p (1 + nu_p) = 6e10)
+  --nu X             Poisson's ratio of both bodies            (default 0.2)
+  --D M              sphere diameter                           (default 2.54e-3)
+  --partner P        sphere | wall (wall: R = infinity)        (default sphere)
+  --S_q M            RMS roughness of each surface, >= 0       (required)
+  --model M          rough | rough/cavarretta                  (default rough)
+  --k1 X --k2 X      delta_1 = k1 S_q*, delta_2 = k2 S_q*      (default 0.82, 1.24)
+  --cavarretta-delta-2 M   delta_2 of rough/cavarretta (Eq. 8)
+
+table:            --delta-min M --delta-max M --points N
+check-normal:     --file F --tolerance REL (default 1e-12, plus the coordinate resolution) ; fails unless all three stages are covered
+                  (use --stages-required 0 for S_q = 0)
+check-tangential: --file F --mu X --tolerance REL (default 1e-5)
+Exit status: 0 on success, 1 on a failed check, 2 on bad input.
+)";
+
+struct Contact {
+  rough::Stages stages;
+  double E_star, R_star, nu, D;
+};
+
+Contact contact_from(const cli::Args &a) {
+  Contact c;
+  const double E = a.number("E", 2.0 * 25e9 * 1.2, 1.0, 1e15);
+  c.nu = a.number("nu", 0.2, -0.999, 0.5);
+  c.D = a.number("D", 2.54e-3, 1e-12, 1e3);
+  const std::string partner = a.text("partner", "sphere");
+  if (partner != "sphere" && partner != "wall") throw cli::UsageError("option --partner: '" + partner + "' is not sphere or wall");
+  const double S_q = a.required("S_q", 0.0, 1.0);  // upper bound 1 m only guards typing errors
+  const double S_q_star = rough::combined_roughness(S_q, S_q);  // two surfaces of the same roughness
+  const std::string model = a.text("model", "rough");
+  if (model == "rough") {
+    c.stages = rough::paper_stages(S_q_star, a.number("k1", rough::default_delta_1_coefficient, 0.0, 1e3),
+                                   a.number("k2", rough::default_delta_2_coefficient, 0.0, 1e3));
+  } else if (model == "rough/cavarretta") {
+    c.stages = rough::cavarretta_stages(S_q_star, a.required("cavarretta-delta-2", 0.0, 1.0));
+  } else {
+    throw cli::UsageError("option --model: unknown model '" + model + "' (rough, rough/cavarretta)");
+  }
+  c.E_star = rough::effective_modulus(E, c.nu, E, c.nu);
+  c.R_star = partner == "wall" ? rough::effective_radius(c.D / 2) : rough::effective_radius(c.D / 2, c.D / 2);
+  return c;
+}
+
+void print_stages(const Contact &c) {
+  const rough::Stages &s = c.stages;
+  std::printf("S_q* = %.6g m  E* = %.6g Pa  R* = %.6g m\n", s.S_q, c.E_star, c.R_star);
+  std::printf("delta_1 = %.6g m  delta_2 = %.6g m  delta_T1 = %.6g m  delta_T2 = %.6g m\n", s.delta_1, s.delta_2, s.delta_T1, s.delta_T2);
+  std::printf("N_T1 = %.6g N  N_T2 = %.6g N  b = %.6f  c = %.6f\n", rough::N_T1(s, c.E_star, c.R_star), rough::N_T2(s, c.E_star, c.R_star), s.b, s.c);
+  if (!s.smooth)
+    std::printf("k_N ~ N^p: p = %.4f (asperity), %.4f (transitional), 1/3 (hertzian)\n", 1.0 - 1.0 / s.c, 1.0 - 1.0 / s.b);
+}
+
+int check_normal(const cli::Args &a, const Contact &c) {
+  const std::string file = a.text("file");
+  const double tol = a.number("tolerance", 1e-12, 0.0, 1.0);
+  const int stages_required = static_cast<int>(a.number("stages-required", 3.0, 0.0, 3.0));
+  const auto rows = table::read(file, 2, 2);
+  double worst = 0.0, worst_delta = 0.0;
+  int count[4] = {0, 0, 0, 0};
+  // LIGGGHTS rebuilds delta as (sum of radii) - |x_j - x_i| from coordinates that the deck set from
+  // a 15-significant-digit print, so delta carries an absolute error of up to ~D 5e-15; N inherits it
+  // times its local exponent d ln N / d ln delta. The check allows that plus `tolerance` for arithmetic.
+  const double position_resolution = 1e-14 * c.D;
+  int failures = 0;
+  for (const auto &r : rows) {
+    const rough::NormalContact law = rough::normal_contact(c.stages, c.E_star, c.R_star, r[0]);
+    ++count[static_cast<int>(law.stage)];
+    const double err = std::fabs(r[1] - law.N) / std::fmax(law.N, 1e-300);
+    const double exponent = law.N > 0 ? law.k_N * r[0] / law.N : 0.0;
+    if (err > tol + exponent * position_resolution / r[0]) ++failures;
+    if (err > worst) worst = err, worst_delta = r[0];
+  }
+  const int covered = (count[1] > 0) + (count[2] > 0) + (count[3] > 0);
+  std::printf("%s: %zu overlaps (asperity %d, transitional %d, hertzian %d); max |N_liggghts/N_law - 1| = %.3g at delta = %.4g m (tolerance %.3g + position resolution); %d outside\n",
+              file.c_str(), rows.size(), count[1], count[2], count[3], worst, worst_delta, tol, failures);
+  if (covered < stages_required) {
+    std::fprintf(stderr, "check-normal: only %d of the %d required stages covered\n", covered, stages_required);
+    return 1;
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+// Probe sphere sheared along x over a fixed sphere (or a wall). In the contact frame (normal e_n from
+// the partner to the probe), the tangential force must be k_T s with k_T = Eq. 15 times the tangent
+// k_N at the current overlap while it is below mu N, and mu N (sliding) after. The normal force must
+// follow the law. Table columns: dx, dz of the probe relative to the partner, F_x, F_z on the probe.
+int check_tangential(const cli::Args &a, const Contact &c) {
+  const std::string file = a.text("file");
+  const double mu = a.required("mu", 0.0, 10.0);
+  const double tol = a.number("tolerance", 1e-5, 0.0, 1.0);
+  const bool wall = a.text("partner", "sphere") == "wall";
+  const auto rows = table::read(file, 4, 3);
+  const double ratio = rough::tangential_stiffness_ratio(c.nu);
+  double worst_stick = 0.0, worst_slide = 0.0, worst_normal = 0.0, kt_over_kn = 0.0;
+  int stick = 0, slide = 0;
+  for (const auto &r : rows) {
+    const double dx = r[0], dz = r[1], Fx = r[2], Fz = r[3];
+    const double distance = wall ? dz : std::hypot(dx, dz);
+    const double nx = wall ? 0.0 : dx / distance, nz = wall ? 1.0 : dz / distance;
+    const double delta = (wall ? c.D / 2 : c.D) - distance;
+    const double F_n = Fx * nx + Fz * nz;              // normal force on the probe
+    const double F_t = std::fabs(Fx * nz - Fz * nx);  // tangential force magnitude (motion in the x-z plane)
+    const rough::NormalContact law = rough::normal_contact(c.stages, c.E_star, c.R_star, delta);
+    worst_normal = std::fmax(worst_normal, std::fabs(F_n / law.N - 1.0));
+    const double k_T = ratio * law.k_N, s = dx;       // s: tangential travel (rotation of e_n is < 1e-3 rad)
+    if (k_T * s < 0.999 * mu * F_n && s > 0) {
+      ++stick;
+      worst_stick = std::fmax(worst_stick, std::fabs(F_t / (k_T * s) - 1.0));
+      kt_over_kn = F_t / s / law.k_N;
+    } else if (k_T * s > 1.001 * mu * F_n) {
+      ++slide;
+      worst_slide = std::fmax(worst_slide, std::fabs(F_t / (mu * F_n) - 1.0));
+    }
+  }
+  std::printf("%s: normal force max |F_n/N_law - 1| = %.3g; %d sticking rows, max |F_T/(k_T s) - 1| = %.3g, "
+              "measured k_T/k_N = %.6f (Eq. 15: %.6f); %d sliding rows, max |F_T/(mu F_n) - 1| = %.3g (tolerance %.3g)\n",
+              file.c_str(), worst_normal, stick, worst_stick, kt_over_kn, ratio, slide, worst_slide, tol);
+  if (stick < 2 || slide < 2) {
+    std::fprintf(stderr, "check-tangential: need at least 2 sticking and 2 sliding rows\n");
+    return 1;
+  }
+  return (worst_stick <= tol && worst_slide <= tol && worst_normal <= tol) ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  try {
+    if (argc < 2 || std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help") {
+      std::fputs(usage, argc < 2 ? stderr : stdout);
+      return argc < 2 ? 2 : 0;
+    }
+    const std::string command = argv[1];
+    const cli::Args a(argc - 1, argv + 1,
+                      {"E", "nu", "D", "partner", "S_q", "model", "k1", "k2", "cavarretta-delta-2", "delta-min", "delta-max",
+                       "points", "file", "tolerance", "mu", "stages-required"});
+    if (a.help()) {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    if (!a.has("S_q")) throw cli::UsageError("missing required option --S_q (RMS roughness of each surface, m)");
+    const Contact c = contact_from(a);
+    if (command == "stages") {
+      print_stages(c);
+      return 0;
+    }
+    if (command == "table") {
+      const double lo = a.required("delta-min", 1e-15, 1.0);
+      const double hi = a.required("delta-max", lo, 1.0);
+      const int n = static_cast<int>(a.number("points", 50.0, 2.0, 1e7));
+      std::printf("# delta[m] N[N] k_N[N/m] stage\n");
+      for (int i = 0; i < n; ++i) {
+        const double d = lo * std::pow(hi / lo, double(i) / (n - 1));
+        const rough::NormalContact r = rough::normal_contact(c.stages, c.E_star, c.R_star, d);
+        std::printf("%.15g %.15g %.15g %s\n", d, r.N, r.k_N, rough::stage_name(r.stage));
+      }
+      return 0;
+    }
+    if (command == "check-normal") return check_normal(a, c);
+    if (command == "check-tangential") return check_tangential(a, c);
+    throw cli::UsageError("unknown command '" + command + "' (stages, table, check-normal, check-tangential)");
+  } catch (const cli::UsageError &e) {
+    std::fprintf(stderr, "rough-law: %s\n(rough-law --help for usage)\n", e.what());
+    return 2;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "rough-law: %s\n", e.what());
+    return 2;
+  }
+}
