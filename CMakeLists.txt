@@ -37,5 +37,9 @@ target_include_directories(rough-law PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
 target_link_libraries(rough-law PRIVATE rough_law)
 target_compile_options(rough-law PRIVATE -Wall -Wextra)
 
+add_executable(compare-dumps postproc/compare_dumps.cpp)
+target_include_directories(compare-dumps PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
+target_compile_options(compare-dumps PRIVATE -Wall -Wextra)
+
 enable_testing()
 add_subdirectory(tests)
