@@ -37,7 +37,14 @@ namespace ContactModels {
 class RoughNormalModelCore : public NormalModelBase {
  public:
   RoughNormalModelCore(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *c, bool cavarretta)
-      : NormalModelBase(lmp, hsetup, c), cavarretta_(cavarretta), caller_(cavarretta ? "model rough/cavarretta" : "model rough") {}
+      : NormalModelBase(lmp, hsetup, c), cavarretta_(cavarretta), caller_(cavarretta ? "model rough/cavarretta" : "model rough") {
+    // Per-contact memo of the last exact power evaluation (rough::normal_contact_memo): a cache, not state;
+    // the force is the law's to rounding whatever it holds. Symmetric in i and j, hence newton flag "0".
+    memo_offset_ = hsetup->add_history_value("rough_memo_stage", "0");
+    hsetup->add_history_value("rough_memo_x_ref", "0");
+    hsetup->add_history_value("rough_memo_inv_x_ref", "0");
+    hsetup->add_history_value("rough_memo_p_ref", "0");
+  }
 
   void registerSettings(Settings &settings) { settings.registerDoubleSetting("normalDampingRatio", damping_ratio_, 0.0); }
 
@@ -86,9 +93,16 @@ class RoughNormalModelCore : public NormalModelBase {
   inline void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
     const int ij = sidata.itype * stride_ + sidata.jtype;
+    // sqrt(R*) is recomputed only when the radii change (never, for the paper's uniform spheres).
     // Walls are R = infinity (Eq. 1), so R* is the particle radius.
-    const double R_star = sidata.is_wall ? sidata.radi : sidata.radi * sidata.radj / (sidata.radi + sidata.radj);
-    const rough::NormalContact contact = rough::normal_contact(stages_[ij], E_star_[ij], R_star, sidata.deltan);
+    const double radj = sidata.is_wall ? 0.0 : sidata.radj;
+    if (sidata.radi != cached_radi_ || radj != cached_radj_) {
+      cached_radi_ = sidata.radi;
+      cached_radj_ = radj;
+      cached_sqrt_R_star_ = std::sqrt(sidata.is_wall ? sidata.radi : sidata.radi * radj / (sidata.radi + radj));
+    }
+    const rough::NormalContact contact = rough::normal_contact_memo(stages_[ij], E_star_[ij] * cached_sqrt_R_star_, sidata.deltan,
+                                                                   &sidata.contact_history[memo_offset_]);
 
     double Fn = contact.N;
     double gamman = 0.0;
@@ -159,7 +173,9 @@ class RoughNormalModelCore : public NormalModelBase {
   const bool cavarretta_;
   const std::string caller_;
   double damping_ratio_ = 0.0;
+  double cached_radi_ = -1.0, cached_radj_ = -1.0, cached_sqrt_R_star_ = 0.0;
   int stride_ = 0;
+  int memo_offset_ = 0;
   std::vector<rough::Stages> stages_;  // per type pair [i * stride_ + j]
   std::vector<double> E_star_;         // E* of Eq. 1 [Pa]
   std::vector<double> kt_over_kn_;     // k_T / k_N (Eq. 15)

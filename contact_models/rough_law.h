@@ -51,7 +51,23 @@ struct Stages {
   double n_T2 = 0.0;      // N_T2 / (E* sqrt(R*)) [m^1.5] (Eq. 4)
   bool has_asperity_stage = false;
   bool smooth = true;     // S_q* = 0: pure Hertz (Eqs. 1-2)
+  // Derived once so that a contact needs no division and one exp/log pair (normal_contact_scaled):
+  double log_delta_T1 = 0.0;            // ln(delta_T1)
+  double log_span = 0.0;                // ln(delta_T2 - delta_1)
+  double asperity_slope = 0.0;          // n_T1 / delta_T1 [m^0.5]
+  double transitional_slope = 0.0;      // n_T2 / (delta_T2 - delta_1) [m^0.5]
+  double asperity_series[4] = {0, 0, 0, 0};      // binomial coefficients of (1+e)^(c-1), orders 1..4
+  double transitional_series[4] = {0, 0, 0, 0};  // binomial coefficients of (1+e)^(b-1), orders 1..4
 };
+
+// Memo of one contact's last exact power evaluation (normal_contact_memo): four doubles, so that it
+// lives in LIGGGHTS' per-contact history as a plain array. Zero-initialised means "no reference yet".
+enum PowerMemoSlot { memo_stage = 0, memo_x_ref = 1, memo_inv_x_ref = 2, memo_p_ref = 3, memo_size = 4 };
+
+// Largest relative change of the stage variable for which the memo's series is used: the first
+// omitted term of (1+e)^m, |binom(m,5)| e^5 < 0.02 e^5 for the paper's exponents, is below 1e-16
+// relative for |e| <= 1e-3.
+constexpr double memo_reach = 1e-3;
 
 struct NormalContact {
   double N = 0.0;    // normal force [N]
@@ -132,6 +148,19 @@ inline Stages make_stages(double S_q_star, double delta_1, double delta_2, bool 
     s.delta_T1 = 0.0;
     s.c = s.b;
   }
+  const auto binomials = [](double m, double *out) {  // binom(m, k) for k = 1..4
+    double coefficient = 1.0;
+    for (int k = 1; k <= 4; ++k) out[k - 1] = coefficient *= (m - (k - 1)) / k;
+  };
+  binomials(s.c - 1.0, s.asperity_series);
+  binomials(s.b - 1.0, s.transitional_series);
+  const double span = s.delta_T2 - delta_1;
+  s.log_span = std::log(span);
+  s.transitional_slope = s.n_T2 / span;
+  if (s.delta_T1 > 0.0) {
+    s.log_delta_T1 = std::log(s.delta_T1);
+    s.asperity_slope = s.n_T1 / s.delta_T1;
+  }
   return s;
 }
 
@@ -146,11 +175,17 @@ inline Stages paper_stages(double S_q_star, double delta_1_coefficient = default
 // The Cavarretta model: delta_1 = 0, no asperity stage, delta_2 from Eq. 8 (or measured).
 inline Stages cavarretta_stages(double S_q_star, double delta_2) { return make_stages(S_q_star, 0.0, delta_2, false); }
 
-// N(delta) and k_N = dN/d(delta) (the tangent stiffness), Eqs. 5-7; E* [Pa], R* [m], delta [m].
-inline NormalContact normal_contact(const Stages &s, double E_star, double R_star, double delta) {
+inline Stage stage_at(const Stages &s, double delta) {
+  if (!(delta > 0.0)) return Stage::none;
+  if (delta >= s.delta_T2) return Stage::hertzian;
+  return delta >= s.delta_T1 ? Stage::transitional : Stage::asperity;
+}
+
+// N(delta) and k_N = dN/d(delta) (the tangent stiffness), Eqs. 5-7, given scale = E* sqrt(R*) [N/m^1.5]
+// (so that a caller with many contacts of one R* takes the square root once) and delta [m].
+inline NormalContact normal_contact_scaled(const Stages &s, double scale, double delta) {
   NormalContact out;
   if (!(delta > 0.0)) return out;
-  const double scale = E_star * std::sqrt(R_star);  // N = scale * n
   if (delta >= s.delta_T2) {
     const double x = delta - s.delta_1 - s.delta_2;
     if (x <= 0.0) return out;  // only for S_q* = 0 with non-zero offsets: not yet touching
@@ -159,27 +194,60 @@ inline NormalContact normal_contact(const Stages &s, double E_star, double R_sta
     out.k_N = 2.0 * scale * root;            // d/d(delta) of Eq. 7
     out.stage = Stage::hertzian;
   } else if (delta >= s.delta_T1) {
-    const double span = s.delta_T2 - s.delta_1;
-    const double ratio = (delta - s.delta_1) / span;
-    const double p = std::pow(ratio, s.b - 1.0);
-    out.N = scale * s.n_T2 * p * ratio;              // Eq. 6
-    out.k_N = scale * s.n_T2 * s.b * p / span;       // d/d(delta) of Eq. 6
+    // Eq. 6 as N = scale n_T2 r^b with r = (delta - delta_1)/(delta_T2 - delta_1), written
+    // r^(b-1) = exp((b-1)(ln(delta - delta_1) - ln span)): no division, cheaper than pow.
+    const double x = delta - s.delta_1;
+    const double p = std::exp((s.b - 1.0) * (std::log(x) - s.log_span));  // r^(b-1)
+    const double k = scale * s.transitional_slope * p;                   // N / (delta - delta_1)
+    out.N = k * x;                                                        // Eq. 6
+    out.k_N = s.b * k;                                                    // d/d(delta) of Eq. 6
     out.stage = Stage::transitional;
   } else {
-    const double ratio = delta / s.delta_T1;
-    const double p = std::pow(ratio, s.c - 1.0);
-    out.N = scale * s.n_T1 * p * ratio;              // Eq. 5
-    out.k_N = scale * s.n_T1 * s.c * p / s.delta_T1; // d/d(delta) of Eq. 5
+    // Eq. 5 as N = scale n_T1 r^c with r = delta/delta_T1, the same way.
+    const double p = std::exp((s.c - 1.0) * (std::log(delta) - s.log_delta_T1));  // r^(c-1)
+    const double k = scale * s.asperity_slope * p;                               // N / delta
+    out.N = k * delta;                                                            // Eq. 5
+    out.k_N = s.c * k;                                                            // d/d(delta) of Eq. 5
     out.stage = Stage::asperity;
   }
   return out;
 }
 
-inline Stage stage_at(const Stages &s, double delta) {
-  if (!(delta > 0.0)) return Stage::none;
-  if (delta >= s.delta_T2) return Stage::hertzian;
-  return delta >= s.delta_T1 ? Stage::transitional : Stage::asperity;
+// As normal_contact_scaled, but the power r^(m) of the asperity or transitional stage is carried from
+// the contact's previous exact evaluation by the binomial series of (1 + e)^m, e = x/x_ref - 1, while
+// |e| <= memo_reach (exact to rounding, see memo_reach); otherwise it is evaluated exactly and the memo
+// re-referenced. In a wave the overlaps move by ~1e-6 of themselves, so exp/log is rarely needed.
+inline NormalContact normal_contact_memo(const Stages &s, double scale, double delta, double *memo) {
+  const Stage stage = stage_at(s, delta);
+  if (stage != Stage::asperity && stage != Stage::transitional) return normal_contact_scaled(s, scale, delta);
+  const bool asperity = stage == Stage::asperity;
+  const double x = asperity ? delta : delta - s.delta_1;
+  const double stage_code = static_cast<double>(stage);
+  double p;
+  const double e = x * memo[memo_inv_x_ref] - 1.0;
+  if (memo[memo_stage] == stage_code && std::fabs(e) <= memo_reach) {
+    const double *a = asperity ? s.asperity_series : s.transitional_series;
+    p = memo[memo_p_ref] * (1.0 + e * (a[0] + e * (a[1] + e * (a[2] + e * a[3]))));
+  } else {
+    p = asperity ? std::exp((s.c - 1.0) * (std::log(x) - s.log_delta_T1)) : std::exp((s.b - 1.0) * (std::log(x) - s.log_span));
+    memo[memo_stage] = stage_code;
+    memo[memo_x_ref] = x;
+    memo[memo_inv_x_ref] = 1.0 / x;
+    memo[memo_p_ref] = p;
+  }
+  NormalContact out;
+  const double k = scale * (asperity ? s.asperity_slope : s.transitional_slope) * p;  // N / x
+  out.N = k * x;                                 // Eq. 5 or Eq. 6
+  out.k_N = (asperity ? s.c : s.b) * k;          // its derivative
+  out.stage = stage;
+  return out;
 }
+
+// N(delta) and k_N = dN/d(delta) (the tangent stiffness), Eqs. 5-7; E* [Pa], R* [m], delta [m].
+inline NormalContact normal_contact(const Stages &s, double E_star, double R_star, double delta) {
+  return normal_contact_scaled(s, E_star * std::sqrt(R_star), delta);
+}
+
 
 // Threshold forces N_T1, N_T2 [N] (Eqs. 3-4).
 inline double N_T1(const Stages &s, double E_star, double R_star) { return s.n_T1 * E_star * std::sqrt(R_star); }

@@ -52,13 +52,17 @@ class TangentialModel<TANGENTIAL_ROUGH> : public TangentialModelBase {
 
     if (sidata.computeflag && sidata.shearupdate) {
       // Rotate the stored force with the contact plane: drop its normal part, keep its magnitude.
-      const double old_mag2 = F[0] * F[0] + F[1] * F[1] + F[2] * F[2];
       const double Fn_part = F[0] * en[0] + F[1] * en[1] + F[2] * en[2];
-      for (int d = 0; d < 3; ++d) F[d] -= Fn_part * en[d];
-      const double new_mag2 = F[0] * F[0] + F[1] * F[1] + F[2] * F[2];
-      if (new_mag2 > 0.0) {
-        const double keep = std::sqrt(old_mag2 / new_mag2);
-        for (int d = 0; d < 3; ++d) F[d] *= keep;
+      if (Fn_part != 0.0) {
+        for (int d = 0; d < 3; ++d) F[d] -= Fn_part * en[d];
+        const double new_mag2 = F[0] * F[0] + F[1] * F[1] + F[2] * F[2];
+        if (new_mag2 > 0.0) {
+          // |F_old|/|F_new| = sqrt(1 + q), q = Fn_part^2/|F_new|^2 (the squared rotation angle, ~1e-12
+          // per step in the decks); 1 + q/2 is exact to O(q^2), below rounding for q < 1e-8.
+          const double q = Fn_part * Fn_part / new_mag2;
+          const double keep = q < 1e-8 ? 1.0 + 0.5 * q : std::sqrt(1.0 + q);
+          for (int d = 0; d < 3; ++d) F[d] *= keep;
+        }
       }
       // Increment with the current k_T (Eq. 15 of the current tangent k_N).
       const double dt = update->dt;

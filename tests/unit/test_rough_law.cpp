@@ -165,3 +165,33 @@ TEST(RoughLawInput, RejectsImpossibleParameters) {
 }
 
 }  // namespace
+
+namespace {
+
+// The per-contact memo (normal_contact_memo) must give the law to rounding along any path: small
+// steps (series path), jumps (re-reference), and stage changes.
+TEST(RoughLawMemo, MemoisedForceEqualsTheLawAlongAPath) {
+  for (const rough::Stages &s : {rough::paper_stages(1e-6), rough::cavarretta_stages(1e-6, 1e-6), rough::paper_stages(0.0)}) {
+    const double scale = E_star * std::sqrt(R_pair);
+    double memo[rough::memo_size] = {0, 0, 0, 0};
+    int series = 0, exact = 0;
+    double delta = 0.05 * std::fmax(s.delta_T1, 1e-8);
+    for (int i = 0; i < 20000; ++i) {
+      // Mostly tiny moves (a wave), every 500 steps a jump of a few per cent (re-reference).
+      delta *= (i % 500 == 0) ? 1.05 : 1.0 + 2e-6 * std::sin(0.01 * i);
+      const double before = memo[rough::memo_x_ref];
+      const rough::NormalContact m = rough::normal_contact_memo(s, scale, delta, memo);
+      const rough::NormalContact d = rough::normal_contact_scaled(s, scale, delta);
+      (memo[rough::memo_x_ref] == before ? series : exact)++;
+      ASSERT_EQ(m.stage, d.stage);
+      // The exact path itself rounds at about |m ln r| eps ~ 1e-15; the series adds less than 1e-16.
+      ASSERT_LT(rel(m.N, d.N), 1e-14) << "delta=" << delta;
+      ASSERT_LT(rel(m.k_N, d.k_N), 1e-14) << "delta=" << delta;
+    }
+    if (!s.smooth) {
+      EXPECT_GT(series, 10 * exact);  // the series path is the common one
+    }
+  }
+}
+
+}  // namespace
