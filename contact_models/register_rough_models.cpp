@@ -90,7 +90,7 @@ std::string refusal_message(int64_t hash) {
   if (t == TANGENTIAL_ROUGH && !is_rough_normal(m))
     msg << "Tangential model 'rough' needs the tangent normal stiffness k_N = dN/d(delta), which only normal models "
            "'rough' and 'rough/cavarretta' provide (stock normal models pass a secant stiffness). ";
-  msg << "Registered rough combinations: " << liggghts_rough::supported_combinations_text();
+  msg << "Registered rough combinations: " << liggghts_rough::supported_combinations_text("; ");
   return msg.str();
 }
 
@@ -149,11 +149,11 @@ const RegisterRoughModels register_rough_models_at_load;
 
 namespace liggghts_rough {
 
-std::string supported_combinations_text() {
+std::string supported_combinations_text(const std::string &separator) {
   std::ostringstream out;
   bool first = true;
-#define ROUGH_COMBINATION(M, T)                                     \
-  out << (first ? "" : "; ") << describe(GranStyle<M, T>::HASHCODE); \
+#define ROUGH_COMBINATION(M, T)                                          \
+  out << (first ? "" : separator) << describe(GranStyle<M, T>::HASHCODE); \
   first = false;
 #include "supported_combinations.h"
 #undef ROUGH_COMBINATION

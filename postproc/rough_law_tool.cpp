@@ -30,7 +30,7 @@ Contact (SI units; defaults are the paper's: G_p = 25 GPa, nu_p = 0.2, D = 2.54 
 
 table:            --delta-min M --delta-max M --points N
 check-normal:     --file F --tolerance REL (default 1e-12, plus the coordinate resolution) ; fails unless all three stages are covered
-                  (use --stages-required 0 for S_q = 0)
+                  (use --stages-required 1 for S_q = 0); --show-every K prints every K-th row
 check-tangential: --file F --mu X --tolerance REL (default 1e-5)
 Exit status: 0 on success, 1 on a failed check, 2 on bad input.
 )";
@@ -76,6 +76,7 @@ int check_normal(const cli::Args &a, const Contact &c) {
   const std::string file = a.text("file");
   const double tol = a.number("tolerance", 1e-12, 0.0, 1.0);
   const int stages_required = static_cast<int>(a.number("stages-required", 3.0, 0.0, 3.0));
+  const long show = static_cast<long>(a.number("show-every", 0.0, 0.0, 1e9));
   const auto rows = table::read(file, 2, 2);
   double worst = 0.0, worst_delta = 0.0;
   int count[4] = {0, 0, 0, 0};
@@ -90,6 +91,9 @@ int check_normal(const cli::Args &a, const Contact &c) {
     const double err = std::fabs(r[1] - law.N) / std::fmax(law.N, 1e-300);
     const double exponent = law.N > 0 ? law.k_N * r[0] / law.N : 0.0;
     if (err > tol + exponent * position_resolution / r[0]) ++failures;
+    if (show > 0 && (&r - &rows.front()) % show == 0)
+      std::printf("  delta = %10.4e m  %-12s N_liggghts = %.10e N  N_law = %.10e N  rel. diff = %.1e\n", r[0],
+                  rough::stage_name(law.stage), r[1], law.N, err);
     if (err > worst) worst = err, worst_delta = r[0];
   }
   const int covered = (count[1] > 0) + (count[2] > 0) + (count[3] > 0);
@@ -155,7 +159,7 @@ int main(int argc, char **argv) {
     const std::string command = argv[1];
     const cli::Args a(argc - 1, argv + 1,
                       {"E", "nu", "D", "partner", "S_q", "model", "k1", "k2", "cavarretta-delta-2", "delta-min", "delta-max",
-                       "points", "file", "tolerance", "mu", "stages-required"});
+                       "points", "file", "tolerance", "mu", "stages-required", "show-every"});
     if (a.help()) {
       std::fputs(usage, stdout);
       return 0;

@@ -57,3 +57,11 @@ liggghts_case(liggghts.tangential.smooth_hertzian
   "${ROUGH_LAW};check-tangential;--S_q;0;--mu;0.2;--file;shear.txt")
 
 add_subdirectory(liggghts)
+
+# --- The executable lists the models; the library also works LD_PRELOADed into the stock liggghts.
+add_test(NAME liggghts.help_lists_rough_models COMMAND ${LIGGGHTS_ROUGH} -h)
+set_tests_properties(liggghts.help_lists_rough_models PROPERTIES LABELS liggghts
+  PASS_REGULAR_EXPRESSION "normal: rough, rough/cavarretta; tangential: rough.*model rough tangential rough cohesion off")
+liggghts_case(liggghts.ld_preload_into_stock
+  "env;LD_PRELOAD=$<TARGET_FILE:liggghts_rough_models>;${LIGGGHTS_STOCK_EXECUTABLE};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;delta_max;1e-4;-var;out;forces.txt"
+  "${ROUGH_LAW};check-normal;--S_q;1e-6;--file;forces.txt")
