@@ -31,6 +31,7 @@ Contact (SI units; defaults are the paper's: G_p = 25 GPa, nu_p = 0.2, D = 2.54 
 table:            --delta-min M --delta-max M --points N
 check-normal:     --file F --tolerance REL (default 1e-12, plus the coordinate resolution) ; fails unless all three stages are covered
                   (use --stages-required 1 for S_q = 0); --show-every K prints every K-th row
+                  --damping-ratio Z --approach-speed V [--density RHO]: expect N + 2 Z sqrt(m_eff k_N) V
 check-tangential: --file F --mu X --tolerance REL (default 1e-5)
 Exit status: 0 on success, 1 on a failed check, 2 on bad input.
 )";
@@ -85,11 +86,19 @@ int check_normal(const cli::Args &a, const Contact &c) {
   // times its local exponent d ln N / d ln delta. The check allows that plus `tolerance` for arithmetic.
   const double position_resolution = 1e-14 * c.D;
   int failures = 0;
+  // Optional viscous part: -2 z sqrt(m_eff k_N) v_n with v_n = -v (approach), m_eff = m/2 (two equal
+  // spheres) or m (wall), m = rho pi D^3 / 6.
+  const double zeta = a.number("damping-ratio", 0.0, 0.0, 1e3), v = a.number("approach-speed", 0.0, 0.0, 1e3);
+  const double mass = a.number("density", 2230.0, 1e-6, 1e6) * M_PI * c.D * c.D * c.D / 6.0;
+  const double m_eff = a.text("partner", "sphere") == "wall" ? mass : 0.5 * mass;
   for (const auto &r : rows) {
-    const rough::NormalContact law = rough::normal_contact(c.stages, c.E_star, c.R_star, r[0]);
+    rough::NormalContact law = rough::normal_contact(c.stages, c.E_star, c.R_star, r[0]);
+    // Sensitivity to delta: the elastic exponent bounds that of the damped force too (the viscous
+    // part grows as sqrt(k_N), more slowly than N).
+    const double exponent = law.N > 0 ? law.k_N * r[0] / law.N : 0.0;
+    law.N += 2.0 * zeta * std::sqrt(m_eff * law.k_N) * v;
     ++count[static_cast<int>(law.stage)];
     const double err = std::fabs(r[1] - law.N) / std::fmax(law.N, 1e-300);
-    const double exponent = law.N > 0 ? law.k_N * r[0] / law.N : 0.0;
     if (err > tol + exponent * position_resolution / r[0]) ++failures;
     if (show > 0 && (&r - &rows.front()) % show == 0)
       std::printf("  delta = %10.4e m  %-12s N_liggghts = %.10e N  N_law = %.10e N  rel. diff = %.1e\n", r[0],
@@ -159,7 +168,7 @@ int main(int argc, char **argv) {
     const std::string command = argv[1];
     const cli::Args a(argc - 1, argv + 1,
                       {"E", "nu", "D", "partner", "S_q", "model", "k1", "k2", "cavarretta-delta-2", "delta-min", "delta-max",
-                       "points", "file", "tolerance", "mu", "stages-required", "show-every"});
+                       "points", "file", "tolerance", "mu", "stages-required", "show-every", "damping-ratio", "approach-speed", "density"});
     if (a.help()) {
       std::fputs(usage, stdout);
       return 0;

@@ -41,6 +41,21 @@ liggghts_case(liggghts.normal_force.cavarretta
   "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;normal;rough/cavarretta;-var;cavarretta_delta_2;2e-6;-var;delta_max;1e-4;-var;out;forces.txt"
   "${ROUGH_LAW};check-normal;--S_q;1e-6;--model;rough/cavarretta;--cavarretta-delta-2;2e-6;--stages-required;2;--file;forces.txt")
 
+# --- Viscous normal damping: off by default (a moving probe still sees the elastic law), and when asked
+# for it adds 2 z sqrt(m_eff k_N) v at approach speed v.
+liggghts_case(liggghts.normal_force.moving_probe_undamped_by_default
+  "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;v_approach;0.01;-var;delta_max;1e-4;-var;out;forces.txt"
+  "${ROUGH_LAW};check-normal;--S_q;1e-6;--file;forces.txt")
+foreach(partner sphere wall_primitive)
+  set(law_partner sphere)
+  if(NOT partner STREQUAL sphere)
+    set(law_partner wall)
+  endif()
+  liggghts_case(liggghts.normal_force.damped_${partner}
+    "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;partner;${partner};-var;v_approach;0.01;-var;model_settings;normalDampingRatio 0.3;-var;delta_max;1e-4;-var;out;forces.txt"
+    "${ROUGH_LAW};check-normal;--S_q;1e-6;--partner;${law_partner};--damping-ratio;0.3;--approach-speed;0.01;--file;forces.txt")
+endforeach()
+
 # --- Tangential: k_T/k_N = 2(1-nu)/(2-nu) while sticking, mu N when sliding (asperity stage, S_q = 1 um).
 foreach(partner sphere wall_primitive wall_mesh)
   set(law_partner sphere)
