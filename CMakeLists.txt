@@ -41,5 +41,10 @@ add_executable(compare-dumps postproc/compare_dumps.cpp)
 target_include_directories(compare-dumps PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
 target_compile_options(compare-dumps PRIVATE -Wall -Wextra)
 
+add_executable(packing-state postproc/packing_state.cpp)
+target_include_directories(packing-state PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
+target_compile_options(packing-state PRIVATE -Wall -Wextra)
+target_include_directories(rough-law PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
+
 enable_testing()
 add_subdirectory(tests)

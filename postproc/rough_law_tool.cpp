@@ -6,6 +6,7 @@
 
 #include "common/cli.h"
 #include "common/table_reader.h"
+#include "packing/fcc_prestress.h"
 #include "rough_law.h"
 
 namespace {
@@ -17,6 +18,7 @@ Commands
   table             print delta, N, k_N and stage for overlaps from --delta-min to --delta-max
   check-normal      compare a (delta [m], N [N]) table written by decks/contact_normal_sweep.liggghts
   check-tangential  compare a (x, z, F_x, F_z) table written by decks/contact_tangential_shear.liggghts
+  fcc-state         geometry of the pre-stressed FCC sample (docs/fcc_prestress.md) as LIGGGHTS variables
 
 Contact (SI units; defaults are the paper's: G_p = 25 GPa, nu_p = 0.2, D = 2.54 mm)
   --E PA             Young's modulus of both bodies            (default 2 G_p (1 + nu_p) = 6e10)
@@ -33,6 +35,7 @@ check-normal:     --file F --tolerance REL (default 1e-12, plus the coordinate r
                   (use --stages-required 1 for S_q = 0); --show-every K prints every K-th row
                   --damping-ratio Z --approach-speed V [--density RHO]: expect N + 2 Z sqrt(m_eff k_N) V
 check-tangential: --file F --mu X --tolerance REL (default 1e-5)
+fcc-state:        --sigma PA --layers-z N [--layers-xy 4] [--out FILE] (walls: same material and S_q)
 Exit status: 0 on success, 1 on a failed check, 2 on bad input.
 )";
 
@@ -157,6 +160,38 @@ int check_tangential(const cli::Args &a, const Contact &c) {
   return (worst_stick <= tol && worst_slide <= tol && worst_normal <= tol) ? 0 : 1;
 }
 
+// The pre-stressed FCC sample as an include file for decks/prepare_fcc.liggghts.
+int fcc_state(const cli::Args &a, const Contact &c) {
+  packing::FccInput in;
+  in.D = c.D;
+  in.E_star_pp = in.E_star_pw = c.E_star;  // walls are of the spheres' material (paper)
+  in.pp = in.pw = c.stages;                // and roughness: S_q* = sqrt(2) S_q for both contact kinds
+  in.sigma = a.required("sigma", 1e-3, 1e12);
+  in.layers_z = static_cast<int>(a.required("layers-z", 2, 1e6));
+  in.layers_xy = static_cast<int>(a.number("layers-xy", 4, 2, 1e4));
+  const packing::FccState s = packing::fcc_prestress(in);
+  const std::string out = a.text("out", "");
+  FILE *f = out.empty() ? stdout : std::fopen(out.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + out);
+  std::fprintf(f, "# FCC sample pre-stressed to sigma' = %.6g Pa (rough-law fcc-state; docs/fcc_prestress.md)\n", in.sigma);
+  std::fprintf(f, "# S_q = %.6g m per surface, %d x %d x %d spheres, %d fixed-point iterations\n", c.stages.S_q / std::sqrt(2.0),
+               in.layers_xy, in.layers_xy, in.layers_z, s.iterations);
+  std::fprintf(f, "variable fcc_d_xy       equal %.17g   # in-layer centre distance [m]\n", s.d_xy);
+  std::fprintf(f, "variable fcc_h          equal %.17g   # layer spacing [m]\n", s.h);
+  std::fprintf(f, "variable fcc_z_first    equal %.17g   # first layer centre above the bottom wall [m]\n", s.z_first);
+  std::fprintf(f, "variable fcc_H          equal %.17g   # wall separation [m]\n", s.H);
+  std::fprintf(f, "variable fcc_L_xy       equal %.17g   # periodic box side [m]\n", s.L_xy);
+  std::fprintf(f, "variable fcc_N_in       equal %.17g   # in-layer contact force [N]\n", s.N_in);
+  std::fprintf(f, "variable fcc_N_out      equal %.17g   # inter-layer contact force [N]\n", s.N_out);
+  std::fprintf(f, "variable fcc_N_wall     equal %.17g   # wall contact force [N]\n", s.N_wall);
+  std::fprintf(f, "variable fcc_delta_in   equal %.17g   # [m]\n", s.delta_in);
+  std::fprintf(f, "variable fcc_delta_out  equal %.17g   # [m]\n", s.delta_out);
+  std::fprintf(f, "variable fcc_delta_wall equal %.17g   # [m]\n", s.delta_wall);
+  std::fprintf(f, "variable fcc_sigma_xx   equal %.17g   # Love-Weber sigma_xx of the construction [Pa]\n", packing::fcc_sigma_xx(in, s));
+  if (f != stdout) std::fclose(f);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -168,7 +203,7 @@ int main(int argc, char **argv) {
     const std::string command = argv[1];
     const cli::Args a(argc - 1, argv + 1,
                       {"E", "nu", "D", "partner", "S_q", "model", "k1", "k2", "cavarretta-delta-2", "delta-min", "delta-max",
-                       "points", "file", "tolerance", "mu", "stages-required", "show-every", "damping-ratio", "approach-speed", "density"});
+                       "points", "file", "tolerance", "mu", "stages-required", "show-every", "damping-ratio", "approach-speed", "density", "sigma", "layers-z", "layers-xy", "out"});
     if (a.help()) {
       std::fputs(usage, stdout);
       return 0;
@@ -192,6 +227,7 @@ int main(int argc, char **argv) {
       return 0;
     }
     if (command == "check-normal") return check_normal(a, c);
+    if (command == "fcc-state") return fcc_state(a, c);
     if (command == "check-tangential") return check_tangential(a, c);
     throw cli::UsageError("unknown command '" + command + "' (stages, table, check-normal, check-tangential)");
   } catch (const cli::UsageError &e) {

@@ -1,4 +1,4 @@
-// Reads LIGGGHTS/LAMMPS text dumps (`dump custom`, `write_dump ... custom`) into plain structs:
+// Reads LIGGGHTS/LAMMPS text dumps (`dump custom`, `write_dump ... custom`, `dump local`) into plain structs:
 // every frame's time step, box and ATOMS columns. A truncated or malformed file is an error naming
 // the file and line, never a silently shorter frame.
 #ifndef LIGGGHTS_ROUGH_DUMP_READER_H
@@ -22,7 +22,7 @@ struct Frame {
   long step = 0;
   double box[3][2] = {{0, 0}, {0, 0}, {0, 0}};
   std::vector<std::string> columns;
-  std::vector<std::vector<double>> atoms;  // one row per atom, in `columns` order
+  std::vector<std::vector<double>> atoms;  // one row per atom (or local entry), in `columns` order
 
   int column(const std::string &name) const {
     auto it = std::find(columns.begin(), columns.end(), name);
@@ -58,7 +58,10 @@ inline std::vector<Frame> read(const std::string &path) {
     const std::string step = next("a time step");
     f.step = std::strtol(step.c_str(), &end, 10);
     if (end == step.c_str()) throw FormatError(path + ":" + std::to_string(number) + ": bad time step '" + step + "'");
-    expect_item("NUMBER OF ATOMS");
+    const std::string count_item = next("'ITEM: NUMBER OF ATOMS' or 'ITEM: NUMBER OF ENTRIES'");
+    const bool local = count_item.rfind("ITEM: NUMBER OF ENTRIES", 0) == 0;  // dump local
+    if (!local && count_item.rfind("ITEM: NUMBER OF ATOMS", 0) != 0)
+      throw FormatError(path + ":" + std::to_string(number) + ": expected 'ITEM: NUMBER OF ATOMS', found '" + count_item + "'");
     const std::string count_text = next("the number of atoms");
     const long count = std::strtol(count_text.c_str(), &end, 10);
     if (end == count_text.c_str() || count < 0) throw FormatError(path + ":" + std::to_string(number) + ": bad atom count '" + count_text + "'");
@@ -67,7 +70,8 @@ inline std::vector<Frame> read(const std::string &path) {
       std::istringstream b(next("box bounds"));
       if (!(b >> f.box[d][0] >> f.box[d][1])) throw FormatError(path + ":" + std::to_string(number) + ": bad box bounds");
     }
-    std::istringstream header(expect_item("ATOMS").substr(12));
+    const std::string item = local ? "ENTRIES" : "ATOMS";
+    std::istringstream header(expect_item(item).substr(6 + item.size()));
     for (std::string c; header >> c;) f.columns.push_back(c);
     if (f.columns.empty()) throw FormatError(path + ":" + std::to_string(number) + ": ATOMS line names no columns");
     f.atoms.reserve(count);

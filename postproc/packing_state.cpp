@@ -1,0 +1,122 @@
+// packing-state: measures of a state saved by decks/save_state.liggghts, as CSV, and the equilibrium
+// check of the preparation issue (every principal stress within a tolerance of sigma', quasi-static).
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "common/cli.h"
+#include "common/dump_reader.h"
+#include "packing/state_measures.h"
+
+namespace {
+
+const char *usage = R"(usage: packing-state --state PREFIX [--sigma PA] [--tolerance REL] [--max-unbalanced R]
+                     [--max-ke-ratio R] [--summary FILE] [--forces FILE] [--label TEXT]
+Reads PREFIX.atoms.dump, PREFIX.contacts.dump, PREFIX.wall_contacts.dump and PREFIX.walls.txt and writes
+  --summary (default PREFIX.summary.csv): one row of state measures (docs/packing_measures.md)
+  --forces  (default PREFIX.forces.csv):  the particle-particle normal contact forces [N]
+With --sigma, checks equilibrium: sigma_xx, sigma_yy, sigma_zz (contact tensor) and both wall stresses
+within --tolerance (default 0.01) of sigma, unbalanced force ratio below --max-unbalanced (default 1e-3)
+and kinetic energy ratio below --max-ke-ratio (default 1e-6). Exit 0 ok, 1 check failed, 2 bad input.
+)";
+
+std::map<std::string, double> read_walls(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw dump::FormatError(path + ": cannot open file");
+  std::map<std::string, double> v;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::string key;
+    double value;
+    if (!(s >> key >> value)) throw dump::FormatError(path + ":" + std::to_string(n) + ": expected 'key value'");
+    v[key] = value;
+  }
+  for (const char *key : {"lx", "ly", "z_bottom", "z_top"})
+    if (!v.count(key)) throw dump::FormatError(path + ": missing '" + key + "'");
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  try {
+    const cli::Args a(argc, argv, {"state", "sigma", "tolerance", "max-unbalanced", "max-ke-ratio", "summary", "forces", "label"});
+    if (a.help()) return std::fputs(usage, stdout), 0;
+    const std::string prefix = a.text("state");
+    const auto walls_txt = read_walls(prefix + ".walls.txt");
+    const packing::Box box{walls_txt.at("lx"), walls_txt.at("ly"), walls_txt.at("z_bottom"), walls_txt.at("z_top")};
+
+    const dump::Frame atoms = dump::read(prefix + ".atoms.dump").back();
+    std::vector<packing::Particle> particles;
+    const int id = atoms.column("id"), x = atoms.column("x"), vx = atoms.column("vx"), r = atoms.column("radius"), m = atoms.column("mass");
+    for (const auto &row : atoms.atoms)
+      particles.push_back({static_cast<long>(row[id]), {row[x], row[x + 1], row[x + 2]}, {row[vx], row[vx + 1], row[vx + 2]}, row[r], row[m]});
+
+    const dump::Frame contacts = dump::read(prefix + ".contacts.dump").back();
+    if (contacts.columns.size() != 13) throw dump::FormatError(prefix + ".contacts.dump: expected 13 columns (save_state.liggghts)");
+    std::vector<packing::PairContact> pairs;
+    for (const auto &c : contacts.atoms)
+      pairs.push_back({static_cast<long>(c[6]), static_cast<long>(c[7]), {c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {c[9], c[10], c[11]}, c[12]});
+
+    const dump::Frame wall_frame = dump::read(prefix + ".wall_contacts.dump").back();
+    if (wall_frame.columns.size() != 7) throw dump::FormatError(prefix + ".wall_contacts.dump: expected 7 columns (save_state.liggghts)");
+    std::vector<packing::WallContact> walls;
+    for (const auto &w : wall_frame.atoms) walls.push_back({static_cast<long>(w[2]), {w[3], w[4], w[5]}, w[6]});
+
+    const packing::StateMeasures s = packing::measure_state(particles, pairs, walls, box);
+    const std::string label = a.text("label", prefix);
+    const std::string summary = a.text("summary", prefix + ".summary.csv");
+    FILE *f = std::fopen(summary.c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + summary);
+    std::fprintf(f, "state,particles,pair_contacts,wall_contacts,sigma_xx,sigma_yy,sigma_zz,sigma_xy,sigma_xz,sigma_yz,"
+                    "sigma_wall_bottom,sigma_wall_top,void_ratio,solid_fraction,C_N,C_N_without_rattlers,rattler_fraction,"
+                    "fraction_12_contacts,fraction_12_interior,mean_N,max_N,kinetic_energy,kinetic_energy_ratio,unbalanced_force_ratio\n");
+    std::fprintf(f, "%s,%ld,%ld,%ld,%.10g,%.10g,%.10g,%.6g,%.6g,%.6g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.6g,%.6g,%.6g,%.8g,%.8g,%.6g,%.6g,%.6g\n",
+                 label.c_str(), s.particles, s.pair_contacts, s.wall_contacts, s.sigma[0][0], s.sigma[1][1], s.sigma[2][2], s.sigma[0][1],
+                 s.sigma[0][2], s.sigma[1][2], s.sigma_wall_bottom, s.sigma_wall_top, s.void_ratio, s.solid_fraction, s.C_N,
+                 s.C_N_without_rattlers, s.rattler_fraction, s.fraction_12, s.fraction_12_interior, s.mean_N, s.max_N, s.kinetic_energy, s.kinetic_energy_ratio,
+                 s.unbalanced_force_ratio);
+    std::fclose(f);
+    const std::string forces = a.text("forces", prefix + ".forces.csv");
+    if (FILE *g = std::fopen(forces.c_str(), "w")) {
+      std::fprintf(g, "N\n");
+      for (const auto &c : pairs) {
+        const double l[3] = {packing::minimum_image(c.xb[0] - c.xa[0], box.lx), packing::minimum_image(c.xb[1] - c.xa[1], box.ly), c.xb[2] - c.xa[2]};
+        const double len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+        std::fprintf(g, "%.10g\n", -(c.f[0] * l[0] + c.f[1] * l[1] + c.f[2] * l[2]) / len);
+      }
+      std::fclose(g);
+    } else {
+      throw std::runtime_error("cannot write " + forces);
+    }
+    std::printf("%s: %ld spheres, e = %.4f, C_N = %.3f (%.3f without %.1f %% rattlers), %.2f %% with 12 contacts (%.2f %% of those off the walls)\n", label.c_str(),
+                s.particles, s.void_ratio, s.C_N, s.C_N_without_rattlers, 100 * s.rattler_fraction, 100 * s.fraction_12, 100 * s.fraction_12_interior);
+    std::printf("  sigma_xx %.6g  sigma_yy %.6g  sigma_zz %.6g  (contacts)  walls: bottom %.6g top %.6g  [Pa]\n", s.sigma[0][0], s.sigma[1][1],
+                s.sigma[2][2], s.sigma_wall_bottom, s.sigma_wall_top);
+    std::printf("  kinetic energy %.3g J (ratio %.3g), unbalanced force ratio %.3g, mean N %.4g N\n", s.kinetic_energy, s.kinetic_energy_ratio,
+                s.unbalanced_force_ratio, s.mean_N);
+    if (!a.has("sigma")) return 0;
+    const double target = a.required("sigma", 0.0, 1e12), tol = a.number("tolerance", 0.01, 0.0, 1.0);
+    const double max_unbalanced = a.number("max-unbalanced", 1e-3, 0.0, 1e3), max_ke = a.number("max-ke-ratio", 1e-6, 0.0, 1e3);
+    bool ok = true;
+    const std::pair<const char *, double> stresses[] = {{"sigma_xx", s.sigma[0][0]}, {"sigma_yy", s.sigma[1][1]}, {"sigma_zz", s.sigma[2][2]},
+                                                       {"sigma_wall_bottom", s.sigma_wall_bottom}, {"sigma_wall_top", s.sigma_wall_top}};
+    for (const auto &p : stresses)
+      if (std::fabs(p.second / target - 1.0) > tol) {
+        std::printf("  FAIL %s = %.6g Pa is %.3g %% from sigma' = %.6g Pa (tolerance %.3g %%)\n", p.first, p.second, 100 * (p.second / target - 1),
+                    target, 100 * tol);
+        ok = false;
+      }
+    if (s.unbalanced_force_ratio > max_unbalanced) std::printf("  FAIL unbalanced force ratio %.3g > %.3g\n", s.unbalanced_force_ratio, max_unbalanced), ok = false;
+    if (s.kinetic_energy_ratio > max_ke) std::printf("  FAIL kinetic energy ratio %.3g > %.3g\n", s.kinetic_energy_ratio, max_ke), ok = false;
+    std::printf("  equilibrium at sigma' = %.6g Pa: %s\n", target, ok ? "yes" : "NO");
+    return ok ? 0 : 1;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "packing-state: %s\n", e.what());
+    return 2;
+  }
+}
