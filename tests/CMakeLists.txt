@@ -80,3 +80,43 @@ set_tests_properties(liggghts.help_lists_rough_models PROPERTIES LABELS liggghts
 liggghts_case(liggghts.ld_preload_into_stock
   "env;LD_PRELOAD=$<TARGET_FILE:liggghts_rough_models>;${LIGGGHTS_STOCK_EXECUTABLE};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;delta_max;1e-4;-var;out;forces.txt"
   "${ROUGH_LAW};check-normal;--S_q;1e-6;--file;forces.txt")
+
+# --- Sample preparation: FCC at reduced length (4 x 4 x 40), S_q = 0 and 1 um at 0.1 and 1 MPa.
+# The construction comes from the law's inverse and the balance derivation (docs/fcc_prestress.md);
+# the check measures LIGGGHTS' actual contact and wall forces after 200 undamped steps: every stress
+# within 1e-6 of sigma' (measured: to rounding), kinetic energy ratio < 1e-15, and all 12 contacts for
+# every sphere off the walls.
+set(FCC_DIR ${WORK}/preparation.fcc)
+# (The fixture starts from an empty folder: prepare-fcc.sh keeps states it finds.)
+add_test(NAME preparation.fcc.run COMMAND sh -c "rm -rf ${FCC_DIR} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${FCC_DIR} --S_q '0 1e-6' --sigma '1e5 1e6' --layers-z 40")
+set_tests_properties(preparation.fcc.run PROPERTIES FIXTURES_SETUP fcc_states LABELS preparation)
+foreach(S_q 0 1e-6)
+  foreach(sigma 1e5 1e6)
+    set(state ${FCC_DIR}/fcc_Sq${S_q}_sigma${sigma})
+    add_test(NAME preparation.fcc.equilibrium_Sq${S_q}_sigma${sigma}
+      COMMAND $<TARGET_FILE:packing-state> --state ${state} --sigma ${sigma} --tolerance 1e-6 --max-ke-ratio 1e-15
+              --max-unbalanced 1e-6 --summary ${state}.strict.csv)
+    add_test(NAME preparation.fcc.interior_has_12_contacts_Sq${S_q}_sigma${sigma}
+      COMMAND awk -F, "NR == 2 { print \"fraction of interior spheres with 12 contacts:\", $19; exit !($19 == 1) }" ${state}.summary.csv)
+    set_tests_properties(preparation.fcc.equilibrium_Sq${S_q}_sigma${sigma} preparation.fcc.interior_has_12_contacts_Sq${S_q}_sigma${sigma}
+      PROPERTIES FIXTURES_REQUIRED fcc_states LABELS preparation)
+  endforeach()
+endforeach()
+
+# --- Postprocessor input errors: missing, truncated and malformed state files.
+set(BAD ${WORK}/bad_input.postproc)
+file(MAKE_DIRECTORY ${BAD})
+add_test(NAME bad_input.packing_state_missing COMMAND ${EXPECT_ERROR} "packing-state: .*cannot open file" $<TARGET_FILE:packing-state> --state ${BAD}/none)
+add_test(NAME bad_input.packing_state_truncated COMMAND ${IN_DIR} ${BAD} sh -c
+  "cp ${FCC_DIR}/fcc_Sq0_sigma1e5.walls.txt t.walls.txt && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.contacts.dump t.contacts.dump && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.wall_contacts.dump t.wall_contacts.dump && head -c 20000 ${FCC_DIR}/fcc_Sq0_sigma1e5.atoms.dump > t.atoms.dump && ${EXPECT_ERROR} 'truncated|fewer than' $<TARGET_FILE:packing-state> --state t")
+add_test(NAME bad_input.packing_state_malformed COMMAND ${IN_DIR} ${BAD} sh -c
+  "cp ${FCC_DIR}/fcc_Sq0_sigma1e5.walls.txt m.walls.txt && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.atoms.dump m.atoms.dump && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.wall_contacts.dump m.wall_contacts.dump && sed '12s/^[^ ]*/abc/' ${FCC_DIR}/fcc_Sq0_sigma1e5.contacts.dump > m.contacts.dump && ${EXPECT_ERROR} 'finite numbers' $<TARGET_FILE:packing-state> --state m")
+add_test(NAME bad_input.rough_law_table_malformed COMMAND ${IN_DIR} ${BAD} sh -c
+  "printf '1e-9 2e-9\\n3e-9 x\\n' > bad.txt && ${EXPECT_ERROR} 'bad.txt:2: .x. is not a finite number' ${ROUGH_LAW} check-normal --S_q 1e-6 --file bad.txt")
+add_test(NAME bad_input.rough_law_negative_roughness COMMAND ${EXPECT_ERROR} "option --S_q: -1e-6 is outside the allowed range" ${ROUGH_LAW} stages --S_q -1e-6)
+add_test(NAME bad_input.fcc_impossible_stress COMMAND ${EXPECT_ERROR} "option --sigma: -5 is outside the allowed range" ${ROUGH_LAW} fcc-state --S_q 0 --sigma -5 --layers-z 40)
+add_test(NAME bad_input.prepare_fcc_bad_option COMMAND ${EXPECT_ERROR} "--layers-z must be an integer >= 2" ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --layers-z 1)
+set_tests_properties(bad_input.packing_state_truncated bad_input.packing_state_malformed PROPERTIES FIXTURES_REQUIRED fcc_states)
+set_tests_properties(bad_input.packing_state_missing bad_input.packing_state_truncated bad_input.packing_state_malformed
+  bad_input.rough_law_table_malformed bad_input.rough_law_negative_roughness bad_input.fcc_impossible_stress
+  bad_input.prepare_fcc_bad_option PROPERTIES LABELS bad_input)
