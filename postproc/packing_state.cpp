@@ -1,5 +1,6 @@
 // packing-state: measures of a state saved by decks/save_state.liggghts, as CSV, and the equilibrium
 // check of the preparation issue (every principal stress within a tolerance of sigma', quasi-static).
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -14,7 +15,7 @@ namespace {
 
 const char *usage = R"(usage: packing-state --state PREFIX [--sigma PA] [--tolerance REL] [--max-unbalanced R]
                      [--max-ke-ratio R] [--summary FILE] [--forces FILE] [--label TEXT]
-Reads PREFIX.atoms.dump, PREFIX.contacts.dump, PREFIX.wall_contacts.dump and PREFIX.walls.txt and writes
+Reads PREFIX.atoms.dump, PREFIX.contacts.dump and PREFIX.walls.txt (decks/save_state.liggghts) and writes
   --summary (default PREFIX.summary.csv): one row of state measures (docs/packing_measures.md)
   --forces  (default PREFIX.forces.csv):  the particle-particle normal contact forces [N]
 With --sigma, checks equilibrium: sigma_xx, sigma_yy, sigma_zz (contact tensor) and both wall stresses
@@ -62,10 +63,15 @@ int main(int argc, char **argv) {
     for (const auto &c : contacts.atoms)
       pairs.push_back({static_cast<long>(c[6]), static_cast<long>(c[7]), {c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {c[9], c[10], c[11]}, c[12]});
 
-    const dump::Frame wall_frame = dump::read(prefix + ".wall_contacts.dump").back();
-    if (wall_frame.columns.size() != 7) throw dump::FormatError(prefix + ".wall_contacts.dump: expected 7 columns (save_state.liggghts)");
+    // Wall contacts: particles with a non-zero stored wall force; overlap from the wall heights.
     std::vector<packing::WallContact> walls;
-    for (const auto &w : wall_frame.atoms) walls.push_back({static_cast<long>(w[2]), {w[3], w[4], w[5]}, w[6]});
+    const int fw = atoms.column("v_wall_fx");
+    for (const auto &row : atoms.atoms) {
+      const double f[3] = {row[fw], row[fw + 1], row[fw + 2]};
+      if (f[0] == 0.0 && f[1] == 0.0 && f[2] == 0.0) continue;
+      const double gap = std::min(row[x + 2] - box.z_bottom, box.z_top - row[x + 2]);
+      walls.push_back({static_cast<long>(row[id]), {f[0], f[1], f[2]}, row[r] - gap});
+    }
 
     const packing::StateMeasures s = packing::measure_state(particles, pairs, walls, box);
     const std::string label = a.text("label", prefix);

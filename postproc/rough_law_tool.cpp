@@ -18,6 +18,7 @@ Commands
   table             print delta, N, k_N and stage for overlaps from --delta-min to --delta-max
   check-normal      compare a (delta [m], N [N]) table written by decks/contact_normal_sweep.liggghts
   check-tangential  compare a (x, z, F_x, F_z) table written by decks/contact_tangential_shear.liggghts
+  overlap           the overlap that carries --N newtons (the law's inverse) and k_N there
   fcc-state         geometry of the pre-stressed FCC sample (docs/fcc_prestress.md) as LIGGGHTS variables
 
 Contact (SI units; defaults are the paper's: G_p = 25 GPa, nu_p = 0.2, D = 2.54 mm)
@@ -203,7 +204,7 @@ int main(int argc, char **argv) {
     const std::string command = argv[1];
     const cli::Args a(argc - 1, argv + 1,
                       {"E", "nu", "D", "partner", "S_q", "model", "k1", "k2", "cavarretta-delta-2", "delta-min", "delta-max",
-                       "points", "file", "tolerance", "mu", "stages-required", "show-every", "damping-ratio", "approach-speed", "density", "sigma", "layers-z", "layers-xy", "out"});
+                       "points", "file", "tolerance", "mu", "stages-required", "show-every", "damping-ratio", "approach-speed", "density", "sigma", "layers-z", "layers-xy", "out", "N"});
     if (a.help()) {
       std::fputs(usage, stdout);
       return 0;
@@ -227,6 +228,13 @@ int main(int argc, char **argv) {
       return 0;
     }
     if (command == "check-normal") return check_normal(a, c);
+    if (command == "overlap") {
+      const double N = a.required("N", 0.0, 1e12);
+      const double delta = rough::overlap_at(c.stages, c.E_star, c.R_star, N);
+      const rough::NormalContact k = rough::normal_contact(c.stages, c.E_star, c.R_star, delta);
+      std::printf("%.10g %.10g %s\n", delta, k.k_N, rough::stage_name(k.stage));
+      return 0;
+    }
     if (command == "fcc-state") return fcc_state(a, c);
     if (command == "check-tangential") return check_tangential(a, c);
     throw cli::UsageError("unknown command '" + command + "' (stages, table, check-normal, check-tangential)");

@@ -108,9 +108,9 @@ set(BAD ${WORK}/bad_input.postproc)
 file(MAKE_DIRECTORY ${BAD})
 add_test(NAME bad_input.packing_state_missing COMMAND ${EXPECT_ERROR} "packing-state: .*cannot open file" $<TARGET_FILE:packing-state> --state ${BAD}/none)
 add_test(NAME bad_input.packing_state_truncated COMMAND ${IN_DIR} ${BAD} sh -c
-  "cp ${FCC_DIR}/fcc_Sq0_sigma1e5.walls.txt t.walls.txt && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.contacts.dump t.contacts.dump && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.wall_contacts.dump t.wall_contacts.dump && head -c 20000 ${FCC_DIR}/fcc_Sq0_sigma1e5.atoms.dump > t.atoms.dump && ${EXPECT_ERROR} 'truncated|fewer than' $<TARGET_FILE:packing-state> --state t")
+  "cp ${FCC_DIR}/fcc_Sq0_sigma1e5.walls.txt t.walls.txt && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.contacts.dump t.contacts.dump && head -c 20000 ${FCC_DIR}/fcc_Sq0_sigma1e5.atoms.dump > t.atoms.dump && ${EXPECT_ERROR} 'truncated|fewer than' $<TARGET_FILE:packing-state> --state t")
 add_test(NAME bad_input.packing_state_malformed COMMAND ${IN_DIR} ${BAD} sh -c
-  "cp ${FCC_DIR}/fcc_Sq0_sigma1e5.walls.txt m.walls.txt && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.atoms.dump m.atoms.dump && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.wall_contacts.dump m.wall_contacts.dump && sed '12s/^[^ ]*/abc/' ${FCC_DIR}/fcc_Sq0_sigma1e5.contacts.dump > m.contacts.dump && ${EXPECT_ERROR} 'finite numbers' $<TARGET_FILE:packing-state> --state m")
+  "cp ${FCC_DIR}/fcc_Sq0_sigma1e5.walls.txt m.walls.txt && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.atoms.dump m.atoms.dump && sed '12s/^[^ ]*/abc/' ${FCC_DIR}/fcc_Sq0_sigma1e5.contacts.dump > m.contacts.dump && ${EXPECT_ERROR} 'finite numbers' $<TARGET_FILE:packing-state> --state m")
 add_test(NAME bad_input.rough_law_table_malformed COMMAND ${IN_DIR} ${BAD} sh -c
   "printf '1e-9 2e-9\\n3e-9 x\\n' > bad.txt && ${EXPECT_ERROR} 'bad.txt:2: .x. is not a finite number' ${ROUGH_LAW} check-normal --S_q 1e-6 --file bad.txt")
 add_test(NAME bad_input.rough_law_negative_roughness COMMAND ${EXPECT_ERROR} "option --S_q: -1e-6 is outside the allowed range" ${ROUGH_LAW} stages --S_q -1e-6)

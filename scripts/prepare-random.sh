@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Prepares a random packing path (paper: RDP or RLP): a cloud compressed to 1 kPa (RDP with mu = 0, RLP
+# with mu = 0.15), then mu = 0.15 and further isotropic compression, saving an equilibrium state at each
+# sigma'. Each stage is one LIGGGHTS run (decks/prepare_random.liggghts) from the previous saved state,
+# checked by packing-state before the next starts. Finished stages are kept: rerunning resumes after the
+# last saved state, and a resumed path gives the same states as an uninterrupted one (each stage always
+# starts from the saved restart file).
+#   scripts/prepare-random.sh --packing rdp|rlp [--n 35201] [--S_q 0] [--sigma "1e5 2e5 3e5 5e5 1e6 1e7"]
+#                             [--out DIR] [--np 1] [--seed 15485863]
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+packing=""; n=35201; S_q=0; stresses="1e5 2e5 3e5 5e5 1e6 1e7"; out=""; np=1; seed=15485863
+while [ $# -gt 0 ]; do
+  case $1 in
+    --packing) packing=$2 ;; --n) n=$2 ;; --S_q) S_q=$2 ;; --sigma) stresses=$2 ;; --out) out=$2 ;;
+    --np) np=$2 ;; --seed) seed=$2 ;;
+    -h|--help) sed -n 2,9p "$0"; exit 0 ;;
+    *) die "unknown option $1 (see --help)" ;;
+  esac
+  shift 2 || die "option $1 needs a value"
+done
+case $packing in
+  rdp) mu_first=0 ;;
+  rlp) mu_first=0.15 ;;
+  *) die "--packing must be rdp or rlp, got '$packing'" ;;
+esac
+[[ $n =~ ^[0-9]+$ ]] && [ "$n" -ge 10 ] || die "--n must be an integer >= 10, got '$n'"
+[[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
+is_number "$S_q" || die "--S_q: '$S_q' is not a number"
+previous=1e3
+for s in $stresses; do
+  is_number "$s" || die "--sigma: '$s' is not a number"
+  awk -v a="$s" -v b="$previous" 'BEGIN { exit !(a > b) }' || die "--sigma: stresses must rise from 1e3 Pa, got $s after $previous"
+  previous=$s
+done
+out=${out:-${packing}_Sq${S_q}_n${n}}
+mkdir -p "$out"
+
+D=2.54e-3; rho=2230
+# Servo and time step from the law (rough-law overlap): delta_target at N = sigma' D^2, and
+# dt = 0.1 sqrt(m / k_N) with k_N at a high contact force 10 sigma' D^2.
+stage_numbers() {
+  local sigma=$1
+  local N=$(awk -v s="$sigma" -v d=$D 'BEGIN { printf "%.10g", s * d * d }')
+  local N_high=$(awk -v s="$sigma" -v d=$D 'BEGIN { printf "%.10g", 10 * s * d * d }')
+  delta_target=$("$BUILD/rough-law" overlap --S_q "$S_q" --N "$N" | awk '{ print $1 }')
+  local k=$("$BUILD/rough-law" overlap --S_q "$S_q" --N "$N_high" | awk '{ print $2 }')
+  dt=$(awk -v k="$k" -v d=$D -v r=$rho 'BEGIN { m = r * 3.141592653589793 * d^3 / 6; printf "%.3g", 0.1 * sqrt(m / k) }')
+}
+
+stages=("1e3" $stresses)
+total=${#stages[@]}
+started=$(date +%s); done_here=0
+restart_in=none; z_top=0
+for i in "${!stages[@]}"; do
+  sigma=${stages[$i]}
+  state="$out/${packing}_sigma${sigma}"
+  if [ -f "$state.summary.csv" ] && [ -f "$state.restart" ]; then
+    echo "[$((i + 1))/$total] kept $state"
+  else
+    if [ "$i" -eq 0 ]; then start=random_cloud; mu=$mu_first; else start=random_resume; mu=0.15; fi
+    stage_numbers "$sigma"
+    echo "[$((i + 1))/$total] $packing sigma' = $sigma Pa (mu = $mu, dt = $dt s, $n spheres, $np rank(s)) ..."
+    t0=$(date +%s)
+    run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" -var start "$start" -var restart_in "$restart_in" \
+      -var z_top_start "$z_top" -var n_particles "$n" -var S_q "$S_q" -var mu "$mu" -var sigma "$sigma" -var dt "$dt" \
+      -var delta_target "$delta_target" -var seed "$seed" -var state "$state"
+    grep -h "servo update\|settled" "$state.log" | tail -2 | sed 's/^/    /'
+    [ -f "$state.restart" ] || { echo "stage sigma' = $sigma Pa did not converge, see $state.log" >&2; exit 1; }
+    "$BUILD/packing-state" --state "$state" --sigma "$sigma" --label "$packing S_q=$S_q sigma=$sigma" --summary "$state.summary.tmp" \
+      || { echo "state $state is not in equilibrium at sigma' = $sigma Pa" >&2; exit 1; }
+    mv "$state.summary.tmp" "$state.summary.csv"
+    done_here=$((done_here + 1))
+    now=$(date +%s)
+    echo "    stage took $((now - t0)) s; elapsed $((now - started)) s; ETA $(( (now - started) / done_here * (total - i - 1) )) s for $((total - i - 1)) more"
+  fi
+  restart_in="$state.restart"
+  z_top=$(awk '$1 == "z_top" { print $2 }' "$state.walls.txt")
+done
