@@ -120,3 +120,11 @@ set_tests_properties(bad_input.packing_state_truncated bad_input.packing_state_m
 set_tests_properties(bad_input.packing_state_missing bad_input.packing_state_truncated bad_input.packing_state_malformed
   bad_input.rough_law_table_malformed bad_input.rough_law_negative_roughness bad_input.fcc_impossible_stress
   bad_input.prepare_fcc_bad_option PROPERTIES LABELS bad_input)
+
+# --- The same FCC state with 2 MPI ranks (LIGGGHTS' domain decomposition) as in serial.
+set(FCC_MPI_DIR ${WORK}/preparation.fcc_mpi)
+add_test(NAME preparation.fcc_mpi.run COMMAND sh -c "rm -rf ${FCC_MPI_DIR} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${FCC_MPI_DIR} --S_q 1e-6 --sigma 1e6 --layers-z 40 --np 2")
+set_tests_properties(preparation.fcc_mpi.run PROPERTIES FIXTURES_SETUP fcc_mpi LABELS preparation)
+add_test(NAME preparation.fcc_mpi_equals_serial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh
+  ${FCC_DIR}/fcc_Sq1e-6_sigma1e6.summary.csv ${FCC_MPI_DIR}/fcc_Sq1e-6_sigma1e6.summary.csv 1e-9)
+set_tests_properties(preparation.fcc_mpi_equals_serial PROPERTIES FIXTURES_REQUIRED "fcc_states;fcc_mpi" LABELS preparation)
