@@ -15,6 +15,15 @@ set(EXPECT_ERROR ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
 set(LIGGGHTS_ROUGH $<TARGET_FILE:liggghts-rough>)
 set(ROUGH_LAW $<TARGET_FILE:rough-law>)
 
+# rough-law's --partner for a deck partner: sphere, or wall for wall_primitive / wall_mesh.
+function(law_partner_of partner out)
+  if(partner STREQUAL sphere)
+    set(${out} sphere PARENT_SCOPE)
+  else()
+    set(${out} wall PARENT_SCOPE)
+  endif()
+endfunction()
+
 # A LIGGGHTS run (fixture NAME) and the check that reads its output (test NAME).
 function(liggghts_case name run_command check_command)
   add_test(NAME ${name}.run COMMAND ${IN_DIR} ${WORK}/${name} ${run_command})
@@ -26,10 +35,7 @@ endfunction()
 # --- Normal force through LIGGGHTS against the law, at 60 overlaps spanning all three stages.
 # delta_max = 1e-4 m reaches the hertzian stage of S_q = 1 um (delta_T2 = 34.6 um for S_q* = 1.41 um).
 foreach(partner sphere wall_primitive wall_mesh)
-  set(law_partner sphere)
-  if(NOT partner STREQUAL sphere)
-    set(law_partner wall)
-  endif()
+  law_partner_of(${partner} law_partner)
   liggghts_case(liggghts.normal_force.${partner}
     "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;partner;${partner};-var;S_q;1e-6;-var;delta_max;1e-4;-var;out;forces.txt"
     "${ROUGH_LAW};check-normal;--S_q;1e-6;--partner;${law_partner};--file;forces.txt")
@@ -47,10 +53,7 @@ liggghts_case(liggghts.normal_force.moving_probe_undamped_by_default
   "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;v_approach;0.01;-var;delta_max;1e-4;-var;out;forces.txt"
   "${ROUGH_LAW};check-normal;--S_q;1e-6;--file;forces.txt")
 foreach(partner sphere wall_primitive)
-  set(law_partner sphere)
-  if(NOT partner STREQUAL sphere)
-    set(law_partner wall)
-  endif()
+  law_partner_of(${partner} law_partner)
   liggghts_case(liggghts.normal_force.damped_${partner}
     "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;partner;${partner};-var;v_approach;0.01;-var;model_settings;normalDampingRatio 0.3;-var;delta_max;1e-4;-var;out;forces.txt"
     "${ROUGH_LAW};check-normal;--S_q;1e-6;--partner;${law_partner};--damping-ratio;0.3;--approach-speed;0.01;--file;forces.txt")
@@ -58,10 +61,7 @@ endforeach()
 
 # --- Tangential: k_T/k_N = 2(1-nu)/(2-nu) while sticking, mu N when sliding (asperity stage, S_q = 1 um).
 foreach(partner sphere wall_primitive wall_mesh)
-  set(law_partner sphere)
-  if(NOT partner STREQUAL sphere)
-    set(law_partner wall)
-  endif()
+  law_partner_of(${partner} law_partner)
   liggghts_case(liggghts.tangential.${partner}
     "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_tangential_shear.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;partner;${partner};-var;out;shear.txt"
     "${ROUGH_LAW};check-tangential;--S_q;1e-6;--mu;0.2;--partner;${law_partner};--file;shear.txt")
