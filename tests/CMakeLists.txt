@@ -128,3 +128,5 @@ set_tests_properties(preparation.fcc_mpi.run PROPERTIES FIXTURES_SETUP fcc_mpi L
 add_test(NAME preparation.fcc_mpi_equals_serial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh
   ${FCC_DIR}/fcc_Sq1e-6_sigma1e6.summary.csv ${FCC_MPI_DIR}/fcc_Sq1e-6_sigma1e6.summary.csv 1e-9)
 set_tests_properties(preparation.fcc_mpi_equals_serial PROPERTIES FIXTURES_REQUIRED "fcc_states;fcc_mpi" LABELS preparation)
+add_test(NAME preparation.fcc_table COMMAND sh -c "${CMAKE_SOURCE_DIR}/scripts/state-table.sh ${FCC_DIR} | grep -c '^| fcc |' | grep -qx 4")
+set_tests_properties(preparation.fcc_table PROPERTIES FIXTURES_REQUIRED fcc_states LABELS preparation)
