@@ -130,3 +130,9 @@ add_test(NAME preparation.fcc_mpi_equals_serial COMMAND ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(preparation.fcc_mpi_equals_serial PROPERTIES FIXTURES_REQUIRED "fcc_states;fcc_mpi" LABELS preparation)
 add_test(NAME preparation.fcc_table COMMAND sh -c "${CMAKE_SOURCE_DIR}/scripts/state-table.sh ${FCC_DIR} | grep -c '^| fcc |' | grep -qx 4")
 set_tests_properties(preparation.fcc_table PROPERTIES FIXTURES_REQUIRED fcc_states LABELS preparation)
+
+# --- Resume: a preparation folder with one state removed is completed by rerunning the script, and the
+# state it makes again equals the first one (kept states are not redone).
+set(RESUME_DIR ${WORK}/preparation.fcc_resume)
+add_test(NAME preparation.fcc_resume COMMAND sh -c "rm -rf ${RESUME_DIR} && mkdir -p ${RESUME_DIR} && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.* ${FCC_DIR}/fcc_Sq0_sigma1e6.* ${RESUME_DIR}/ && rm ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${RESUME_DIR} --S_q 0 --sigma '1e5 1e6' --layers-z 40 > ${RESUME_DIR}/rerun.txt && grep -q 'kept   ${RESUME_DIR}/fcc_Sq0_sigma1e5' ${RESUME_DIR}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${FCC_DIR}/fcc_Sq0_sigma1e6.summary.csv ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv 0")
+set_tests_properties(preparation.fcc_resume PROPERTIES FIXTURES_REQUIRED fcc_states LABELS preparation)
