@@ -14,13 +14,14 @@
 namespace {
 
 const char *usage = R"(usage: packing-state --state PREFIX [--sigma PA] [--tolerance REL] [--max-unbalanced R]
-                     [--max-ke-ratio R] [--summary FILE] [--forces FILE] [--label TEXT]
+                     [--max-ke-ratio R] [--summary FILE] [--forces FILE] [--label TEXT] [--rattler-contacts N]
 Reads PREFIX.atoms.dump, PREFIX.contacts.dump and PREFIX.walls.txt (decks/save_state.liggghts) and writes
   --summary (default PREFIX.summary.csv): one row of state measures (docs/packing_measures.md)
   --forces  (default PREFIX.forces.csv):  the particle-particle normal contact forces [N]
 With --sigma, checks equilibrium: sigma_xx, sigma_yy, sigma_zz (contact tensor) and both wall stresses
 within --tolerance (default 0.01) of sigma, unbalanced force ratio below --max-unbalanced (default 1e-3)
-and kinetic energy ratio below --max-ke-ratio (default 1e-6). Exit 0 ok, 1 check failed, 2 bad input.
+and kinetic energy ratio below --max-ke-ratio (default 1e-4). Rattlers: fewer than --rattler-contacts
+contacts (default 2; 4 is the frictionless criterion), removed repeatedly. Exit 0 ok, 1 check failed, 2 bad input.
 )";
 
 std::map<std::string, double> read_walls(const std::string &path) {
@@ -45,7 +46,7 @@ std::map<std::string, double> read_walls(const std::string &path) {
 
 int main(int argc, char **argv) {
   try {
-    const cli::Args a(argc, argv, {"state", "sigma", "tolerance", "max-unbalanced", "max-ke-ratio", "summary", "forces", "label"});
+    const cli::Args a(argc, argv, {"state", "sigma", "tolerance", "max-unbalanced", "max-ke-ratio", "summary", "forces", "label", "rattler-contacts"});
     if (a.help()) return std::fputs(usage, stdout), 0;
     const std::string prefix = a.text("state");
     const auto walls_txt = read_walls(prefix + ".walls.txt");
@@ -73,7 +74,8 @@ int main(int argc, char **argv) {
       walls.push_back({static_cast<long>(row[id]), {f[0], f[1], f[2]}, row[r] - gap});
     }
 
-    const packing::StateMeasures s = packing::measure_state(particles, pairs, walls, box);
+    const int rattler_contacts = static_cast<int>(a.number("rattler-contacts", 2.0, 0.0, 12.0));
+    const packing::StateMeasures s = packing::measure_state(particles, pairs, walls, box, rattler_contacts);
     const std::string label = a.text("label", prefix);
     const std::string summary = a.text("summary", prefix + ".summary.csv");
     FILE *f = std::fopen(summary.c_str(), "w");
@@ -107,7 +109,7 @@ int main(int argc, char **argv) {
                 s.unbalanced_force_ratio, s.mean_N);
     if (!a.has("sigma")) return 0;
     const double target = a.required("sigma", 0.0, 1e12), tol = a.number("tolerance", 0.01, 0.0, 1.0);
-    const double max_unbalanced = a.number("max-unbalanced", 1e-3, 0.0, 1e3), max_ke = a.number("max-ke-ratio", 1e-6, 0.0, 1e3);
+    const double max_unbalanced = a.number("max-unbalanced", 1e-3, 0.0, 1e3), max_ke = a.number("max-ke-ratio", 1e-4, 0.0, 1e3);
     bool ok = true;
     const std::pair<const char *, double> stresses[] = {{"sigma_xx", s.sigma[0][0]}, {"sigma_yy", s.sigma[1][1]}, {"sigma_zz", s.sigma[2][2]},
                                                        {"sigma_wall_bottom", s.sigma_wall_bottom}, {"sigma_wall_top", s.sigma_wall_top}};

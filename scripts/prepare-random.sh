@@ -65,8 +65,10 @@ for i in "${!stages[@]}"; do
     run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" -var start "$start" -var restart_in "$restart_in" \
       -var z_top_start "$z_top" -var n_particles "$n" -var S_q "$S_q" -var mu "$mu" -var sigma "$sigma" -var dt "$dt" \
       -var delta_target "$delta_target" -var seed "$seed" -var state "$state"
-    grep -h "servo update\|settled" "$state.log" | tail -2 | sed 's/^/    /'
+    grep -h "servo update\|saved:\|undamped steps:" "$state.log" | tail -3 | sed 's/^/    /'
     [ -f "$state.restart" ] || { echo "stage sigma' = $sigma Pa did not converge, see $state.log" >&2; exit 1; }
+    grep -q '^held 1 ' "$state.undamped.txt" 2>/dev/null || {
+      echo "state $state does not hold sigma' = $sigma Pa without damping: $(cat "$state.undamped.txt" 2>/dev/null)" >&2; exit 1; }
     "$BUILD/packing-state" --state "$state" --sigma "$sigma" --label "$packing S_q=$S_q sigma=$sigma" --summary "$state.summary.tmp" \
       || { echo "state $state is not in equilibrium at sigma' = $sigma Pa" >&2; exit 1; }
     mv "$state.summary.tmp" "$state.summary.csv"

@@ -34,7 +34,7 @@ struct StateMeasures {
   double sigma_wall_bottom = 0, sigma_wall_top = 0;  // wall force / area [Pa]
   double void_ratio = 0, solid_fraction = 0;
   double C_N = 0;                  // 2 (pair contacts) / particles, all particles
-  double C_N_without_rattlers = 0; // same after removing rattlers (fewer than 4 contacts incl. walls), iterated
+  double C_N_without_rattlers = 0; // same after removing rattlers (see measure_state), iterated
   double rattler_fraction = 0;
   double fraction_12 = 0;          // particles with 12 or more particle contacts
   double fraction_12_interior = 0; // the same among particles without a wall contact
@@ -47,8 +47,10 @@ struct StateMeasures {
 
 inline double minimum_image(double d, double L) { return d - L * std::round(d / L); }
 
+// rattler_contacts: a particle with fewer contacts (walls included) is a rattler; 2 by default (a
+// frictional sphere needs at least two to be held), 4 is the frictionless criterion (d + 1).
 inline StateMeasures measure_state(const std::vector<Particle> &particles, const std::vector<PairContact> &pairs,
-                                   const std::vector<WallContact> &walls, const Box &box) {
+                                   const std::vector<WallContact> &walls, const Box &box, int rattler_contacts = 2) {
   if (particles.empty()) throw std::invalid_argument("state has no particles");
   if (!(box.lx > 0 && box.ly > 0 && box.z_top > box.z_bottom)) throw std::invalid_argument("state box is degenerate");
   StateMeasures m;
@@ -119,13 +121,13 @@ inline StateMeasures measure_state(const std::vector<Particle> &particles, const
   m.kinetic_energy_ratio = sum_work > 0 ? m.kinetic_energy / sum_work : 0;
   m.unbalanced_force_ratio = m.mean_N > 0 ? (sum_net / n) / m.mean_N : 0;
 
-  // Rattlers: fewer than 4 contacts (walls included); removing one can make a neighbour a rattler.
+  // Rattlers: fewer than rattler_contacts contacts (walls included); removing one can make a neighbour one.
   std::vector<char> rattler(particles.size(), 0);
   std::vector<int> live(contacts);
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t i = 0; i < particles.size(); ++i)
-      if (!rattler[i] && live[i] < 4) {
+      if (!rattler[i] && live[i] < rattler_contacts) {
         rattler[i] = 1, changed = true;
         for (const PairContact &c : pairs) {  // O(contacts) per removal: fine for saved states
           const std::size_t a = at(c.a), b = at(c.b);
