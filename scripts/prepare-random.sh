@@ -7,6 +7,9 @@
 # starts from the saved restart file).
 #   scripts/prepare-random.sh --packing rdp|rlp [--n 35201] [--S_q 0] [--sigma "1e5 2e5 3e5 5e5 1e6 1e7"]
 #                             [--out DIR] [--np 1] [--seed 15485863]
+# The 1 kPa state starts the path but is not one of the paper's states; it is held to 2 % (3 % without
+# damping, unbalanced force ratio 3e-3), because frictionless packings at 1 kPa are barely jammed. Every
+# later state is held to 1 % (unbalanced force ratio 1e-3).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 packing=""; n=35201; S_q=0; stresses="1e5 2e5 3e5 5e5 1e6 1e7"; out=""; np=1; seed=15485863
@@ -46,6 +49,7 @@ stage_numbers() {
   delta_target=$("$BUILD/rough-law" overlap --S_q "$S_q" --N "$N" | awk '{ print $1 }')
   local k=$("$BUILD/rough-law" overlap --S_q "$S_q" --N "$N_high" | awk '{ print $2 }')
   dt=$(awk -v k="$k" -v d=$D -v r=$rho 'BEGIN { m = r * 3.141592653589793 * d^3 / 6; printf "%.3g", 0.1 * sqrt(m / k) }')
+  [ -n "$delta_target" ] && [ -n "$dt" ] || die "rough-law could not evaluate the law for S_q=$S_q sigma'=$sigma"
 }
 
 stages=("1e3" $stresses)
@@ -62,14 +66,16 @@ for i in "${!stages[@]}"; do
     stage_numbers "$sigma"
     echo "[$((i + 1))/$total] $packing sigma' = $sigma Pa (mu = $mu, dt = $dt s, $n spheres, $np rank(s)) ..."
     t0=$(date +%s)
-    run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" -var start "$start" -var restart_in "$restart_in" \
+    if [ "$i" -eq 0 ]; then limits=(-var tolerance 0.015 -var settle_tolerance 0.03 -var max_unbalanced 3e-3); check=(--tolerance 0.03 --max-unbalanced 3e-3)
+    else limits=(-var tolerance 0.008 -var settle_tolerance 0.01 -var max_unbalanced 1e-3); check=(--tolerance 0.01 --max-unbalanced 1e-3); fi
+    run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" "${limits[@]}" -var start "$start" -var restart_in "$restart_in" \
       -var z_top_start "$z_top" -var n_particles "$n" -var S_q "$S_q" -var mu "$mu" -var sigma "$sigma" -var dt "$dt" \
       -var delta_target "$delta_target" -var seed "$seed" -var state "$state"
     grep -h "servo update\|saved:\|undamped steps:" "$state.log" | tail -3 | sed 's/^/    /'
     [ -f "$state.restart" ] || { echo "stage sigma' = $sigma Pa did not converge, see $state.log" >&2; exit 1; }
     grep -q '^held 1 ' "$state.undamped.txt" 2>/dev/null || {
       echo "state $state does not hold sigma' = $sigma Pa without damping: $(cat "$state.undamped.txt" 2>/dev/null)" >&2; exit 1; }
-    "$BUILD/packing-state" --state "$state" --sigma "$sigma" --label "$packing S_q=$S_q sigma=$sigma" --summary "$state.summary.tmp" \
+    "$BUILD/packing-state" --state "$state" --sigma "$sigma" "${check[@]}" --label "$packing S_q=$S_q sigma=$sigma" --summary "$state.summary.tmp" \
       || { echo "state $state is not in equilibrium at sigma' = $sigma Pa" >&2; exit 1; }
     mv "$state.summary.tmp" "$state.summary.csv"
     done_here=$((done_here + 1))

@@ -136,3 +136,13 @@ set_tests_properties(preparation.fcc_table PROPERTIES FIXTURES_REQUIRED fcc_stat
 set(RESUME_DIR ${WORK}/preparation.fcc_resume)
 add_test(NAME preparation.fcc_resume COMMAND sh -c "rm -rf ${RESUME_DIR} && mkdir -p ${RESUME_DIR} && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.* ${FCC_DIR}/fcc_Sq0_sigma1e6.* ${RESUME_DIR}/ && rm ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${RESUME_DIR} --S_q 0 --sigma '1e5 1e6' --layers-z 40 > ${RESUME_DIR}/rerun.txt && grep -q 'kept   ${RESUME_DIR}/fcc_Sq0_sigma1e5' ${RESUME_DIR}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${FCC_DIR}/fcc_Sq0_sigma1e6.summary.csv ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv 0")
 set_tests_properties(preparation.fcc_resume PROPERTIES FIXTURES_REQUIRED fcc_states LABELS preparation)
+
+# --- Random packings at reduced size (label `study`: not in the default suite, which `scripts/test.sh`
+# runs with -LE study; about 10-20 min each on one core): RDP and RLP of 500 spheres from the cloud to
+# 1 kPa and 0.1 MPa, then the ranges and the RDP/RLP order (check_random_states.sh).
+foreach(packing rdp rlp)
+  add_test(NAME study.preparation.${packing}_small COMMAND sh -c "rm -rf ${WORK}/study.${packing} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing ${packing} --n 500 --sigma 1e5 --out ${WORK}/study.${packing}")
+  set_tests_properties(study.preparation.${packing}_small PROPERTIES FIXTURES_SETUP random_${packing} LABELS study TIMEOUT 7200)
+endforeach()
+add_test(NAME study.preparation.random_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_random_states.sh ${WORK}/study.rdp ${WORK}/study.rlp)
+set_tests_properties(study.preparation.random_ranges PROPERTIES FIXTURES_REQUIRED "random_rdp;random_rlp" LABELS study)
