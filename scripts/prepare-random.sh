@@ -8,7 +8,7 @@
 #   scripts/prepare-random.sh --packing rdp|rlp [--n 35201] [--S_q 0] [--sigma "1e5 2e5 3e5 5e5 1e6 1e7"]
 #                             [--out DIR] [--np 1] [--seed 15485863]
 # The 1 kPa state starts the path but is not one of the paper's states: the servo holds it to the same
-# 0.8 % and unbalanced force ratio 1e-3 as the others, but it must only stay within 3 % without damping
+# 0.8 % and net-contact-force ratio 2e-4 as the others, but it must only stay within 3 % without damping
 # (frictionless packings at 1 kPa are barely jammed). Every later state must stay within 1 %.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -66,8 +66,8 @@ for i in "${!stages[@]}"; do
     stage_numbers "$sigma"
     echo "[$((i + 1))/$total] $packing sigma' = $sigma Pa (mu = $mu, dt = $dt s, $n spheres, $np rank(s)) ..."
     t0=$(date +%s)
-    if [ "$i" -eq 0 ]; then limits=(-var tolerance 0.008 -var settle_tolerance 0.03 -var max_unbalanced 1e-3); check=(--tolerance 0.03 --max-unbalanced 3e-3)
-    else limits=(-var tolerance 0.008 -var settle_tolerance 0.01 -var max_unbalanced 1e-3); check=(--tolerance 0.01 --max-unbalanced 1e-3); fi
+    if [ "$i" -eq 0 ]; then limits=(-var tolerance 0.008 -var settle_tolerance 0.03); check=(--tolerance 0.03 --max-unbalanced 1e-3)
+    else limits=(-var tolerance 0.008 -var settle_tolerance 0.01); check=(--tolerance 0.01 --max-unbalanced 1e-3); fi
     run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" "${limits[@]}" -var start "$start" -var restart_in "$restart_in" \
       -var z_top_start "$z_top" -var n_particles "$n" -var S_q "$S_q" -var mu "$mu" -var sigma "$sigma" -var dt "$dt" \
       -var delta_target "$delta_target" -var seed "$seed" -var state "$state"
