@@ -146,3 +146,19 @@ foreach(packing rdp rlp)
 endforeach()
 add_test(NAME study.preparation.random_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_random_states.sh ${WORK}/study.rdp ${WORK}/study.rlp)
 set_tests_properties(study.preparation.random_ranges PROPERTIES FIXTURES_REQUIRED "random_rdp;random_rlp" LABELS study)
+
+# --- Random loose packing at reduced size in the default suite: 500 spheres (the issue asks for about
+# 2,000; 500 keep the path to about 4 min on one core), cloud -> 1 kPa (mu = 0.15) -> 0.1 MPa. The driver
+# itself fails unless every state holds without damping and passes packing-state's equilibrium check.
+set(RLP_DIR ${WORK}/preparation.rlp_small)
+add_test(NAME preparation.rlp_small.run COMMAND sh -c "rm -rf ${RLP_DIR} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --out ${RLP_DIR}")
+set_tests_properties(preparation.rlp_small.run PROPERTIES FIXTURES_SETUP rlp_small LABELS preparation TIMEOUT 3600)
+foreach(sigma 1e3 1e5)
+  add_test(NAME preparation.rlp_small.ranges_sigma${sigma} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_random_ranges.sh ${RLP_DIR}/rlp_sigma${sigma}.summary.csv rlp)
+  set_tests_properties(preparation.rlp_small.ranges_sigma${sigma} PROPERTIES FIXTURES_REQUIRED rlp_small LABELS preparation)
+endforeach()
+# A resumed path (0.1 MPa state removed, script rerun) remakes the same state: each stage starts from the
+# saved restart file, so interrupted and uninterrupted paths are the same computation.
+set(RLP_RESUME ${WORK}/preparation.rlp_resume)
+add_test(NAME preparation.rlp_small.resume_identical COMMAND sh -c "rm -rf ${RLP_RESUME} && cp -r ${RLP_DIR} ${RLP_RESUME} && rm ${RLP_RESUME}/rlp_sigma1e5.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --out ${RLP_RESUME} > ${RLP_RESUME}/rerun.txt && grep -q 'kept ${RLP_RESUME}/rlp_sigma1e3' ${RLP_RESUME}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${RLP_DIR}/rlp_sigma1e5.summary.csv ${RLP_RESUME}/rlp_sigma1e5.summary.csv 0")
+set_tests_properties(preparation.rlp_small.resume_identical PROPERTIES FIXTURES_REQUIRED rlp_small LABELS preparation)
