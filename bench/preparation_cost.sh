@@ -29,11 +29,15 @@ echo "random preparation, 35,201 spheres, first $updates servo updates (cloud), 
 echo "  1 rank : $r1 particle-steps/s"
 echo "  2 ranks: $r2 particle-steps/s   speed-up $(awk -v a="$r1" -v b="$r2" 'BEGIN { printf "%.2f", b / a }')"
 if [ -n "$small" ]; then
-  n_small=$(grep -h "^[^,]*,[0-9]" "$small"/*_sigma1e3.summary.csv | head -1 | cut -d, -f2)
-  steps=$(cat "$small"/*.log | grep -E "^Loop time" | awk '{ s += $9 } END { print s }')
+  # The cloud has no contacts, so its rate flatters; the rate with a contact network comes from the small
+  # path's own LIGGGHTS timings (cost per particle-step does not depend on N), the speed-up from above.
+  n_small=$(sed -n 2p "$small"/*_sigma1e3.summary.csv | cut -d, -f2)
+  read -r steps seconds < <(cat "$small"/*.log | awk '/^Loop time/ { t += $4; s += $9 } END { print s, t }')
   scale=$(awk -v n="$n_small" 'BEGIN { printf "%.4g", (35201 / n)^(1/3) }')
-  awk -v s="$steps" -v k="$scale" -v r1="$r1" -v r2="$r2" 'BEGIN {
-    total = s * k; printf "  small path: %d steps in all stages; length ratio %.3g -> about %.3g steps at paper scale\n", s, k, total
-    printf "  estimated RDP path: %.2g h serial, %.2g h with 2 ranks (assumes steps scale with the sample length)\n",
-           total * 35201 / r1 / 3600, total * 35201 / r2 / 3600 }'
+  awk -v s="$steps" -v t="$seconds" -v n="$n_small" -v k="$scale" -v r1="$r1" -v r2="$r2" 'BEGIN {
+    rate = n * s / t; total = s * k
+    printf "  small path (%d spheres): %d steps, %.0f s: %.3g particle-steps/s with contacts\n", n, s, t, rate
+    printf "  length ratio %.3g -> about %.3g steps at paper scale (assumes steps scale with the sample length)\n", k, total
+    printf "  estimated RDP path: %.2g h serial, %.2g h with 2 ranks (speed-up of the cloud measurement)\n",
+           total * 35201 / rate / 3600, total * 35201 / rate / (r2 / r1) / 3600 }'
 fi
