@@ -92,11 +92,7 @@ int main(int argc, char **argv) {
     const std::string forces = a.text("forces", prefix + ".forces.csv");
     if (FILE *g = std::fopen(forces.c_str(), "w")) {
       std::fprintf(g, "N\n");
-      for (const auto &c : pairs) {
-        const double l[3] = {packing::minimum_image(c.xb[0] - c.xa[0], box.lx), packing::minimum_image(c.xb[1] - c.xa[1], box.ly), c.xb[2] - c.xa[2]};
-        const double len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
-        std::fprintf(g, "%.10g\n", -(c.f[0] * l[0] + c.f[1] * l[1] + c.f[2] * l[2]) / len);
-      }
+      for (const auto &c : pairs) std::fprintf(g, "%.10g\n", packing::normal_force(c, packing::branch(c, box)));
       std::fclose(g);
     } else {
       throw std::runtime_error("cannot write " + forces);

@@ -47,6 +47,15 @@ struct StateMeasures {
 
 inline double minimum_image(double d, double L) { return d - L * std::round(d / L); }
 
+// Branch vector from a to b (minimum image in the periodic x and y) and the normal force it carries.
+inline std::array<double, 3> branch(const PairContact &c, const Box &box) {
+  return {minimum_image(c.xb[0] - c.xa[0], box.lx), minimum_image(c.xb[1] - c.xa[1], box.ly), c.xb[2] - c.xa[2]};
+}
+inline double normal_force(const PairContact &c, const std::array<double, 3> &l) {
+  const double len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+  return -(c.f[0] * l[0] + c.f[1] * l[1] + c.f[2] * l[2]) / len;  // repulsive: f on a points away from b
+}
+
 // rattler_contacts: a particle with fewer contacts (walls included) is a rattler; 2 by default (a
 // frictional sphere needs at least two to be held), 4 is the frictionless criterion (d + 1).
 inline StateMeasures measure_state(const std::vector<Particle> &particles, const std::vector<PairContact> &pairs,
@@ -67,9 +76,8 @@ inline StateMeasures measure_state(const std::vector<Particle> &particles, const
   double virial[3][3] = {{0}}, sum_N = 0, sum_work = 0;
   for (const PairContact &c : pairs) {
     const std::size_t a = at(c.a), b = at(c.b);
-    const double l[3] = {minimum_image(c.xb[0] - c.xa[0], box.lx), minimum_image(c.xb[1] - c.xa[1], box.ly), c.xb[2] - c.xa[2]};
-    const double len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
-    const double N = -(c.f[0] * l[0] + c.f[1] * l[1] + c.f[2] * l[2]) / len;  // repulsive: f on a points away from b
+    const std::array<double, 3> l = branch(c, box);
+    const double N = normal_force(c, l);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) virial[i][j] -= c.f[i] * l[j];
     for (int i = 0; i < 3; ++i) net[a][i] += c.f[i], net[b][i] -= c.f[i];
