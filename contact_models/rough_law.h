@@ -1,5 +1,5 @@
-// Rough-surface normal contact law of Otsubo, O'Sullivan et al. (the study in
-// ../shared/paper), in pure functions with no LIGGGHTS dependency.
+// Rough-surface normal contact law of the study in ../shared/paper ("The influence of particle surface
+// roughness on elastic stiffness and dynamic response"), in pure functions with no LIGGGHTS dependency.
 //
 // Units: SI throughout (m, N, Pa, N/m, J).
 //
