@@ -47,6 +47,14 @@ liggghts_case(liggghts.normal_force.cavarretta
   "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;normal;rough/cavarretta;-var;cavarretta_delta_2;2e-6;-var;delta_max;1e-4;-var;out;forces.txt"
   "${ROUGH_LAW};check-normal;--S_q;1e-6;--model;rough/cavarretta;--cavarretta-delta-2;2e-6;--stages-required;2;--file;forces.txt")
 
+# The offset coefficients are properties: delta_1 = 0.5 S_q*, delta_2 = 2 S_q* instead of 0.82, 1.24.
+liggghts_case(liggghts.normal_force.offset_coefficients
+  "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;k1;0.5;-var;k2;2.0;-var;delta_max;1e-4;-var;out;forces.txt"
+  "${ROUGH_LAW};check-normal;--S_q;1e-6;--k1;0.5;--k2;2.0;--file;forces.txt")
+add_test(NAME liggghts.normal_force.offset_coefficients_matter COMMAND ${EXPECT_ERROR} "outside" ${IN_DIR} ${WORK}/liggghts.normal_force.offset_coefficients
+  ${ROUGH_LAW} check-normal --S_q 1e-6 --file forces.txt)
+set_tests_properties(liggghts.normal_force.offset_coefficients_matter PROPERTIES FIXTURES_REQUIRED liggghts.normal_force.offset_coefficients LABELS liggghts)
+
 # --- Viscous normal damping: off by default (a moving probe still sees the elastic law), and when asked
 # for it adds 2 z sqrt(m_eff k_N) v at approach speed v.
 liggghts_case(liggghts.normal_force.moving_probe_undamped_by_default
