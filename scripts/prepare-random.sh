@@ -7,6 +7,8 @@
 # starts from the saved restart file).
 #   scripts/prepare-random.sh --packing rdp|rlp [--n 35201] [--S_q 0] [--sigma "1e5 2e5 3e5 5e5 1e6 1e7"]
 #                             [--out DIR] [--np 1] [--seed 15485863]
+# For RDP the frictionless cloud is first taken to 1 kPa within 3 % without an equilibrium requirement
+# (state ${packing}_sigma1e3_frictionless); mu is then raised and the 1 kPa state made static.
 # The 1 kPa state starts the path but is not one of the paper's states: the servo holds it to the same
 # 0.8 % and net-contact-force ratio 2e-4 as the others, but it must only stay within 3 % without damping
 # (frictionless packings at 1 kPa are barely jammed). Every later state must stay within 1 %.
@@ -52,31 +54,41 @@ stage_numbers() {
   [ -n "$delta_target" ] && [ -n "$dt" ] || die "rough-law could not evaluate the law for S_q=$S_q sigma'=$sigma"
 }
 
+# RDP: the frictionless cloud is first brought to 1 kPa without being held to equilibrium (barely jammed
+# frictionless packings keep creeping), then mu is raised to 0.15 and the 1 kPa state is made static.
 stages=("1e3" $stresses)
+[ "$packing" = rdp ] && stages=("1e3_frictionless" "1e3" $stresses)
 total=${#stages[@]}
 started=$(date +%s); done_here=0
 restart_in=none; z_top=0
 for i in "${!stages[@]}"; do
-  sigma=${stages[$i]}
-  state="$out/${packing}_sigma${sigma}"
+  name=${stages[$i]}
+  sigma=${name%_frictionless}
+  state="$out/${packing}_sigma${name}"
   if [ -f "$state.summary.csv" ] && [ -f "$state.restart" ]; then
     echo "[$((i + 1))/$total] kept $state"
   else
     if [ "$i" -eq 0 ]; then start=random_cloud; mu=$mu_first; else start=random_resume; mu=0.15; fi
+    frictionless=0; [ "$name" != "$sigma" ] && frictionless=1
     stage_numbers "$sigma"
     echo "[$((i + 1))/$total] $packing sigma' = $sigma Pa (mu = $mu, dt = $dt s, $n spheres, $np rank(s)) ..."
     t0=$(date +%s)
-    if [ "$i" -eq 0 ]; then limits=(-var tolerance 0.008 -var settle_tolerance 0.03); check=(--tolerance 0.03 --max-unbalanced 1e-3)
+    if [ "$frictionless" = 1 ]; then limits=(-var tolerance 0.03 -var max_unbalanced 5e-2 -var settle_tolerance 1); check=()
+    elif [ "$sigma" = 1e3 ]; then limits=(-var tolerance 0.008 -var settle_tolerance 0.03); check=(--tolerance 0.03 --max-unbalanced 1e-3)
     else limits=(-var tolerance 0.008 -var settle_tolerance 0.01); check=(--tolerance 0.01 --max-unbalanced 1e-3); fi
     run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" "${limits[@]}" -var start "$start" -var restart_in "$restart_in" \
       -var z_top_start "$z_top" -var n_particles "$n" -var S_q "$S_q" -var mu "$mu" -var sigma "$sigma" -var dt "$dt" \
       -var delta_target "$delta_target" -var seed "$seed" -var state "$state"
     grep -h "servo update\|saved:\|undamped steps:" "$state.log" | tail -3 | sed 's/^/    /'
     [ -f "$state.restart" ] || { echo "stage sigma' = $sigma Pa did not converge, see $state.log" >&2; exit 1; }
-    grep -q '^held 1 ' "$state.undamped.txt" 2>/dev/null || {
+    [ "$frictionless" = 1 ] || grep -q '^held 1 ' "$state.undamped.txt" 2>/dev/null || {
       echo "state $state does not hold sigma' = $sigma Pa without damping: $(cat "$state.undamped.txt" 2>/dev/null)" >&2; exit 1; }
-    "$BUILD/packing-state" --state "$state" --sigma "$sigma" "${check[@]}" --label "$packing S_q=$S_q sigma=$sigma" --summary "$state.summary.tmp" \
-      || { echo "state $state is not in equilibrium at sigma' = $sigma Pa" >&2; exit 1; }
+    if [ "$frictionless" = 1 ]; then  # a start, not an equilibrium state: measured, not checked
+      "$BUILD/packing-state" --state "$state" --label "$packing S_q=$S_q sigma=$sigma mu=0" --summary "$state.summary.tmp" | head -2
+    else
+      "$BUILD/packing-state" --state "$state" --sigma "$sigma" "${check[@]}" --label "$packing S_q=$S_q sigma=$sigma" --summary "$state.summary.tmp" \
+        || { echo "state $state is not in equilibrium at sigma' = $sigma Pa" >&2; exit 1; }
+    fi
     mv "$state.summary.tmp" "$state.summary.csv"
     done_here=$((done_here + 1))
     now=$(date +%s)

@@ -145,20 +145,30 @@ set(RESUME_DIR ${WORK}/preparation.fcc_resume)
 add_test(NAME preparation.fcc_resume COMMAND sh -c "rm -rf ${RESUME_DIR} && mkdir -p ${RESUME_DIR} && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.* ${FCC_DIR}/fcc_Sq0_sigma1e6.* ${RESUME_DIR}/ && rm ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${RESUME_DIR} --S_q 0 --sigma '1e5 1e6' --layers-z 40 > ${RESUME_DIR}/rerun.txt && grep -q 'kept   ${RESUME_DIR}/fcc_Sq0_sigma1e5' ${RESUME_DIR}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${FCC_DIR}/fcc_Sq0_sigma1e6.summary.csv ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv 0")
 set_tests_properties(preparation.fcc_resume PROPERTIES FIXTURES_REQUIRED fcc_states LABELS preparation)
 
-# --- Random packings at reduced size (label `study`: not in the default suite, which `scripts/test.sh`
-# runs with -LE study; about 10-20 min each on one core): RDP and RLP of 500 spheres from the cloud to
-# 1 kPa and 0.1 MPa, then the ranges and the RDP/RLP order (check_random_states.sh).
+# --- Random packings at the issue's test size (about 2,000 spheres; label `study`, not in the default
+# suite, which scripts/test.sh runs with -LE study; roughly 20-40 min each on one core).
 foreach(packing rdp rlp)
-  add_test(NAME study.preparation.${packing}_small COMMAND sh -c "rm -rf ${WORK}/study.${packing} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing ${packing} --n 500 --sigma 1e5 --out ${WORK}/study.${packing}")
-  set_tests_properties(study.preparation.${packing}_small PROPERTIES FIXTURES_SETUP random_${packing} LABELS study TIMEOUT 7200)
+  add_test(NAME study.preparation.${packing}_2000 COMMAND sh -c "rm -rf ${WORK}/study.${packing} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing ${packing} --n 2000 --sigma 1e5 --out ${WORK}/study.${packing}")
+  set_tests_properties(study.preparation.${packing}_2000 PROPERTIES FIXTURES_SETUP study_${packing} LABELS study TIMEOUT 14400)
 endforeach()
-add_test(NAME study.preparation.random_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_random_states.sh ${WORK}/study.rdp ${WORK}/study.rlp)
-set_tests_properties(study.preparation.random_ranges PROPERTIES FIXTURES_REQUIRED "random_rdp;random_rlp" LABELS study)
+add_test(NAME study.preparation.random_2000_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_random_states.sh ${WORK}/study.rdp ${WORK}/study.rlp)
+set_tests_properties(study.preparation.random_2000_ranges PROPERTIES FIXTURES_REQUIRED "study_rdp;study_rlp" LABELS study)
 
-# --- Random loose packing at reduced size in the default suite: 500 spheres (the issue asks for about
-# 2,000; 500 keep the path to about 4 min on one core), cloud -> 1 kPa (mu = 0.15) -> 0.1 MPa. The driver
-# itself fails unless every state holds without damping and passes packing-state's equilibrium check.
+# --- Random dense and loose packings at reduced size in the default suite: 500 spheres (the issue asks
+# for about 2,000, which the `study` tests above run; 500 keep each path to 2-4 min on one core):
+# RDP cloud -> 1 kPa frictionless -> mu = 0.15 at 1 kPa -> 0.1 MPa; RLP cloud -> 1 kPa (mu = 0.15) -> 0.1 MPa.
+# The driver itself fails unless every saved state holds without damping and passes packing-state's
+# equilibrium check; the tests then check the known ranges and that RLP is looser than RDP.
+set(RDP_DIR ${WORK}/preparation.rdp_small)
 set(RLP_DIR ${WORK}/preparation.rlp_small)
+add_test(NAME preparation.rdp_small.run COMMAND sh -c "rm -rf ${RDP_DIR} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --n 500 --sigma 1e5 --out ${RDP_DIR}")
+set_tests_properties(preparation.rdp_small.run PROPERTIES FIXTURES_SETUP rdp_small LABELS preparation TIMEOUT 3600)
+foreach(sigma 1e3 1e5)
+  add_test(NAME preparation.rdp_small.ranges_sigma${sigma} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_random_ranges.sh ${RDP_DIR}/rdp_sigma${sigma}.summary.csv rdp)
+  set_tests_properties(preparation.rdp_small.ranges_sigma${sigma} PROPERTIES FIXTURES_REQUIRED rdp_small LABELS preparation)
+endforeach()
+add_test(NAME preparation.rlp_looser_than_rdp COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_random_states.sh ${RDP_DIR} ${RLP_DIR})
+set_tests_properties(preparation.rlp_looser_than_rdp PROPERTIES FIXTURES_REQUIRED "rdp_small;rlp_small" LABELS preparation)
 add_test(NAME preparation.rlp_small.run COMMAND sh -c "rm -rf ${RLP_DIR} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --out ${RLP_DIR}")
 set_tests_properties(preparation.rlp_small.run PROPERTIES FIXTURES_SETUP rlp_small LABELS preparation TIMEOUT 3600)
 foreach(sigma 1e3 1e5)
