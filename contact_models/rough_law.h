@@ -181,66 +181,67 @@ inline Stage stage_at(const Stages &s, double delta) {
   return delta >= s.delta_T1 ? Stage::transitional : Stage::asperity;
 }
 
+// The power-law stages (Eqs. 5 and 6) written as N = scale n_T r^m with r = x / x_T: asperity x = delta,
+// transitional x = delta - delta_1. r^(m-1) = exp((m-1)(ln x - ln x_T)) needs no division and is
+// cheaper than pow; the slopes n_T / x_T are derived once in make_stages.
+inline double power_stage_variable(const Stages &s, Stage stage, double delta) {
+  return stage == Stage::asperity ? delta : delta - s.delta_1;
+}
+inline double power_stage_power(const Stages &s, Stage stage, double x) {  // r^(m-1), exactly
+  return stage == Stage::asperity ? std::exp((s.c - 1.0) * (std::log(x) - s.log_delta_T1))
+                                  : std::exp((s.b - 1.0) * (std::log(x) - s.log_span));
+}
+inline NormalContact power_stage_contact(const Stages &s, Stage stage, double scale, double x, double p) {
+  const bool asperity = stage == Stage::asperity;
+  NormalContact out;
+  const double k = scale * (asperity ? s.asperity_slope : s.transitional_slope) * p;  // N / x
+  out.N = k * x;                         // Eq. 5 or Eq. 6
+  out.k_N = (asperity ? s.c : s.b) * k;  // d/d(delta) of Eq. 5 or Eq. 6
+  out.stage = stage;
+  return out;
+}
+
 // N(delta) and k_N = dN/d(delta) (the tangent stiffness), Eqs. 5-7, given scale = E* sqrt(R*) [N/m^1.5]
 // (so that a caller with many contacts of one R* takes the square root once) and delta [m].
 inline NormalContact normal_contact_scaled(const Stages &s, double scale, double delta) {
+  const Stage stage = stage_at(s, delta);
   NormalContact out;
-  if (!(delta > 0.0)) return out;
-  if (delta >= s.delta_T2) {
+  if (stage == Stage::none) return out;
+  if (stage == Stage::hertzian) {
     const double x = delta - s.delta_1 - s.delta_2;
     if (x <= 0.0) return out;  // only for S_q* = 0 with non-zero offsets: not yet touching
     const double root = std::sqrt(x);
     out.N = (4.0 / 3.0) * scale * x * root;  // Eq. 7 (Eq. 1 when the offsets vanish)
     out.k_N = 2.0 * scale * root;            // d/d(delta) of Eq. 7
     out.stage = Stage::hertzian;
-  } else if (delta >= s.delta_T1) {
-    // Eq. 6 as N = scale n_T2 r^b with r = (delta - delta_1)/(delta_T2 - delta_1), written
-    // r^(b-1) = exp((b-1)(ln(delta - delta_1) - ln span)): no division, cheaper than pow.
-    const double x = delta - s.delta_1;
-    const double p = std::exp((s.b - 1.0) * (std::log(x) - s.log_span));  // r^(b-1)
-    const double k = scale * s.transitional_slope * p;                   // N / (delta - delta_1)
-    out.N = k * x;                                                        // Eq. 6
-    out.k_N = s.b * k;                                                    // d/d(delta) of Eq. 6
-    out.stage = Stage::transitional;
-  } else {
-    // Eq. 5 as N = scale n_T1 r^c with r = delta/delta_T1, the same way.
-    const double p = std::exp((s.c - 1.0) * (std::log(delta) - s.log_delta_T1));  // r^(c-1)
-    const double k = scale * s.asperity_slope * p;                               // N / delta
-    out.N = k * delta;                                                            // Eq. 5
-    out.k_N = s.c * k;                                                            // d/d(delta) of Eq. 5
-    out.stage = Stage::asperity;
+    return out;
   }
-  return out;
+  const double x = power_stage_variable(s, stage, delta);
+  return power_stage_contact(s, stage, scale, x, power_stage_power(s, stage, x));
 }
 
-// As normal_contact_scaled, but the power r^(m) of the asperity or transitional stage is carried from
-// the contact's previous exact evaluation by the binomial series of (1 + e)^m, e = x/x_ref - 1, while
+// As normal_contact_scaled, but the power r^(m-1) of the asperity or transitional stage is carried from
+// the contact's previous exact evaluation by the binomial series of (1 + e)^(m-1), e = x/x_ref - 1, while
 // |e| <= memo_reach (exact to rounding, see memo_reach); otherwise it is evaluated exactly and the memo
 // re-referenced. In a wave the overlaps move by ~1e-6 of themselves, so exp/log is rarely needed.
 inline NormalContact normal_contact_memo(const Stages &s, double scale, double delta, double *memo) {
   const Stage stage = stage_at(s, delta);
   if (stage != Stage::asperity && stage != Stage::transitional) return normal_contact_scaled(s, scale, delta);
-  const bool asperity = stage == Stage::asperity;
-  const double x = asperity ? delta : delta - s.delta_1;
+  const double x = power_stage_variable(s, stage, delta);
   const double stage_code = static_cast<double>(stage);
-  double p;
   const double e = x * memo[memo_inv_x_ref] - 1.0;
+  double p;
   if (memo[memo_stage] == stage_code && std::fabs(e) <= memo_reach) {
-    const double *a = asperity ? s.asperity_series : s.transitional_series;
+    const double *a = stage == Stage::asperity ? s.asperity_series : s.transitional_series;
     p = memo[memo_p_ref] * (1.0 + e * (a[0] + e * (a[1] + e * (a[2] + e * a[3]))));
   } else {
-    p = asperity ? std::exp((s.c - 1.0) * (std::log(x) - s.log_delta_T1)) : std::exp((s.b - 1.0) * (std::log(x) - s.log_span));
+    p = power_stage_power(s, stage, x);
     memo[memo_stage] = stage_code;
     memo[memo_x_ref] = x;
     memo[memo_inv_x_ref] = 1.0 / x;
     memo[memo_p_ref] = p;
   }
-  NormalContact out;
-  const double k = scale * (asperity ? s.asperity_slope : s.transitional_slope) * p;  // N / x
-  out.N = k * x;                                 // Eq. 5 or Eq. 6
-  out.k_N = (asperity ? s.c : s.b) * k;          // its derivative
-  out.stage = stage;
-  return out;
+  return power_stage_contact(s, stage, scale, x, p);
 }
 
 // N(delta) and k_N = dN/d(delta) (the tangent stiffness), Eqs. 5-7; E* [Pa], R* [m], delta [m].
