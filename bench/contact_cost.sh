@@ -5,7 +5,7 @@
 #   bench/contact_cost.sh [BUILD_DIR] [STEPS] [REPEATS]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=${1:-$here/../build}
+build=$(cd "${1:-$here/../build}" && pwd)   # absolute: the benchmark runs in a scratch folder
 steps=${2:-2000}
 repeats=${3:-5}
 work=$(mktemp -d)

@@ -8,7 +8,7 @@
 #   bench/preparation_cost.sh [BUILD_DIR] [SMALL_PATH_DIR] [UPDATES]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-build=${1:-$here/../build}
+build=$(cd "${1:-$here/../build}" && pwd)   # absolute: the benchmark runs in a scratch folder
 small=${2:-}
 updates=${3:-20}
 work=$(mktemp -d)
