@@ -32,52 +32,59 @@ function(liggghts_case name run_command check_command)
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED ${name} LABELS liggghts)
 endfunction()
 
+# A contact deck of decks/ run by liggghts-rough with `-var` pairs (a ;-list), checked by rough-law ARGN.
+function(contact_case name deck deck_vars)
+  liggghts_case(${name}
+    "${LIGGGHTS_ROUGH};-in;${DECKS}/${deck};-log;run.log;-var;deckdir;${DECKS};${deck_vars}"
+    "${ROUGH_LAW};${ARGN}")
+endfunction()
+
+# The same against each partner of the contact decks (sphere, wall_primitive, wall_mesh): the deck gets
+# `-var partner P`, rough-law `--partner sphere|wall`.
+function(partner_cases name deck partners deck_vars)
+  foreach(partner ${partners})
+    law_partner_of(${partner} law_partner)
+    contact_case(${name}.${partner} ${deck} "-var;partner;${partner};${deck_vars}" ${ARGN} --partner ${law_partner})
+  endforeach()
+endfunction()
+
 # --- Normal force through LIGGGHTS against the law, at 60 overlaps spanning all three stages.
 # delta_max = 1e-4 m reaches the hertzian stage of S_q = 1 um (delta_T2 = 34.6 um for S_q* = 1.41 um).
-foreach(partner sphere wall_primitive wall_mesh)
-  law_partner_of(${partner} law_partner)
-  liggghts_case(liggghts.normal_force.${partner}
-    "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;partner;${partner};-var;S_q;1e-6;-var;delta_max;1e-4;-var;out;forces.txt"
-    "${ROUGH_LAW};check-normal;--S_q;1e-6;--partner;${law_partner};--file;forces.txt")
-endforeach()
-liggghts_case(liggghts.normal_force.smooth_is_hertz
-  "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;S_q;0;-var;out;forces.txt"
-  "${ROUGH_LAW};check-normal;--S_q;0;--stages-required;1;--file;forces.txt")
-liggghts_case(liggghts.normal_force.cavarretta
-  "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;normal;rough/cavarretta;-var;cavarretta_delta_2;2e-6;-var;delta_max;1e-4;-var;out;forces.txt"
-  "${ROUGH_LAW};check-normal;--S_q;1e-6;--model;rough/cavarretta;--cavarretta-delta-2;2e-6;--stages-required;2;--file;forces.txt")
+partner_cases(liggghts.normal_force contact_normal_sweep.liggghts "sphere;wall_primitive;wall_mesh"
+    "-var;S_q;1e-6;-var;delta_max;1e-4;-var;out;forces.txt"
+    check-normal --S_q 1e-6 --file forces.txt)
+contact_case(liggghts.normal_force.smooth_is_hertz contact_normal_sweep.liggghts
+    "-var;S_q;0;-var;out;forces.txt"
+    check-normal --S_q 0 --stages-required 1 --file forces.txt)
+contact_case(liggghts.normal_force.cavarretta contact_normal_sweep.liggghts
+    "-var;normal;rough/cavarretta;-var;cavarretta_delta_2;2e-6;-var;delta_max;1e-4;-var;out;forces.txt"
+    check-normal --S_q 1e-6 --model rough/cavarretta --cavarretta-delta-2 2e-6 --stages-required 2 --file forces.txt)
 
 # The offset coefficients are properties: delta_1 = 0.5 S_q*, delta_2 = 2 S_q* instead of 0.82, 1.24.
-liggghts_case(liggghts.normal_force.offset_coefficients
-  "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;k1;0.5;-var;k2;2.0;-var;delta_max;1e-4;-var;out;forces.txt"
-  "${ROUGH_LAW};check-normal;--S_q;1e-6;--k1;0.5;--k2;2.0;--file;forces.txt")
+contact_case(liggghts.normal_force.offset_coefficients contact_normal_sweep.liggghts
+    "-var;k1;0.5;-var;k2;2.0;-var;delta_max;1e-4;-var;out;forces.txt"
+    check-normal --S_q 1e-6 --k1 0.5 --k2 2.0 --file forces.txt)
 add_test(NAME liggghts.normal_force.offset_coefficients_matter COMMAND ${EXPECT_ERROR} "outside" ${IN_DIR} ${WORK}/liggghts.normal_force.offset_coefficients
   ${ROUGH_LAW} check-normal --S_q 1e-6 --file forces.txt)
 set_tests_properties(liggghts.normal_force.offset_coefficients_matter PROPERTIES FIXTURES_REQUIRED liggghts.normal_force.offset_coefficients LABELS liggghts)
 
 # --- Viscous normal damping: off by default (a moving probe still sees the elastic law), and when asked
 # for it adds 2 z sqrt(m_eff k_N) v at approach speed v.
-liggghts_case(liggghts.normal_force.moving_probe_undamped_by_default
-  "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;v_approach;0.01;-var;delta_max;1e-4;-var;out;forces.txt"
-  "${ROUGH_LAW};check-normal;--S_q;1e-6;--file;forces.txt")
-foreach(partner sphere wall_primitive)
-  law_partner_of(${partner} law_partner)
-  liggghts_case(liggghts.normal_force.damped_${partner}
-    "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;partner;${partner};-var;v_approach;0.01;-var;model_settings;normalDampingRatio 0.3;-var;delta_max;1e-4;-var;out;forces.txt"
-    "${ROUGH_LAW};check-normal;--S_q;1e-6;--partner;${law_partner};--damping-ratio;0.3;--approach-speed;0.01;--file;forces.txt")
-endforeach()
+contact_case(liggghts.normal_force.moving_probe_undamped_by_default contact_normal_sweep.liggghts
+    "-var;v_approach;0.01;-var;delta_max;1e-4;-var;out;forces.txt"
+    check-normal --S_q 1e-6 --file forces.txt)
+partner_cases(liggghts.normal_force.damped contact_normal_sweep.liggghts "sphere;wall_primitive"
+    "-var;v_approach;0.01;-var;model_settings;normalDampingRatio 0.3;-var;delta_max;1e-4;-var;out;forces.txt"
+    check-normal --S_q 1e-6 --damping-ratio 0.3 --approach-speed 0.01 --file forces.txt)
 
 # --- Tangential: k_T/k_N = 2(1-nu)/(2-nu) while sticking, mu N when sliding (asperity stage, S_q = 1 um).
-foreach(partner sphere wall_primitive wall_mesh)
-  law_partner_of(${partner} law_partner)
-  liggghts_case(liggghts.tangential.${partner}
-    "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_tangential_shear.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;partner;${partner};-var;out;shear.txt"
-    "${ROUGH_LAW};check-tangential;--S_q;1e-6;--mu;0.2;--partner;${law_partner};--file;shear.txt")
-endforeach()
+partner_cases(liggghts.tangential contact_tangential_shear.liggghts "sphere;wall_primitive;wall_mesh"
+    "-var;out;shear.txt"
+    check-tangential --S_q 1e-6 --mu 0.2 --file shear.txt)
 # Hertzian stage: smooth spheres at 5 um overlap.
-liggghts_case(liggghts.tangential.smooth_hertzian
-  "${LIGGGHTS_ROUGH};-in;${DECKS}/contact_tangential_shear.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;S_q;0;-var;delta;5e-6;-var;v_shear;0.1;-var;out;shear.txt"
-  "${ROUGH_LAW};check-tangential;--S_q;0;--mu;0.2;--file;shear.txt")
+contact_case(liggghts.tangential.smooth_hertzian contact_tangential_shear.liggghts
+    "-var;S_q;0;-var;delta;5e-6;-var;v_shear;0.1;-var;out;shear.txt"
+    check-tangential --S_q 0 --mu 0.2 --file shear.txt)
 
 add_subdirectory(liggghts)
 
