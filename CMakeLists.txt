@@ -44,7 +44,17 @@ target_compile_options(compare-dumps PRIVATE -Wall -Wextra)
 add_executable(packing-state postproc/packing_state.cpp)
 target_include_directories(packing-state PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
 target_compile_options(packing-state PRIVATE -Wall -Wextra)
-target_include_directories(rough-law PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
+
+# Wave postprocessors (FFTW for spectra and cross-correlation, gnuplot at run time for the PNG figures).
+find_library(FFTW3_LIBRARY fftw3 REQUIRED)
+find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
+foreach(tool wave-velocity wave-spectrum lattice-chain wave-plan force-distribution g0-table)
+  string(REPLACE "-" "_" source ${tool})
+  add_executable(${tool} postproc/${source}.cpp)
+  target_include_directories(${tool} PRIVATE ${CMAKE_SOURCE_DIR}/postproc ${FFTW3_INCLUDE_DIR})
+  target_link_libraries(${tool} PRIVATE rough_law ${FFTW3_LIBRARY})
+  target_compile_options(${tool} PRIVATE -Wall -Wextra)
+endforeach()
 
 enable_testing()
 add_subdirectory(tests)

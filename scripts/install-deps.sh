@@ -10,6 +10,7 @@ packages=(
   libfftw3-dev                      # spectra of received signals
   cmake g++ make                    # build
   libgtest-dev                      # unit tests
+  gnuplot-nox                       # PNG figures of the postprocessors (pngcairo)
 )
 
 missing=()

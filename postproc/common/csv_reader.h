@@ -1,0 +1,70 @@
+// Reads the one-header CSV files the postprocessors write (e.g. PREFIX.summary.csv of a state) by column
+// name. Missing files, columns or non-numeric cells are errors that name the file and the column.
+#ifndef LIGGGHTS_ROUGH_CSV_READER_H
+#define LIGGGHTS_ROUGH_CSV_READER_H
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace csv {
+
+struct FormatError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+inline std::vector<std::string> split(const std::string &line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+class Table {
+ public:
+  explicit Table(const std::string &path) : path_(path) {
+    std::ifstream in(path);
+    if (!in) throw FormatError(path + ": cannot open file");
+    std::string line;
+    if (!std::getline(in, line)) throw FormatError(path + ": empty file");
+    header_ = split(line);
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      rows_.push_back(split(line));
+      if (rows_.back().size() != header_.size())
+        throw FormatError(path + ": row " + std::to_string(rows_.size()) + " has " + std::to_string(rows_.back().size()) + " cells, the header " +
+                          std::to_string(header_.size()) + " (truncated?)");
+    }
+    if (rows_.empty()) throw FormatError(path + ": no data rows");
+  }
+  std::size_t rows() const { return rows_.size(); }
+  std::size_t column(const std::string &name) const {
+    for (std::size_t c = 0; c < header_.size(); ++c)
+      if (header_[c] == name) return c;
+    throw FormatError(path_ + ": no column '" + name + "'");
+  }
+  std::string text(std::size_t row, const std::string &name) const { return rows_.at(row)[column(name)]; }
+  double number(std::size_t row, const std::string &name) const {
+    const std::string t = text(row, name);
+    char *end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (t.empty() || *end != '\0' || !std::isfinite(v))
+      throw FormatError(path_ + ": row " + std::to_string(row + 1) + ", column '" + name + "' is not a finite number: '" + t + "'");
+    return v;
+  }
+
+ private:
+  std::string path_;
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+}  // namespace csv
+
+#endif

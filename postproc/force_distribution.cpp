@@ -1,0 +1,114 @@
+// force-distribution: cumulative distribution of the contact normal forces of saved states with N_T1
+// (Eq. 3) marked for the roughnesses given (paper Fig. 9), and the fraction of contacts above N_T1.
+// Reads PREFIX.forces.csv (written by packing-state). Writes OUT.csv, OUT.fractions.csv and OUT.png.
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/cli.h"
+#include "common/plot.h"
+#include "common/table_reader.h"
+#include "wave/analytic.h"
+
+namespace {
+
+const char *usage =
+    "usage: force-distribution --states P1,P2,... [--labels L1,L2,...] [--S_q \"0.5e-6 1e-6\"] [--out OUT]\n"
+    "  Cumulative distribution of N (PREFIX.forces.csv) per state, N_T1 = Eq. 3 for sphere-sphere contacts of\n"
+    "  each S_q (D = 2.54 mm, paper material), and the fraction of contacts with N > N_T1.\n";
+
+std::vector<std::string> split(const std::string &s, char sep) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(s);
+  while (std::getline(in, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+int run(const cli::Args &a) {
+  const auto states = split(a.text("states"), ',');
+  auto labels = split(a.text("labels", ""), ',');
+  if (labels.empty()) labels = states;
+  if (labels.size() != states.size()) throw cli::UsageError("--labels needs one label per state");
+  std::vector<double> roughness;
+  for (const auto &s : split(a.text("S_q", "0.5e-6 1e-6"), ' ')) {
+    char *end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (*end != '\0' || !(v > 0)) throw cli::UsageError("--S_q: '" + s + "' is not a roughness > 0 m");
+    roughness.push_back(v);
+  }
+  const std::string out = a.text("out", "force_distribution");
+  wave::Material m;
+  std::vector<double> N_T1;
+  for (double S_q : roughness) {
+    m.S_q = S_q;
+    N_T1.push_back(rough::N_T1(m.stages(), m.E_star(), m.D / 4));
+  }
+  FILE *f = std::fopen((out + ".csv").c_str(), "w");
+  FILE *g = std::fopen((out + ".fractions.csv").c_str(), "w");
+  if (!f || !g) throw std::runtime_error("cannot write " + out + ".csv");
+  std::fprintf(f, "label,N,cumulative_fraction\n");
+  std::fprintf(g, "label,contacts,mean_N,S_q,N_T1,fraction_above_N_T1\n");
+  std::string plots;
+  for (std::size_t s = 0; s < states.size(); ++s) {
+    const auto rows = table::read(states[s] + ".forces.csv", 1, 1);
+    std::vector<double> N;
+    for (const auto &r : rows)
+      if (r[0] > 0) N.push_back(r[0]);
+    if (N.empty()) throw std::runtime_error(states[s] + ".forces.csv: no positive contact force");
+    std::sort(N.begin(), N.end());
+    double mean = 0;
+    for (double x : N) mean += x / N.size();
+    const std::string csv = out + "." + std::to_string(s) + ".csv";
+    FILE *h = std::fopen(csv.c_str(), "w");
+    if (!h) throw std::runtime_error("cannot write " + csv);
+    std::fprintf(h, "N,%s\n", labels[s].c_str());
+    for (std::size_t i = 0; i < N.size(); ++i) {
+      std::fprintf(f, "%s,%.9g,%.9g\n", labels[s].c_str(), N[i], (i + 1.0) / N.size());
+      std::fprintf(h, "%.9g,%.9g\n", N[i], (i + 1.0) / N.size());
+    }
+    std::fclose(h);
+    plots += std::string(plots.empty() ? "plot " : ", ") + "'" + csv + "' using 1:2 with steps lw 2";
+    for (std::size_t k = 0; k < roughness.size(); ++k) {
+      const double above = static_cast<double>(N.end() - std::upper_bound(N.begin(), N.end(), N_T1[k])) / N.size();
+      std::fprintf(g, "%s,%zu,%.9g,%.9g,%.9g,%.9g\n", labels[s].c_str(), N.size(), mean, roughness[k], N_T1[k], above);
+      std::printf("%s: %zu contacts, mean N %.4g N; S_q %.3g m: N_T1 %.4g N, %.2f %% of contacts above\n", labels[s].c_str(), N.size(), mean,
+                  roughness[k], N_T1[k], 100 * above);
+    }
+  }
+  std::fclose(f);
+  std::fclose(g);
+  std::string marks;
+  for (std::size_t k = 0; k < roughness.size(); ++k) {
+    char b[300];
+    std::snprintf(b, sizeof b, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lw 2 lc rgb 'red'\nset label 'N_{T1}, S_q = %.2g {/Symbol m}m' at %.9g, graph %.2f offset 0.5,0 tc rgb 'red'\n",
+                  N_T1[k], N_T1[k], 1e6 * roughness[k], N_T1[k], 0.15 + 0.1 * k);
+    marks += b;
+  }
+  if (!a.has("no-plot"))
+    plot::png(out + ".png", "set logscale x\nset xlabel 'contact normal force N [N]'\nset ylabel 'cumulative fraction'\n"
+                            "set title 'Contact normal forces (paper Fig. 9)'\nset key bottom right\n" + marks + plots);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  try {
+    const cli::Args a(argc, argv, {"states", "labels", "S_q", "out"}, {"no-plot"});
+    if (a.help()) {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    return run(a);
+  } catch (const cli::UsageError &e) {
+    std::fprintf(stderr, "force-distribution: %s\n%s", e.what(), usage);
+    return 2;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "force-distribution: %s\n", e.what());
+    return 1;
+  }
+}

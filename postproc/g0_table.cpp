@@ -1,0 +1,166 @@
+// g0-table: G0 = rho_d V_S^2 (rho_d = rho_p / (1 + e)) against sigma' per packing and S_q (paper Fig. 8,
+// Tables 1-2), the local exponent n = d ln G0 / d ln sigma' between successive stresses, a power-law fit
+// G0 = a sigma'^n per packing and S_q, and the analytical model beside the DEM values (wave/analytic.h:
+// FCC layer chain in the long-wave limit; random packings after Yimsiri & Soga 2000 with the state's e
+// and C_N). Input: the study's results CSV (scripts/study.sh). Writes OUT.csv, OUT.fits.csv, OUT.md, OUT.png.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "common/cli.h"
+#include "common/csv_reader.h"
+#include "common/plot.h"
+#include "wave/analytic.h"
+
+namespace {
+
+const char *usage =
+    "usage: g0-table --results FILE [--out OUT] [--no-plot]\n"
+    "  FILE: CSV with columns packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz (empty cell: no answer).\n";
+
+struct Row {
+  std::string packing;
+  double S_q = 0, sigma = 0, e = 0, C_N = 0, V_pp = NAN, V_dl = NAN, V_xc = NAN, cutoff = NAN;
+  int layers = 0;
+  double G0 = NAN, G0_analytic = NAN, V_analytic = NAN, n_local = NAN;
+};
+
+double optional(const csv::Table &t, std::size_t i, const std::string &c) { return t.text(i, c).empty() ? NAN : t.number(i, c); }
+
+std::string cell(double v, const char *fmt = "%.6g") {
+  if (!std::isfinite(v)) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, v);
+  return b;
+}
+
+int run(const cli::Args &a) {
+  const csv::Table t(a.text("results"));
+  const std::string out = a.text("out", "g0");
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    Row r;
+    r.packing = t.text(i, "packing");
+    if (r.packing != "fcc" && r.packing != "rdp" && r.packing != "rlp")
+      throw std::runtime_error("row " + std::to_string(i + 1) + ": unknown packing '" + r.packing + "' (fcc, rdp or rlp)");
+    r.S_q = t.number(i, "S_q");
+    r.sigma = t.number(i, "sigma");
+    r.layers = static_cast<int>(t.number(i, "layers"));
+    r.e = t.number(i, "void_ratio");
+    r.C_N = t.number(i, "C_N");
+    r.V_pp = optional(t, i, "V_pp");
+    r.V_dl = optional(t, i, "V_dl");
+    r.V_xc = optional(t, i, "V_xc");
+    r.cutoff = optional(t, i, "cutoff_Hz");
+    wave::Material m;
+    m.S_q = r.S_q;
+    r.G0 = wave::bulk_density(m.rho_p, r.e) * r.V_pp * r.V_pp;  // the paper's Fig. 8 uses V_S,P-P
+    if (r.packing == "fcc") {
+      const wave::LongWave lw = wave::fcc_long_wave(wave::fcc_chain(m, r.sigma, r.layers));
+      r.V_analytic = lw.V_S;
+      r.G0_analytic = wave::bulk_density(m.rho_p, r.e) * lw.V_S * lw.V_S;
+    } else {
+      const wave::RandomAnalytic ra = wave::random_isotropic(m, r.sigma, r.e, r.C_N);
+      r.V_analytic = ra.V_S;
+      r.G0_analytic = ra.G;
+    }
+    rows.push_back(r);
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row &x, const Row &y) { return std::tie(x.packing, x.S_q, x.sigma) < std::tie(y.packing, y.S_q, y.sigma); });
+  // local exponent and fit per packing and roughness
+  std::map<std::pair<std::string, double>, std::vector<Row *>> groups;
+  for (auto &r : rows) groups[{r.packing, r.S_q}].push_back(&r);
+  FILE *fits = std::fopen((out + ".fits.csv").c_str(), "w");
+  if (!fits) throw std::runtime_error("cannot write " + out + ".fits.csv");
+  std::fprintf(fits, "packing,S_q,points,n_fit,a_fit,n_fit_analytic\n");
+  std::string plots;
+  int style = 1;
+  for (auto &g : groups) {
+    auto &v = g.second;
+    for (std::size_t k = 1; k < v.size(); ++k)
+      v[k]->n_local = std::log(v[k]->G0 / v[k - 1]->G0) / std::log(v[k]->sigma / v[k - 1]->sigma);
+    // least squares in log-log
+    const auto fit = [&](bool analytic, double &n, double &a0) {
+      double sx = 0, sy = 0, sxx = 0, sxy = 0;
+      int c = 0;
+      for (const Row *r : v) {
+        const double G = analytic ? r->G0_analytic : r->G0;
+        if (!std::isfinite(G)) continue;
+        const double x = std::log(r->sigma), y = std::log(G);
+        sx += x, sy += y, sxx += x * x, sxy += x * y, ++c;
+      }
+      if (c < 2) return c;
+      n = (sxy - sx * sy / c) / (sxx - sx * sx / c);
+      a0 = std::exp((sy - n * sx) / c);
+      return c;
+    };
+    double n = NAN, a0 = NAN, na = NAN, aa = NAN;
+    const int c = fit(false, n, a0);
+    fit(true, na, aa);
+    std::fprintf(fits, "%s,%.6g,%d,%s,%s,%s\n", g.first.first.c_str(), g.first.second, c, cell(n, "%.4f").c_str(), cell(a0).c_str(), cell(na, "%.4f").c_str());
+    const std::string csv = out + "." + g.first.first + "_" + cell(g.first.second) + ".csv";
+    FILE *h = std::fopen(csv.c_str(), "w");
+    if (!h) throw std::runtime_error("cannot write " + csv);
+    std::fprintf(h, "sigma_kPa,%s S_q=%s um DEM,analytic\n", g.first.first.c_str(), cell(1e6 * g.first.second).c_str());
+    for (const Row *r : v) std::fprintf(h, "%.6g,%s,%.6g\n", 1e-3 * r->sigma, cell(1e-6 * r->G0).c_str(), 1e-6 * r->G0_analytic);
+    std::fclose(h);
+    plots += std::string(plots.empty() ? "plot " : ", ") + "'" + csv + "' using 1:2 with linespoints lw 2 pt 7 lc " + std::to_string(style) +
+             ", '' using 1:3 with lines dt 2 lc " + std::to_string(style) + " title 'analytic'";
+    ++style;
+  }
+  std::fclose(fits);
+  FILE *f = std::fopen((out + ".csv").c_str(), "w");
+  FILE *md = std::fopen((out + ".md").c_str(), "w");
+  if (!f || !md) throw std::runtime_error("cannot write " + out + ".csv");
+  std::fprintf(f, "packing,S_q,sigma,void_ratio,C_N,V_pp,V_dl,V_xc,spread,V_analytic,G0_MPa,G0_analytic_MPa,G0_ratio_analytic_over_dem,n_local,cutoff_kHz\n");
+  std::fprintf(md, "| packing | S_q [um] | sigma' [MPa] | e | C_N | V_S,P-P [m/s] | V_S,dL/dt [m/s] | V_S,xc [m/s] | spread [%%] | V_S analytic [m/s] | G0 [MPa] | G0 analytic [MPa] | n (local) | cut-off [kHz] |\n");
+  std::fprintf(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto &r : rows) {
+    std::vector<double> vs;
+    for (double x : {r.V_pp, r.V_dl, r.V_xc})
+      if (std::isfinite(x)) vs.push_back(x);
+    double spread = NAN;
+    if (vs.size() >= 2) {
+      double mean = 0;
+      for (double x : vs) mean += x / vs.size();
+      spread = (*std::max_element(vs.begin(), vs.end()) - *std::min_element(vs.begin(), vs.end())) / mean;
+    }
+    std::fprintf(f, "%s,%.6g,%.6g,%.6g,%.6g,%s,%s,%s,%s,%.6g,%s,%.6g,%s,%s,%s\n", r.packing.c_str(), r.S_q, r.sigma, r.e, r.C_N, cell(r.V_pp).c_str(),
+                 cell(r.V_dl).c_str(), cell(r.V_xc).c_str(), cell(spread).c_str(), r.V_analytic, cell(1e-6 * r.G0).c_str(), 1e-6 * r.G0_analytic,
+                 cell(r.G0_analytic / r.G0).c_str(), cell(r.n_local, "%.4f").c_str(), cell(1e-3 * r.cutoff).c_str());
+    std::fprintf(md, "| %s | %.2g | %.3g | %.4f | %.3f | %s | %s | %s | %s | %.1f | %s | %.1f | %s | %s |\n", r.packing.c_str(), 1e6 * r.S_q, 1e-6 * r.sigma, r.e,
+                 r.C_N, cell(r.V_pp, "%.1f").c_str(), cell(r.V_dl, "%.1f").c_str(), cell(r.V_xc, "%.1f").c_str(), cell(100 * spread, "%.2f").c_str(),
+                 r.V_analytic, cell(1e-6 * r.G0, "%.1f").c_str(), 1e-6 * r.G0_analytic, cell(r.n_local, "%.3f").c_str(), cell(1e-3 * r.cutoff, "%.1f").c_str());
+  }
+  std::fclose(f);
+  std::fclose(md);
+  if (!a.has("no-plot"))
+    plot::png(out + ".png", "set logscale xy\nset xlabel \"mean confining stress sigma' [kPa]\"\nset ylabel 'G_0 [MPa]'\n"
+                            "set title 'G_0 against confining stress (paper Fig. 8; DEM: V_{S,P-P}; dashed: analytical model)'\nset key top left\n" + plots,
+              900, 700);
+  std::printf("g0-table: %zu rows, %zu packing/roughness groups: %s.csv, %s.fits.csv, %s.md\n", rows.size(), groups.size(), out.c_str(), out.c_str(), out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  try {
+    const cli::Args a(argc, argv, {"results", "out"}, {"no-plot"});
+    if (a.help()) {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    return run(a);
+  } catch (const cli::UsageError &e) {
+    std::fprintf(stderr, "g0-table: %s\n%s", e.what(), usage);
+    return 2;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "g0-table: %s\n", e.what());
+    return 1;
+  }
+}

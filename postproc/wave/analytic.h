@@ -1,0 +1,143 @@
+// Analytical small-strain stiffness of the paper's packings ("Yimsiri & Soga 2000 as adopted": homogeneous
+// contact forces, k_N from the rough law at the contact force, k_T = 2(1-nu)/(2-nu) k_N, Eq. 15).
+// Derivations: docs/wave_analytic.md. Pure functions over the rough law; SI units.
+#ifndef LIGGGHTS_ROUGH_WAVE_ANALYTIC_H
+#define LIGGGHTS_ROUGH_WAVE_ANALYTIC_H
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "packing/fcc_prestress.h"
+#include "rough_law.h"
+
+namespace wave {
+
+// Spheres and walls of one material (paper: walls of the spheres' material, R = infinity).
+struct Material {
+  double D = 2.54e-3, G_p = 25e9, nu_p = 0.2, rho_p = 2230.0, S_q = 0.0;
+  double E() const { return 2.0 * G_p * (1.0 + nu_p); }
+  double E_star() const { return rough::effective_modulus(E(), nu_p, E(), nu_p); }
+  double R() const { return D / 2; }
+  double mass() const { return rho_p * M_PI * D * D * D / 6.0; }
+  double inertia() const { return 0.4 * mass() * R() * R(); }
+  rough::Stages stages() const { return rough::paper_stages(rough::combined_roughness(S_q, S_q)); }
+  void check() const {
+    if (!(D > 0) || !(G_p > 0) || !(rho_p > 0) || !(nu_p > -1 && nu_p < 0.5) || !(S_q >= 0) || !std::isfinite(S_q))
+      throw std::invalid_argument("material: need D, G_p, rho_p > 0, -1 < nu_p < 0.5 and S_q >= 0");
+  }
+};
+
+struct ContactStiffness {
+  double N = 0, delta = 0, k_N = 0, k_T = 0;
+};
+
+// Tangent k_N of the rough law at force N (Eqs. 5-7 differentiated), k_T from Eq. 15.
+inline ContactStiffness contact_at(const Material &m, double R_star, double N) {
+  ContactStiffness c;
+  const rough::Stages s = m.stages();
+  c.N = N;
+  c.delta = rough::overlap_at(s, m.E_star(), R_star, N);
+  c.k_N = rough::normal_contact(s, m.E_star(), R_star, c.delta).k_N;
+  c.k_T = rough::tangential_stiffness_ratio(m.nu_p) * c.k_N;
+  return c;
+}
+
+// The FCC lattice of the paper ([001] along z), linearised about its pre-stressed state: the per-sphere
+// stiffnesses of the layer chain (docs/wave_analytic.md, "FCC layer chain").
+struct FccChain {
+  packing::FccState geometry;
+  double m = 0, I = 0, r = 0;     // sphere mass, moment of inertia, contact arm (R)
+  double a = 0, c = 0;            // inter-layer contact normal (+-a, +-a, c)
+  double K_x = 0, K_z = 0;        // inter-layer translational stiffness per sphere, x and z motion [N/m]
+  double k_T_out = 0;             // one inter-layer contact's k_T [N/m]
+  double k_T_in = 0;              // one in-layer contact's k_T [N/m]
+  double k_T_wall = 0, k_N_wall = 0;
+  double area = 0;                // sample area per sphere of a layer, d_xy^2 [m^2]
+  int layers = 0;
+};
+
+inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int layers_xy = 4) {
+  m.check();
+  packing::FccInput in;
+  in.D = m.D;
+  in.E_star_pp = in.E_star_pw = m.E_star();
+  in.pp = in.pw = m.stages();
+  in.sigma = sigma;
+  in.layers_z = layers_z;
+  in.layers_xy = layers_xy;
+  FccChain k;
+  k.geometry = packing::fcc_prestress(in);
+  const packing::FccState &g = k.geometry;
+  k.layers = layers_z;
+  k.m = m.mass();
+  k.I = m.inertia();
+  k.r = m.R();
+  k.a = g.d_xy / (2.0 * g.d_out);
+  k.c = g.h / g.d_out;
+  const ContactStiffness out = contact_at(m, m.D / 4, g.N_out), in_layer = contact_at(m, m.D / 4, g.N_in),
+                         wall = contact_at(m, m.R(), g.N_wall);
+  k.k_T_out = out.k_T;
+  k.k_T_in = in_layer.k_T;
+  k.k_T_wall = wall.k_T;
+  k.k_N_wall = wall.k_N;
+  // 4 contacts to the next layer; the pre-stress N_out turns with the contact normal (geometric stiffness
+  // N/d per unit transverse relative displacement).
+  const double geo = g.N_out / g.d_out;
+  k.K_x = 4.0 * (out.k_N * k.a * k.a + (out.k_T + geo) * (1.0 - k.a * k.a));
+  k.K_z = 4.0 * (out.k_N * k.c * k.c + (out.k_T + geo) * (1.0 - k.c * k.c));
+  k.area = g.d_xy * g.d_xy;
+  return k;
+}
+
+// Long-wave (static) shear modulus along [001] with the rotations in moment equilibrium, and the wave
+// velocities; rho_bulk = m / (d_xy^2 h).
+struct LongWave {
+  double G = 0, M = 0, rho = 0, V_S = 0, V_P = 0, theta_per_gamma = 0;
+};
+
+inline LongWave fcc_long_wave(const FccChain &k) {
+  LongWave w;
+  const double h = k.geometry.h;
+  // uniform shear gamma: moment balance of a sphere, 2 x 4 inter-layer + 2 in-layer contacts
+  w.theta_per_gamma = 2.0 * k.k_T_out * k.c * h / (k.r * (4.0 * k.k_T_out * (k.a * k.a + k.c * k.c) + k.k_T_in));
+  const double F_per_gamma = k.K_x * h - 8.0 * k.k_T_out * k.r * k.c * w.theta_per_gamma;
+  w.G = F_per_gamma / k.area;
+  w.M = k.K_z * h / k.area;
+  w.rho = k.m / (k.area * h);
+  w.V_S = std::sqrt(w.G / w.rho);
+  w.V_P = std::sqrt(w.M / w.rho);
+  return w;
+}
+
+// Random isotropic packing with homogeneous contact forces (Yimsiri & Soga 2000; docs/wave_analytic.md):
+// mean contact force N = pi D^2 sigma' / (C_N phi), G = C_N phi (2 k_N + 3 k_T) / (10 pi D),
+// K = C_N phi k_N / (3 pi D), phi = 1 / (1 + e), bulk density rho_p phi.
+struct RandomAnalytic {
+  double N = 0, k_N = 0, k_T = 0, G = 0, K = 0, rho = 0, V_S = 0, V_P = 0;
+};
+
+inline RandomAnalytic random_isotropic(const Material &m, double sigma, double void_ratio, double C_N) {
+  m.check();
+  if (!(sigma > 0) || !(void_ratio > 0) || !(C_N > 0))
+    throw std::invalid_argument("random_isotropic: need sigma' > 0, e > 0 and C_N > 0");
+  RandomAnalytic r;
+  const double phi = 1.0 / (1.0 + void_ratio);
+  r.N = M_PI * m.D * m.D * sigma / (C_N * phi);
+  const ContactStiffness c = contact_at(m, m.D / 4, r.N);
+  r.k_N = c.k_N;
+  r.k_T = c.k_T;
+  r.G = C_N * phi * (2.0 * c.k_N + 3.0 * c.k_T) / (10.0 * M_PI * m.D);
+  r.K = C_N * phi * c.k_N / (3.0 * M_PI * m.D);
+  r.rho = m.rho_p * phi;
+  r.V_S = std::sqrt(r.G / r.rho);
+  r.V_P = std::sqrt((r.K + 4.0 * r.G / 3.0) / r.rho);
+  return r;
+}
+
+// Bulk density of a sample from its void ratio (G0 = rho_d V_S^2).
+inline double bulk_density(double rho_p, double void_ratio) { return rho_p / (1.0 + void_ratio); }
+
+}  // namespace wave
+
+#endif

@@ -1,0 +1,224 @@
+// Arrival picking for the wave velocities (paper: Figs. 5-6; rules in README, "Picking rules"). Every
+// rule either returns a time or says why it cannot (no clear arrival, multiple peaks, record too short):
+// it never guesses.
+#ifndef LIGGGHTS_ROUGH_WAVE_PICKING_H
+#define LIGGGHTS_ROUGH_WAVE_PICKING_H
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "wave/run_files.h"
+#include "wave/spectrum.h"
+
+namespace wave {
+
+struct Pick {
+  bool ok = false;
+  double t = 0, value = 0;
+  std::string why;  // reason when !ok
+};
+
+// Vertex of the parabola through samples i-1, i, i+1 (uniform spacing): sub-sample peak time and value.
+inline void refine_peak(const Series &s, std::size_t i, double &t, double &y) {
+  const double a = s.y[i - 1], b = s.y[i], c = s.y[i + 1];
+  const double den = a - 2 * b + c;
+  double shift = den != 0 ? 0.5 * (a - c) / den : 0.0;
+  if (shift > 0.5) shift = 0.5;
+  if (shift < -0.5) shift = -0.5;
+  const double h = s.t[i + 1] - s.t[i];
+  t = s.t[i] + shift * h;
+  y = b - 0.25 * (a - c) * shift;
+}
+
+struct PeakRule {
+  double fraction = 0.5;           // a major peak reaches this fraction of the largest same-sign value
+  double ambiguity_ratio = 0.95;   // another peak this close in height ...
+  double ambiguity_window = 0.0;   // ... within this time of the first is "multiple peaks" [s]
+  double t_from = -HUGE_VAL;       // search window [s]
+};
+
+// First local maximum of sign*y that reaches `fraction` of the largest sign*y after t_from.
+// sign = 0: the sign of the first extremum of |y| that reaches the fraction of max |y|.
+inline Pick first_major_peak(const Series &s, int sign, const PeakRule &rule) {
+  Pick p;
+  const std::size_t n = s.y.size();
+  if (n < 5) {
+    p.why = "fewer than 5 samples";
+    return p;
+  }
+  double largest = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.t[i] >= rule.t_from) largest = std::fmax(largest, sign == 0 ? std::fabs(s.y[i]) : sign * s.y[i]);
+  if (!(largest > 0)) {
+    p.why = sign == 0 ? "the signal is zero" : "no peak of the expected sign";
+    return p;
+  }
+  const double threshold = rule.fraction * largest;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    if (s.t[i] < rule.t_from) continue;
+    const int sg = sign != 0 ? sign : (s.y[i] >= 0 ? 1 : -1);
+    const double a = sg * s.y[i - 1], b = sg * s.y[i], c = sg * s.y[i + 1];
+    if (!(b >= threshold && b >= a && b > c)) continue;
+    if (i + 2 >= n) {
+      p.why = "the first major peak is at the end of the record (record too short)";
+      return p;
+    }
+    refine_peak(s, i, p.t, p.value);
+    // multiple peaks: another same-sign local maximum of nearly the same height close by
+    for (std::size_t j = i + 1; j + 1 < n && s.t[j] <= s.t[i] + rule.ambiguity_window; ++j) {
+      const double bj = sg * s.y[j];
+      if (bj >= sg * s.y[j - 1] && bj > sg * s.y[j + 1] && bj >= rule.ambiguity_ratio * b) {
+        double dip = b;
+        for (std::size_t q = i; q <= j; ++q) dip = std::fmin(dip, sg * s.y[q]);
+        if (dip < rule.fraction * b) {
+          p.why = "multiple peaks of similar height (" + std::to_string(s.t[i]) + " s and " + std::to_string(s.t[j]) + " s)";
+          return p;
+        }
+      }
+    }
+    p.ok = true;
+    return p;
+  }
+  p.why = "no local maximum above the threshold";
+  return p;
+}
+
+struct Velocity {
+  bool ok = false;
+  double V = 0, time = 0, distance = 0, quality = 0;  // quality: R^2 of a fit, normalised correlation
+  double t_T = 0, t_R = 0;                            // P-P: the picked peak times [s]
+  int points = 0;
+  std::string why, detail;
+};
+
+// V_P-P: first peak of the transmitter stress to the first major peak of the same sign at the receiver,
+// over the wall distance.
+inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
+  Velocity v;
+  v.distance = r.length();
+  PeakRule rule;
+  rule.ambiguity_window = 0.5 / r.f;
+  const Pick T = first_major_peak(w.transmitter, 0, rule);
+  if (!T.ok) {
+    v.why = "transmitter: " + T.why;
+    return v;
+  }
+  const int sign = T.value >= 0 ? 1 : -1;
+  rule.t_from = T.t;
+  const Pick R = first_major_peak(w.receiver, sign, rule);
+  if (!R.ok) {
+    v.why = "receiver: " + R.why;
+    return v;
+  }
+  v.time = R.t - T.t;
+  if (!(v.time > 0)) {
+    v.why = "receiver peak before the transmitter peak";
+    return v;
+  }
+  v.V = v.distance / v.time;
+  v.ok = true;
+  v.t_T = T.t;
+  v.t_R = R.t;
+  v.detail = "t_T " + std::to_string(T.t) + " s, t_R " + std::to_string(R.t) + " s";
+  return v;
+}
+
+// Arrival (first major displacement maximum) of each sphere on the line.
+struct Arrival {
+  double z = 0, t = 0;
+  long id = 0;
+};
+
+// V_dL/dt: least-squares slope of z against the arrival time of the displacement maxima of the spheres on
+// the line between 10 % and 90 % of the wall distance (Fig. 5). Displacements follow X: positive first.
+inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Arrival> &arrivals) {
+  Velocity v;
+  PeakRule rule;
+  rule.ambiguity_window = 0.5 / r.f;
+  int candidates = 0, failed = 0;
+  std::string first_failure;
+  for (std::size_t k = 0; k < L.id.size(); ++k) {
+    const double rel = (L.z[k] - r.z_bottom) / r.length();
+    if (rel < 0.1 || rel > 0.9) continue;
+    ++candidates;
+    Series s{L.t, L.u[k]};
+    const Pick p = first_major_peak(s, 1, rule);
+    if (!p.ok) {
+      if (failed++ == 0) first_failure = "sphere " + std::to_string(L.id[k]) + ": " + p.why;
+      continue;
+    }
+    arrivals.push_back({L.z[k], p.t, L.id[k]});
+  }
+  v.points = static_cast<int>(arrivals.size());
+  if (candidates < 4) {
+    v.why = "fewer than 4 spheres on the line between 10 % and 90 % of the sample";
+    return v;
+  }
+  if (failed > candidates / 5) {
+    v.why = std::to_string(failed) + " of " + std::to_string(candidates) + " spheres without a clear maximum (" + first_failure + ")";
+    return v;
+  }
+  double st = 0, sz = 0, stt = 0, stz = 0, szz = 0;
+  const double n = arrivals.size();
+  for (const auto &a : arrivals) {
+    st += a.t;
+    sz += a.z;
+    stt += a.t * a.t;
+    stz += a.t * a.z;
+    szz += a.z * a.z;
+  }
+  const double ctt = stt - st * st / n, ctz = stz - st * sz / n, czz = szz - sz * sz / n;
+  if (!(ctt > 0) || !(czz > 0)) {
+    v.why = "arrival times do not spread";
+    return v;
+  }
+  v.V = ctz / ctt;
+  v.quality = ctz * ctz / (ctt * czz);
+  v.distance = r.length();
+  v.time = v.distance / v.V;
+  if (!(v.V > 0) || v.quality < 0.95) {
+    v.why = "arrivals do not move away from the transmitter along a line (R^2 " + std::to_string(v.quality) + ")";
+    return v;
+  }
+  v.ok = true;
+  v.detail = std::to_string(v.points) + " spheres, R^2 " + std::to_string(v.quality);
+  return v;
+}
+
+// V_xc: lag of the largest cross-correlation of receiver and transmitter stresses, over the wall distance.
+inline Velocity cross_correlation(const RunInfo &r, const WallSignals &w) {
+  Velocity v;
+  v.distance = r.length();
+  const std::vector<double> c = correlate(w.transmitter.y, w.receiver.y);  // c[k] = sum_i T[i] R[i + k]
+  double nt = 0, nr = 0;
+  for (double x : w.transmitter.y) nt += x * x;
+  for (double x : w.receiver.y) nr += x * x;
+  if (!(nt > 0) || !(nr > 0)) {
+    v.why = "a wall signal is zero";
+    return v;
+  }
+  std::size_t best = 1;
+  for (std::size_t k = 1; k + 1 < c.size(); ++k)
+    if (c[k] > c[best]) best = k;
+  v.quality = c[best] / std::sqrt(nt * nr);
+  if (best < 1 || best + 1 >= c.size() || v.quality < 0.3) {
+    v.why = "no clear correlation peak (normalised " + std::to_string(v.quality) + ")";
+    return v;
+  }
+  Series lag;
+  for (std::size_t k = best - 1; k <= best + 1; ++k) {
+    lag.t.push_back(k * w.record_dt);
+    lag.y.push_back(c[k]);
+  }
+  double peak = 0;
+  refine_peak(lag, 1, v.time, peak);
+  v.V = v.distance / v.time;
+  v.ok = true;
+  v.detail = "normalised correlation " + std::to_string(v.quality);
+  return v;
+}
+
+}  // namespace wave
+
+#endif

@@ -1,0 +1,96 @@
+// wave-spectrum: amplitude spectra of the transmitter and receiver wall stresses, the gain factor
+// |R(f)| / |T(f)| (paper Fig. 7) and the cut-off frequency, the highest frequency transmitted
+// (wave/spectrum.h and README "Cut-off frequency": the gain falls below 0.1 of its pass-band level).
+// Writes PREFIX.spectrum.csv and PREFIX.spectrum.png; exit 3 when the cut-off is not resolved.
+#include <cstdio>
+#include <string>
+
+#include "common/cli.h"
+#include "common/plot.h"
+#include "wave/picking.h"
+#include "wave/run_files.h"
+#include "wave/spectrum.h"
+
+namespace {
+
+const char *usage =
+    "usage: wave-spectrum --run PREFIX [--out PREFIX] [--threshold 0.1] [--band 0.01] [--no-plot]\n"
+    "  Gain factor of a wave run and its cut-off frequency: the lowest frequency above f0/2 where the gain\n"
+    "  falls below THRESHOLD x its median over [0.25 f0, 0.75 f0], searched where the transmitted amplitude\n"
+    "  is at least BAND x its maximum. Exit 3 when the cut-off lies beyond that band (not resolved).\n";
+
+int run(const cli::Args &a) {
+  const std::string prefix = a.text("run"), out = a.text("out", prefix);
+  const double threshold = a.number("threshold", 0.1, 1e-6, 1.0), band = a.number("band", 0.01, 1e-9, 1.0);
+  const wave::RunInfo r = wave::read_info(prefix);
+  const wave::WallSignals w = wave::read_walls(r);
+  // Each signal is cut before the wall sees the next reflection: the transmitter at its first peak plus one
+  // transit, the receiver at its first major peak plus one transit (the reflections return after two),
+  // with a cosine taper over the last 20 % of each window. The transit is the P-P time.
+  const wave::Velocity pp = wave::peak_to_peak(r, w);
+  if (!pp.ok) {
+    std::printf("cut-off frequency not resolved: no P-P transit time to window the signals (%s)\n", pp.why.c_str());
+    return 3;
+  }
+  const double t_T = pp.t_T, t_R = pp.t_R;
+  const std::vector<double> Ty = wave::windowed(w.transmitter, t_T + pp.time, 0.2), Ry = wave::windowed(w.receiver, t_R + pp.time, 0.2);
+  // pad to 8 x the record for a fine frequency grid (the spectra are smooth: no extra information)
+  const std::size_t pad = 8 * w.transmitter.y.size();
+  const wave::Spectrum T = wave::amplitude_spectrum(Ty, w.record_dt, pad), R = wave::amplitude_spectrum(Ry, w.record_dt, pad);
+  const wave::Gain g = wave::gain_factor(T, R, r.f, band, threshold);
+  FILE *f = std::fopen((out + ".spectrum.csv").c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + out + ".spectrum.csv");
+  std::fprintf(f, "f_kHz,transmitter_Pa_s,receiver_Pa_s,gain\n");
+  for (std::size_t k = 0; k < T.f.size() && T.f[k] <= 6 * r.f; ++k) {
+    if (g.gain[k] >= 0)
+      std::fprintf(f, "%.9g,%.9g,%.9g,%.9g\n", 1e-3 * T.f[k], T.amplitude[k], R.amplitude[k], g.gain[k]);
+    else
+      std::fprintf(f, "%.9g,%.9g,%.9g,\n", 1e-3 * T.f[k], T.amplitude[k], R.amplitude[k]);
+  }
+  std::fclose(f);
+  FILE *s = std::fopen((out + ".cutoff.csv").c_str(), "w");
+  if (!s) throw std::runtime_error("cannot write " + out + ".cutoff.csv");
+  std::fprintf(s, "cutoff_Hz,pass_band_gain,band_end_Hz,threshold,status\n");
+  if (g.resolved)
+    std::fprintf(s, "%.9g,%.9g,%.9g,%.9g,ok\n", g.cutoff, g.pass_band, g.f_band_end, threshold);
+  else
+    std::fprintf(s, ",%.9g,%.9g,%.9g,not resolved: %s\n", g.pass_band, g.f_band_end, threshold, g.why.c_str());
+  std::fclose(s);
+  if (!a.has("no-plot")) {
+    std::string mark = g.resolved ? "set arrow from " + std::to_string(1e-3 * g.cutoff) + ", graph 0 to " + std::to_string(1e-3 * g.cutoff) +
+                                         ", graph 1 nohead lw 2 dt 2 lc rgb 'red'\nset label 'cut-off' at " +
+                                         std::to_string(1e-3 * g.cutoff) + ", graph 0.9 offset 0.5,0 tc rgb 'red'\n"
+                                   : "";
+    plot::png(out + ".spectrum.png",
+              "set multiplot layout 2,1\nset xlabel 'f [kHz]'\nset ylabel '|FFT| [Pa s]'\nset title 'Wall stress spectra'\n"
+              "plot '" + out + ".spectrum.csv' using 1:2 with lines lw 2 title 'transmitter', '' using 1:3 with lines lw 2 title 'receiver'\n" +
+                  mark + "set ylabel 'gain factor |R|/|T|'\nset title 'Gain factor (paper Fig. 7)'\nplot '" + out +
+                  ".spectrum.csv' using 1:4 with lines lw 2 title 'gain'\nunset multiplot",
+              900, 900);
+  }
+  if (g.resolved) {
+    std::printf("cut-off frequency %.4g kHz (gain below %.3g of its pass-band level %.4g)\n", 1e-3 * g.cutoff, threshold, g.pass_band);
+    return 0;
+  }
+  std::printf("cut-off frequency not resolved: %s\n", g.why.c_str());
+  return 3;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  try {
+    const cli::Args a(argc, argv, {"run", "out", "threshold", "band"}, {"no-plot"});
+    if (a.help()) {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    return run(a);
+  } catch (const cli::UsageError &e) {
+    std::fprintf(stderr, "wave-spectrum: %s\n%s", e.what(), usage);
+    return 2;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "wave-spectrum: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,134 @@
+// wave-velocity: the wave velocity of one run by three methods (paper Figs. 5-6; README "Picking rules"):
+//   p-p    first transmitter stress peak to the first major receiver peak of the same sign
+//   dl-dt  slope of the displacement maxima of the spheres on the line (10 % - 90 % of the sample)
+//   xcorr  lag of the largest transmitter-receiver stress cross-correlation
+// Writes PREFIX.velocity.csv, PREFIX.signals.csv/.png (Fig. 6), PREFIX.arrivals.csv, PREFIX.line.png (Fig. 5).
+// A method that cannot give an answer says why and the tool exits with 3.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "common/cli.h"
+#include "common/plot.h"
+#include "wave/picking.h"
+#include "wave/run_files.h"
+
+namespace {
+
+const char *usage =
+    "usage: wave-velocity --run PREFIX [--out PREFIX] [--no-plot]\n"
+    "  PREFIX: a wave run (PREFIX.wave.txt, .walls.txt, .line.dump from decks/wave.liggghts or lattice-chain).\n"
+    "  Prints V by P-P, dL/dt and cross-correlation and their spread; exit 3 if a method has no answer.\n";
+
+void write_signals(const std::string &out, const wave::WallSignals &w, bool plots) {
+  FILE *f = std::fopen((out + ".signals.csv").c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + out + ".signals.csv");
+  std::fprintf(f, "t_ms,X_transmitter_nm,sigma_transmitter_Pa,sigma_receiver_Pa\n");
+  for (std::size_t i = 0; i < w.input.t.size(); ++i)
+    std::fprintf(f, "%.9g,%.9g,%.9g,%.9g\n", 1e3 * w.input.t[i], 1e9 * w.input.y[i], w.transmitter.y[i], w.receiver.y[i]);
+  std::fclose(f);
+  if (plots)
+    plot::png(out + ".signals.png",
+              "set xlabel 't [ms]'\nset ylabel 'stress change at the wall [Pa]'\nset title 'Wall stresses (paper Fig. 6)'\n"
+              "plot '" + out + ".signals.csv' using 1:3 with lines lw 2 title 'transmitter', '' using 1:4 with lines lw 2 title 'receiver'");
+}
+
+void write_line(const std::string &out, const wave::LineTraces &L, const std::vector<wave::Arrival> &arrivals, const wave::Velocity &v,
+                const wave::RunInfo &r, bool plots) {
+  FILE *f = std::fopen((out + ".arrivals.csv").c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + out + ".arrivals.csv");
+  std::fprintf(f, "id,z_mm,t_arrival_ms\n");
+  for (const auto &a : arrivals) std::fprintf(f, "%ld,%.9g,%.9g\n", a.id, 1e3 * (a.z - r.z_bottom), 1e3 * a.t);
+  std::fclose(f);
+  // traces offset by their height (Fig. 5): u scaled so that 2A spans 2 sphere diameters
+  FILE *g = std::fopen((out + ".line_traces.csv").c_str(), "w");
+  if (!g) throw std::runtime_error("cannot write " + out + ".line_traces.csv");
+  std::vector<std::size_t> order(L.id.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return L.z[a] < L.z[b]; });
+  const double scale = 2 * 2.54 / (2 * r.A);  // mm of plot per m of displacement
+  std::fprintf(g, "t_ms");
+  for (std::size_t k : order) std::fprintf(g, ",z%ld", L.id[k]);
+  std::fprintf(g, "\n");
+  for (std::size_t i = 0; i < L.t.size(); ++i) {
+    std::fprintf(g, "%.9g", 1e3 * L.t[i]);
+    for (std::size_t k : order) std::fprintf(g, ",%.6g", 1e3 * (L.z[k] - r.z_bottom) + scale * L.u[k][i]);
+    std::fprintf(g, "\n");
+  }
+  std::fclose(g);
+  if (!plots) return;
+  std::string fit;
+  if (v.ok) {
+    char b[256];
+    std::snprintf(b, sizeof b, ", (x - %.9g) * %.9g + %.9g with lines lw 2 dt 2 lc rgb 'red' title 'V_{dL/dt} = %.1f m/s'", 1e3 * arrivals.front().t,
+                  v.V, 1e3 * (arrivals.front().z - r.z_bottom), v.V);
+    fit = b;
+  }
+  plot::png(out + ".line.png",
+            "set xlabel 't [ms]'\nset ylabel 'distance from the transmitter z [mm] (traces: displacement)'\n"
+            "set title 'Displacements along the line (paper Fig. 5)'\nset key top left\n"
+            "plot for [i=2:" + std::to_string(L.id.size() + 1) + "] '" + out + ".line_traces.csv' using 1:i with lines lc rgb '#606060' notitle, '" +
+                out + ".arrivals.csv' using 3:2 with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima'" + fit,
+            900, 800);
+}
+
+int run(const cli::Args &a) {
+  const std::string prefix = a.text("run");
+  const std::string out = a.text("out", prefix);
+  const bool plots = !a.has("no-plot");
+  const wave::RunInfo r = wave::read_info(prefix);
+  const wave::WallSignals w = wave::read_walls(r);
+  const wave::LineTraces L = wave::read_line(r);
+  std::vector<wave::Arrival> arrivals;
+  const wave::Velocity pp = wave::peak_to_peak(r, w), dl = wave::line_slope(r, L, arrivals), xc = wave::cross_correlation(r, w);
+  write_signals(out, w, plots);
+  write_line(out, L, arrivals, dl, r, plots);
+
+  FILE *f = std::fopen((out + ".velocity.csv").c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + out + ".velocity.csv");
+  std::fprintf(f, "method,V_m_per_s,time_s,distance_m,status,detail\n");
+  const char *wave_name = r.shear() ? "V_S" : "V_P";
+  std::vector<double> ok;
+  bool all = true;
+  for (const auto &m : {std::make_pair("p-p", pp), std::make_pair("dl-dt", dl), std::make_pair("xcorr", xc)}) {
+    const wave::Velocity &v = m.second;
+    if (v.ok) {
+      ok.push_back(v.V);
+      std::fprintf(f, "%s,%.9g,%.9g,%.9g,ok,%s\n", m.first, v.V, v.time, v.distance, v.detail.c_str());
+      std::printf("%s %-6s %10.4f m/s  (%s)\n", wave_name, m.first, v.V, v.detail.c_str());
+    } else {
+      all = false;
+      std::fprintf(f, "%s,,,%.9g,no answer,%s\n", m.first, v.distance, v.why.c_str());
+      std::printf("%s %-6s no answer: %s\n", wave_name, m.first, v.why.c_str());
+    }
+  }
+  if (ok.size() >= 2) {
+    const double lo = *std::min_element(ok.begin(), ok.end()), hi = *std::max_element(ok.begin(), ok.end());
+    double mean = 0;
+    for (double x : ok) mean += x / ok.size();
+    std::fprintf(f, "spread,%.9g,,,ok,(max - min) / mean of the methods with an answer\n", (hi - lo) / mean);
+    std::printf("spread between methods: %.2f %%\n", 100 * (hi - lo) / mean);
+  }
+  std::fclose(f);
+  return all ? 0 : 3;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  try {
+    const cli::Args a(argc, argv, {"run", "out"}, {"no-plot"});
+    if (a.help()) {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    return run(a);
+  } catch (const cli::UsageError &e) {
+    std::fprintf(stderr, "wave-velocity: %s\n%s", e.what(), usage);
+    return 2;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "wave-velocity: %s\n", e.what());
+    return 1;
+  }
+}
