@@ -56,5 +56,12 @@ foreach(tool wave-velocity wave-spectrum lattice-chain wave-plan force-distribut
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
 endforeach()
 
+# The ParaView index of the snapshots, checked with VTK's own XML reader.
+find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
+add_executable(vtk-series postproc/vtk_series.cpp)
+target_include_directories(vtk-series PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
+target_link_libraries(vtk-series PRIVATE ${VTK_LIBRARIES})
+target_compile_options(vtk-series PRIVATE -Wall -Wextra)
+
 enable_testing()
 add_subdirectory(tests)

@@ -9,7 +9,7 @@
 
 #include "common/cli.h"
 #include "common/plot.h"
-#include "common/table_reader.h"
+#include "common/csv_reader.h"
 #include "wave/analytic.h"
 
 namespace {
@@ -54,10 +54,10 @@ int run(const cli::Args &a) {
   std::fprintf(g, "label,contacts,mean_N,S_q,N_T1,fraction_above_N_T1\n");
   std::string plots;
   for (std::size_t s = 0; s < states.size(); ++s) {
-    const auto rows = table::read(states[s] + ".forces.csv", 1, 1);
+    const csv::Table rows(states[s] + ".forces.csv");
     std::vector<double> N;
-    for (const auto &r : rows)
-      if (r[0] > 0) N.push_back(r[0]);
+    for (std::size_t i = 0; i < rows.rows(); ++i)
+      if (rows.number(i, "N") > 0) N.push_back(rows.number(i, "N"));
     if (N.empty()) throw std::runtime_error(states[s] + ".forces.csv: no positive contact force");
     std::sort(N.begin(), N.end());
     double mean = 0;

@@ -81,7 +81,8 @@ int run(const cli::Args &a) {
   const wave::WallSignals w = wave::read_walls(r);
   const wave::LineTraces L = wave::read_line(r);
   std::vector<wave::Arrival> arrivals;
-  const wave::Velocity pp = wave::peak_to_peak(r, w), dl = wave::line_slope(r, L, arrivals), xc = wave::cross_correlation(r, w);
+  const wave::Velocity pp = wave::peak_to_peak(r, w), xc = wave::cross_correlation(r, w);
+  const wave::Velocity dl = wave::line_slope(r, L, arrivals, pp.ok ? pp.V : 0.0);
   write_signals(out, w, plots);
   write_line(out, L, arrivals, dl, r, plots);
 

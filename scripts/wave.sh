@@ -4,15 +4,17 @@
 # vtk-series). A run whose results exist is kept (resumable).
 #   scripts/wave.sh --state PREFIX --packing fcc|random --S_q M --sigma PA --out PREFIX
 #                   [--direction x|z] [--dt 1e-8] [--np 1] [--f 2e4] [--A 1e-8] [--pulse cosine|hann]
-#                   [--cycles 3] [--vtk-dt 1e-5 (0: none)] [--mu 0.2]
+#                   [--cycles 3] [--vtk-dt 1e-5 (0: none)] [--mu 0.2] [--reseat-steps N]
+# Random states were saved on primitive walls: they are first re-seated on the wave deck's mesh walls
+# (--reseat-steps damped steps, default 10000 for random, 0 for FCC, whose restart carries its meshes).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
-state=; packing=; S_q=; sigma=; out=; direction=x; dt=1e-8; np=1; f=2e4; A=1e-8; pulse=cosine; cycles=3; vtk_dt=1e-5; mu=0.2
+state=; packing=; S_q=; sigma=; out=; direction=x; dt=1e-8; np=1; f=2e4; A=1e-8; pulse=cosine; cycles=3; vtk_dt=1e-5; mu=0.2; reseat=
 while [ $# -gt 0 ]; do
   case $1 in
     --state) state=$2 ;; --packing) packing=$2 ;; --S_q) S_q=$2 ;; --sigma) sigma=$2 ;; --out) out=$2 ;;
     --direction) direction=$2 ;; --dt) dt=$2 ;; --np) np=$2 ;; --f) f=$2 ;; --A) A=$2 ;; --pulse) pulse=$2 ;;
-    --cycles) cycles=$2 ;; --vtk-dt) vtk_dt=$2 ;; --mu) mu=$2 ;;
+    --cycles) cycles=$2 ;; --vtk-dt) vtk_dt=$2 ;; --mu) mu=$2 ;; --reseat-steps) reseat=$2 ;;
     -h|--help) sed -n 2,8p "$0"; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
@@ -22,6 +24,8 @@ for v in state packing S_q sigma out; do [ -n "${!v}" ] || die "--${v} is requir
 [ -f "$state.restart" ] || die "--state: no saved state $state.restart (prepare it first)"
 for v in S_q sigma dt f A mu vtk_dt; do is_number "${!v}" || die "--${v//_/-}: '${!v}' is not a number"; done
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
+[ -n "$reseat" ] || { [ "$packing" = random ] && reseat=10000 || reseat=0; }
+[[ $reseat =~ ^[0-9]+$ ]] || die "--reseat-steps must be a non-negative integer, got '$reseat'"
 if [ -f "$out.velocity.csv" ] && [ -f "$out.cutoff.csv" ]; then echo "kept   $out"; exit 0; fi
 
 plan=$("$BUILD/wave-plan" --state "$state" --packing "$packing" --sigma "$sigma" --S_q "$S_q" --direction "$direction" \
@@ -32,7 +36,7 @@ echo "wave   $out: $direction-wave, V estimate $V_estimate m/s, $t_end s simulat
 run_liggghts "$np" "$out.log" "$DECKS/wave.liggghts" -var state "$state" -var out "$out" -var S_q "$S_q" \
   -var z_bottom "$z_bottom" -var z_top "$z_top" -var line_x "$line_x" -var line_y "$line_y" -var line_radius "$line_radius" \
   -var t_end "$t_end" -var dt "$dt" -var direction "$direction" -var f "$f" -var A "$A" -var pulse "$pulse" \
-  -var cycles "$cycles" -var vtk_dt "$vtk_dt" -var mu_wave "$mu"
+  -var cycles "$cycles" -var vtk_dt "$vtk_dt" -var mu_wave "$mu" -var reseat_steps "$reseat"
 [ "$vtk_dt" = 0 ] || "$BUILD/vtk-series" --run "$out" > /dev/null
 # a method without an answer (exit 3) is recorded in the CSV files, not a failure of the run
 "$BUILD/wave-velocity" --run "$out" || [ $? -eq 3 ]

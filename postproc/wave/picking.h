@@ -36,6 +36,7 @@ struct PeakRule {
   double ambiguity_ratio = 0.95;   // another peak this close in height ...
   double ambiguity_window = 0.0;   // ... within this time of the first is "multiple peaks" [s]
   double t_from = -HUGE_VAL;       // search window [s]
+  double t_to = HUGE_VAL;
 };
 
 // First local maximum of sign*y that reaches `fraction` of the largest sign*y after t_from.
@@ -49,7 +50,7 @@ inline Pick first_major_peak(const Series &s, int sign, const PeakRule &rule) {
   }
   double largest = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (s.t[i] >= rule.t_from) largest = std::fmax(largest, sign == 0 ? std::fabs(s.y[i]) : sign * s.y[i]);
+    if (s.t[i] >= rule.t_from && s.t[i] <= rule.t_to) largest = std::fmax(largest, sign == 0 ? std::fabs(s.y[i]) : sign * s.y[i]);
   if (!(largest > 0)) {
     p.why = sign == 0 ? "the signal is zero" : "no peak of the expected sign";
     return p;
@@ -57,6 +58,7 @@ inline Pick first_major_peak(const Series &s, int sign, const PeakRule &rule) {
   const double threshold = rule.fraction * largest;
   for (std::size_t i = 1; i + 1 < n; ++i) {
     if (s.t[i] < rule.t_from) continue;
+    if (s.t[i] > rule.t_to) break;
     const int sg = sign != 0 ? sign : (s.y[i] >= 0 ? 1 : -1);
     const double a = sg * s.y[i - 1], b = sg * s.y[i], c = sg * s.y[i + 1];
     if (!(b >= threshold && b >= a && b > c)) continue;
@@ -92,13 +94,15 @@ struct Velocity {
   std::string why, detail;
 };
 
-// V_P-P: first peak of the transmitter stress to the first major peak of the same sign at the receiver,
-// over the wall distance.
+// V_P-P: first peak of the transmitter stress (searched while the wall moves, up to 1.5 pulse durations:
+// later the reflections come back) to the first major peak of the same sign at the receiver, over the
+// wall distance. A receiver peak below 5 % of the transmitter peak is no clear arrival.
 inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
   Velocity v;
   v.distance = r.length();
   PeakRule rule;
   rule.ambiguity_window = 0.5 / r.f;
+  rule.t_to = 1.5 * r.T_pulse;
   const Pick T = first_major_peak(w.transmitter, 0, rule);
   if (!T.ok) {
     v.why = "transmitter: " + T.why;
@@ -106,9 +110,14 @@ inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
   }
   const int sign = T.value >= 0 ? 1 : -1;
   rule.t_from = T.t;
+  rule.t_to = HUGE_VAL;
   const Pick R = first_major_peak(w.receiver, sign, rule);
   if (!R.ok) {
     v.why = "receiver: " + R.why;
+    return v;
+  }
+  if (std::fabs(R.value) < 0.05 * std::fabs(T.value)) {
+    v.why = "no clear arrival at the receiver (peak " + std::to_string(R.value) + " Pa against " + std::to_string(T.value) + " Pa sent)";
     return v;
   }
   v.time = R.t - T.t;
@@ -132,7 +141,9 @@ struct Arrival {
 
 // V_dL/dt: least-squares slope of z against the arrival time of the displacement maxima of the spheres on
 // the line between 10 % and 90 % of the wall distance (Fig. 5). Displacements follow X: positive first.
-inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Arrival> &arrivals) {
+// With a velocity guess V_guess > 0 (the P-P value), a sphere at height z is searched only until the
+// reflection from the receiver can reach it, T_pulse + (2 L - z) / V_guess.
+inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Arrival> &arrivals, double V_guess = 0) {
   Velocity v;
   PeakRule rule;
   rule.ambiguity_window = 0.5 / r.f;
@@ -143,6 +154,7 @@ inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Ar
     if (rel < 0.1 || rel > 0.9) continue;
     ++candidates;
     Series s{L.t, L.u[k]};
+    if (V_guess > 0) rule.t_to = r.T_pulse + (2 * r.length() - (L.z[k] - r.z_bottom)) / V_guess;
     const Pick p = first_major_peak(s, 1, rule);
     if (!p.ok) {
       if (failed++ == 0) first_failure = "sphere " + std::to_string(L.id[k]) + ": " + p.why;
