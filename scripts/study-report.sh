@@ -38,6 +38,6 @@ dir=$1; packings=$2; roughness=$3; stresses=$4
     echo
     echo "![stresses](waves/$w.signals.png) ![line](waves/$w.line.png) ![spectrum](waves/$w.spectrum.png)"
     echo
-    [ -f "$dir/waves/$w.pvd" ] && echo "ParaView: open waves/$w.pvd (wave time in seconds)." && echo
+    if [ -f "$dir/waves/$w.pvd" ]; then echo "ParaView: open waves/$w.pvd (wave time in seconds)."; echo; fi
   done
 } > "$dir/report.md"

@@ -8,6 +8,13 @@ target_compile_options(test_rough_law PRIVATE -Wall -Wextra)
 add_test(NAME unit.rough_law COMMAND test_rough_law)
 set_tests_properties(unit.rough_law PROPERTIES LABELS unit)
 
+add_executable(test_wave unit/test_wave.cpp)
+target_include_directories(test_wave PRIVATE ${CMAKE_SOURCE_DIR}/postproc ${FFTW3_INCLUDE_DIR})
+target_link_libraries(test_wave PRIVATE rough_law ${FFTW3_LIBRARY} GTest::gtest_main)
+target_compile_options(test_wave PRIVATE -Wall -Wextra)
+add_test(NAME unit.wave COMMAND test_wave)
+set_tests_properties(unit.wave PROPERTIES LABELS unit)
+
 set(DECKS ${CMAKE_SOURCE_DIR}/decks)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(IN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/run_in_dir.sh)
@@ -185,3 +192,4 @@ set_tests_properties(preparation.rlp_looser_than_rdp PROPERTIES FIXTURES_REQUIRE
 set(RLP_RESUME ${WORK}/preparation.rlp_resume)
 add_test(NAME preparation.rlp_small.resume_identical COMMAND sh -c "rm -rf ${RLP_RESUME} && cp -r ${RLP_DIR} ${RLP_RESUME} && rm ${RLP_RESUME}/rlp_sigma1e5.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --out ${RLP_RESUME} > ${RLP_RESUME}/rerun.txt && grep -q 'kept ${RLP_RESUME}/rlp_sigma1e3' ${RLP_RESUME}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${RLP_DIR}/rlp_sigma1e5.summary.csv ${RLP_RESUME}/rlp_sigma1e5.summary.csv 0")
 set_tests_properties(preparation.rlp_small.resume_identical PROPERTIES FIXTURES_REQUIRED rlp_small LABELS preparation)
+add_subdirectory(wave)

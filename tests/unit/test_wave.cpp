@@ -1,0 +1,192 @@
+// Unit tests of the wave analysis against independent references: closed forms of the FCC lattice,
+// synthetic pulses with a known delay, transforms of signals with known spectra.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "wave/analytic.h"
+#include "wave/chain_dynamics.h"
+#include "wave/picking.h"
+#include "wave/pulse.h"
+#include "wave/spectrum.h"
+
+namespace {
+
+// Ideal FCC (all contacts alike, rotations at the macroscopic rotation gamma/2): the standard result
+// G = (k_N + k_T) / (sqrt 2 d) for shear on a cube face, V_S = d sqrt((k_N + k_T) / (2 m)), derived
+// independently of the layer chain in docs/wave_analytic.md. A long sample approaches it.
+TEST(FccAnalytic, LongWaveMatchesIdealLattice) {
+  wave::Material m;
+  const wave::FccChain k = wave::fcc_chain(m, 1e5, 20000);
+  const wave::LongWave lw = wave::fcc_long_wave(k);
+  const double d = k.geometry.d_out;
+  const wave::ContactStiffness c = wave::contact_at(m, m.D / 4, k.geometry.N_out);
+  const double geometric = 3.0 * c.N / d;  // pre-stress turning with the contact normals (docs)
+  const double V_ideal = d * std::sqrt((c.k_N + c.k_T + geometric) / (2.0 * m.mass()));
+  EXPECT_NEAR(lw.V_S / V_ideal, 1.0, 1e-4);
+  EXPECT_NEAR(lw.theta_per_gamma, 0.5, 1e-3);
+  // P-wave: M = 4 (k_N c^2 + (k_T + N/d)(1 - c^2)) h / d_xy^2 with c^2 = 1/2
+  const double V_P_ideal = d * std::sqrt((c.k_N + c.k_T + 2.0 * c.N / d) / m.mass());
+  EXPECT_NEAR(lw.V_P / V_P_ideal, 1.0, 1e-4);
+}
+
+// The layer chain without walls is a periodic lattice: its acoustic branch at small k gives the long-wave
+// velocity, and a uniform shear strain with theta = theta_per_gamma gamma is in equilibrium.
+TEST(FccChain, UniformShearIsStatic) {
+  wave::Material m;
+  m.S_q = 1e-6;
+  const wave::FccChain k = wave::fcc_chain(m, 3e5, 200);
+  const wave::LongWave lw = wave::fcc_long_wave(k);
+  wave::ChainState s(k.layers);
+  const double gamma = 1e-7;
+  for (int n = 0; n < k.layers; ++n) {
+    s.u[n] = gamma * (k.geometry.z_first + n * k.geometry.h);
+    s.theta[n] = lw.theta_per_gamma * gamma;
+  }
+  wave::ChainLoads loads;
+  wave::chain_loads(k, true, s, 0.0, loads);
+  const double F_scale = k.K_x * gamma * k.geometry.h;
+  for (int n = 1; n + 1 < k.layers; ++n) {
+    EXPECT_NEAR(loads.F[n] / F_scale, 0.0, 1e-9) << "layer " << n;
+    EXPECT_NEAR(loads.M[n] / (F_scale * k.r), 0.0, 1e-9) << "layer " << n;
+  }
+}
+
+TEST(RandomAnalytic, AffineIsotropicModuli) {
+  // With k_T = 0 the affine isotropic packing has G / K = 3/5 (Poisson's ratio 1/4); with the paper's k_T
+  // G = C_N phi (2 k_N + 3 k_T) / (10 pi D).
+  wave::Material m;
+  const wave::RandomAnalytic r = wave::random_isotropic(m, 1e5, 0.6, 6.0);
+  const double phi = 1 / 1.6;
+  EXPECT_NEAR(r.G, 6.0 * phi * (2 * r.k_N + 3 * r.k_T) / (10 * M_PI * m.D), 1e-9 * r.G);
+  // central forces only (k_T = 0): the affine isotropic packing has Poisson's ratio 1/4, G / K = 3/5
+  const double G_central = 6.0 * phi * 2 * r.k_N / (10 * M_PI * m.D);
+  EXPECT_NEAR(G_central / r.K, 0.6, 1e-12);
+  // mean contact force from the Love-Weber trace: sigma' = C_N phi N / (pi D^2)
+  EXPECT_NEAR(6.0 * phi * r.N / (M_PI * m.D * m.D), 1e5, 1e-6);
+  EXPECT_THROW(wave::random_isotropic(m, -1.0, 0.6, 6.0), std::invalid_argument);
+}
+
+wave::WallSignals synthetic(double delay, double gain, double record_dt, double t_end, double f = 2e4) {
+  wave::Pulse p;
+  p.f = f;
+  wave::WallSignals w;
+  w.record_dt = record_dt;
+  for (double t = 0; t <= t_end; t += record_dt) {
+    // the transmitted stress of the paper's pulse ~ -velocity of the wall
+    const double v = t <= p.duration() ? std::sin(2 * M_PI * f * t) : 0.0;
+    const double tr = t - delay;
+    const double vr = (tr >= 0 && tr <= p.duration()) ? std::sin(2 * M_PI * f * tr) : 0.0;
+    w.input.t.push_back(t), w.input.y.push_back(p.X(t));
+    w.transmitter.t.push_back(t), w.transmitter.y.push_back(-1000 * v);
+    w.receiver.t.push_back(t), w.receiver.y.push_back(-1000 * gain * vr);
+  }
+  return w;
+}
+
+TEST(Picking, PeakToPeakReturnsTheDelay) {
+  wave::RunInfo r;
+  r.direction = "x";
+  r.f = 2e4;
+  r.T_pulse = 5e-5;
+  r.z_bottom = 0;
+  r.z_top = 0.1;
+  for (double delay : {1.234567e-4, 3.5e-4}) {
+    const wave::WallSignals w = synthetic(delay, 0.7, 1e-7, delay + 2e-4);
+    const wave::Velocity v = wave::peak_to_peak(r, w);
+    ASSERT_TRUE(v.ok) << v.why;
+    EXPECT_NEAR(v.time, delay, 1e-9);  // parabolic refinement: far below the 1e-7 s sampling
+    const wave::Velocity x = wave::cross_correlation(r, w);
+    ASSERT_TRUE(x.ok) << x.why;
+    EXPECT_NEAR(x.time, delay, 2e-9);
+  }
+}
+
+TEST(Picking, ReportsInsteadOfGuessing) {
+  wave::RunInfo r;
+  r.direction = "x";
+  r.f = 2e4;
+  r.T_pulse = 5e-5;
+  r.z_top = 0.1;
+  // nothing arrives
+  wave::WallSignals w = synthetic(1e-4, 0.0, 1e-7, 3e-4);
+  EXPECT_FALSE(wave::peak_to_peak(r, w).ok);
+  EXPECT_FALSE(wave::cross_correlation(r, w).ok);
+  // a receiver with two equal peaks of the same sign a third of a period apart
+  w = synthetic(1e-4, 1.0, 1e-7, 3e-4);
+  for (std::size_t i = 0; i < w.receiver.t.size(); ++i) {
+    const double t = w.receiver.t[i];
+    w.receiver.y[i] = -1000 * (std::exp(-std::pow((t - 1.2e-4) / 3e-6, 2)) + std::exp(-std::pow((t - 1.35e-4) / 3e-6, 2)));
+  }
+  const wave::Velocity v = wave::peak_to_peak(r, w);
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.why.find("multiple peaks"), std::string::npos) << v.why;
+  // a record that ends before the receiver peak has passed
+  w = synthetic(1e-4, 1.0, 1e-7, 1.1e-4);
+  EXPECT_FALSE(wave::peak_to_peak(r, w).ok);
+}
+
+TEST(Spectrum, KnownTransforms) {
+  // a cosine on a bin: |X_k0| = n/2
+  const std::size_t n = 1024, k0 = 37;
+  std::vector<double> y(n);
+  for (std::size_t j = 0; j < n; ++j) y[j] = std::cos(2 * M_PI * k0 * j / n);
+  const auto X = wave::real_fft(y, n);
+  EXPECT_NEAR(std::abs(X[k0]), n / 2.0, 1e-9);
+  EXPECT_NEAR(std::abs(X[k0 + 3]), 0.0, 1e-9);
+  // a Gaussian: continuous transform sqrt(pi) s exp(-(pi s f)^2)
+  const double dt = 1e-7, s = 5e-6, t0 = 1e-4;
+  std::vector<double> g;
+  for (double t = 0; t < 4e-4; t += dt) g.push_back(std::exp(-std::pow((t - t0) / s, 2)));
+  const wave::Spectrum G = wave::amplitude_spectrum(g, dt, 8 * g.size());
+  for (std::size_t k = 1; k < G.f.size() && G.f[k] < 1e5; k += 50)
+    EXPECT_NEAR(G.amplitude[k], std::sqrt(M_PI) * s * std::exp(-std::pow(M_PI * s * G.f[k], 2)), 1e-9 * s) << G.f[k];
+  // correlation by FFT against the direct sum
+  std::vector<double> a(200), b(200);
+  for (int i = 0; i < 200; ++i) a[i] = std::sin(0.1 * i) * std::exp(-0.01 * i), b[i] = std::cos(0.07 * i);
+  const auto c = wave::correlate(a, b);
+  for (int k : {0, 5, 77, 199}) {
+    double direct = 0;
+    for (int i = 0; i + k < 200; ++i) direct += a[i] * b[i + k];
+    EXPECT_NEAR(c[k], direct, 1e-9);
+  }
+}
+
+TEST(Spectrum, CutoffOfAKnownLowPass) {
+  // receiver = transmitter through an ideal first-order low pass |H| = 1 / sqrt(1 + (f/fc)^2): the gain
+  // falls below 0.1 of its pass-band level where sqrt(1 + (f/fc)^2) = 10 sqrt(1 + (f_pb/fc)^2)
+  wave::Spectrum T, R;
+  const double fc = 3e4, f0 = 2e4;
+  for (double f = 0; f <= 1e6; f += 100) {
+    T.f.push_back(f), R.f.push_back(f);
+    T.amplitude.push_back(1.0);
+    R.amplitude.push_back(1.0 / std::sqrt(1 + std::pow(f / fc, 2)));
+  }
+  const wave::Gain g = wave::gain_factor(T, R, f0);
+  ASSERT_TRUE(g.resolved) << g.why;
+  const double pass = 1.0 / std::sqrt(1 + std::pow(0.5 * f0 / fc, 2));  // median over [0.25 f0, 0.75 f0]
+  EXPECT_NEAR(g.pass_band, pass, 1e-3);
+  EXPECT_NEAR(g.cutoff, fc * std::sqrt(std::pow(1.0 / (0.1 * g.pass_band), 2) - 1), 100);
+  // a flat gain has no cut-off in the band
+  const wave::Gain flat = wave::gain_factor(T, T, f0);
+  EXPECT_FALSE(flat.resolved);
+}
+
+TEST(Pulse, StartsAndEndsAtRest) {
+  for (const char *shape : {"cosine", "hann"}) {
+    wave::Pulse p;
+    p.shape = shape;
+    const double T = p.duration(), h = 1e-9;
+    EXPECT_NEAR(p.X(0), 0.0, 1e-20);
+    EXPECT_NEAR(p.X(T), 0.0, 1e-15 * p.A / 1e-8);
+    EXPECT_NEAR((p.X(h) - p.X(0)) / h, 0.0, 1e-5);
+    EXPECT_NEAR((p.X(T) - p.X(T - h)) / h, 0.0, 1e-5);
+  }
+  wave::Pulse p;
+  EXPECT_NEAR(p.X(p.duration() / 2), 2 * p.A, 1e-20);  // 2A peak (paper: 20 nm)
+  p.shape = "square";
+  EXPECT_THROW(p.check(), std::invalid_argument);
+}
+
+}  // namespace
