@@ -1,29 +1,32 @@
 #!/usr/bin/env bash
-# The main job (README quick start): installs what is missing, builds, and runs the contact demo:
-# the rough normal law through LIGGGHTS (sphere-sphere and sphere-wall, S_q = 0, 0.5, 1 um) printed
-# against the analytic law of contact_models/rough_law.h, and the tangential stiffness ratio.
+# The main job (README quick start): installs what is missing, builds, and runs a small version of the
+# study: a reduced FCC lattice (4 x 4 x 40 layers) with S_q = 0 and 1 um at sigma' = 0.1 and 1 MPa, an
+# S-wave through each (the paper's pulse), and V_S by P-P and dL/dt printed against the analytic
+# references: the layer chain (same lattice and pulse, dispersion included; hold 0.5 %) and the
+# long-wave lattice value. A few minutes on 2 cores; the report is build/main-job/report.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/build.sh"
 bin=$root/build
-decks=$root/decks
 work=$root/build/main-job
-mkdir -p "$work" && cd "$work"
-run() { "$bin/liggghts-rough" -log "$1.log" -echo none -in "$2" -var deckdir "$decks" "${@:3}" > "$1.screen" 2>&1 ||
-        { echo "LIGGGHTS failed, see $work/$1.log"; tail -5 "$1.screen"; exit 1; }; }
-for S_q in 0 0.5e-6 1e-6; do
-  for partner in sphere wall_primitive; do
-    law_partner=sphere; [ "$partner" = sphere ] || law_partner=wall
-    echo "== normal force, S_q = $S_q m per surface, partner: $partner (paper's material, D = 2.54 mm)"
-    run "normal_${S_q}_${partner}" "$decks/contact_normal_sweep.liggghts" -var S_q "$S_q" -var partner "$partner" \
-        -var delta_max 1e-4 -var n_points 25 -var out "normal_${S_q}_${partner}.txt"
-    stages=3; [ "$S_q" = 0 ] && stages=1
-    "$bin/rough-law" check-normal --S_q "$S_q" --partner "$law_partner" --file "normal_${S_q}_${partner}.txt" \
-        --stages-required "$stages" --show-every 4
+layers=40; roughness="0 1e-6"; stresses="1e5 1e6"; dt=2e-8
+LIGGGHTS_ROUGH_BUILD=$bin bash "$root/scripts/study.sh" --out "$work" --packings fcc --S_q "$roughness" \
+  --sigma "$stresses" --layers-z "$layers" --dt "$dt" --vtk-dt 2e-5 --np "${NP:-1}"
+echo
+echo "== V_S of the reduced FCC lattice ($layers layers) against the analytic references"
+printf "%-8s %-9s | %-22s | %-22s | %s\n" "S_q [m]" "sigma'" "V_S,P-P  (chain)  [m/s]" "V_S,dL/dt (chain) [m/s]" "long-wave [m/s]"
+status=0
+for S_q in $roughness; do
+  for sigma in $stresses; do
+    run=$work/waves/fcc_Sq${S_q}_sigma$sigma; chain=$work/chain_Sq${S_q}_sigma$sigma
+    long=$("$bin/lattice-chain" --S_q "$S_q" --sigma "$sigma" --layers-z $layers --dt $dt --out "$chain" | awk '/long-wave/ { print $12 }')
+    "$bin/wave-velocity" --run "$chain" --no-plot > /dev/null
+    v() { awk -F, -v m="$2" '$1 == m && $5 == "ok" { print $2 }' "$1.velocity.csv"; }
+    line=$(awk -v a="$(v "$run" p-p)" -v b="$(v "$chain" p-p)" -v c="$(v "$run" dl-dt)" -v d="$(v "$chain" dl-dt)" -v l="$long" \
+      'BEGIN { e1 = 100 * (a / b - 1); e2 = 100 * (c / d - 1); ok = (e1 < 0.5 && e1 > -0.5 && e2 < 0.5 && e2 > -0.5)
+               printf "%8.2f (%8.2f) %+6.3f%% | %8.2f (%8.2f) %+6.3f%% | %8.2f  %s", a, b, e1, c, d, e2, l, ok ? "ok" : "OFF"; exit !ok }') || status=1
+    printf "%-8s %-9s | %s\n" "$S_q" "$sigma" "$line"
   done
-  "$bin/rough-law" stages --S_q "$S_q" | sed 's/^/   law: /'
 done
-echo "== tangential: shear at constant overlap 1 um, S_q = 1 um, mu = 0.2"
-run tangential "$decks/contact_tangential_shear.liggghts" -var out tangential.txt
-"$bin/rough-law" check-tangential --S_q 1e-6 --mu 0.2 --file tangential.txt
-echo "Files in $work"
+echo "report: $work/report.md; ParaView: $work/waves/*.pvd"
+exit $status
