@@ -2,6 +2,7 @@
 // decks/wave.liggghts wrote (dump custom/vtk) with VTK's XML reader, checks that each holds the spheres and
 // the displacement, and writes PREFIX.pvd with the physical wave time t = (step - step0) dt of each file,
 // so that ParaView's time slider shows seconds. A truncated or unreadable snapshot is an error.
+#include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
@@ -27,6 +28,7 @@ int run(const cli::Args &a) {
   namespace fs = std::filesystem;
   const std::string prefix = a.text("run"), out = a.text("out", prefix + ".pvd");
   const wave::RunInfo r = wave::read_info(prefix);
+  vtkObject::GlobalWarningDisplayOff();  // a bad file is reported below, by name, instead of VTK's trace
   const fs::path base(prefix);
   const fs::path dir = base.has_parent_path() ? base.parent_path() : fs::path(".");
   const std::string stem = base.filename().string() + "_";

@@ -4,12 +4,12 @@
 # vtk-series). A run whose results exist is kept (resumable).
 #   scripts/wave.sh --state PREFIX --packing fcc|random --S_q M --sigma PA --out PREFIX
 #                   [--direction x|z] [--dt 1e-8] [--np 1] [--f 2e4] [--A 1e-8] [--pulse cosine|hann]
-#                   [--cycles 3] [--vtk-dt 1e-5 (0: none)] [--mu 0.2] [--reseat-steps N]
+#                   [--cycles 3] [--vtk-dt S|auto (0: none)] [--mu 0.2] [--reseat-steps N]
 # Random states were saved on primitive walls: they are first re-seated on the wave deck's mesh walls
 # (--reseat-steps damped steps, default 10000 for random, 0 for FCC, whose restart carries its meshes).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
-state=; packing=; S_q=; sigma=; out=; direction=x; dt=1e-8; np=1; f=2e4; A=1e-8; pulse=cosine; cycles=3; vtk_dt=1e-5; mu=0.2; reseat=
+state=; packing=; S_q=; sigma=; out=; direction=x; dt=1e-8; np=1; f=2e4; A=1e-8; pulse=cosine; cycles=3; vtk_dt=auto; mu=0.2; reseat=
 while [ $# -gt 0 ]; do
   case $1 in
     --state) state=$2 ;; --packing) packing=$2 ;; --S_q) S_q=$2 ;; --sigma) sigma=$2 ;; --out) out=$2 ;;
@@ -22,7 +22,7 @@ while [ $# -gt 0 ]; do
 done
 for v in state packing S_q sigma out; do [ -n "${!v}" ] || die "--${v} is required (see --help)"; done
 [ -f "$state.restart" ] || die "--state: no saved state $state.restart (prepare it first)"
-for v in S_q sigma dt f A mu vtk_dt; do is_number "${!v}" || die "--${v//_/-}: '${!v}' is not a number"; done
+for v in S_q sigma dt f A mu; do is_number "${!v}" || die "--${v//_/-}: '${!v}' is not a number"; done
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
 [ -n "$reseat" ] || { [ "$packing" = random ] && reseat=10000 || reseat=0; }
 [[ $reseat =~ ^[0-9]+$ ]] || die "--reseat-steps must be a non-negative integer, got '$reseat'"
@@ -31,6 +31,13 @@ if [ -f "$out.velocity.csv" ] && [ -f "$out.cutoff.csv" ]; then echo "kept   $ou
 plan=$("$BUILD/wave-plan" --state "$state" --packing "$packing" --sigma "$sigma" --S_q "$S_q" --direction "$direction" \
        --f "$f" --pulse "$pulse" --cycles "$cycles") || die "cannot plan the wave run for $state"
 eval "$plan"
+# VTK snapshots: every 1e-5 s (5 per period of the paper's pulse), coarser for large samples so that a run
+# writes at most about 150 MB of snapshots (binary .vtu: about 90 bytes per sphere).
+spheres=$(awk 'NR == 4 { print $1 }' "$state.atoms.dump")
+if [ "$vtk_dt" = auto ]; then
+  vtk_dt=$(awk -v t="$t_end" -v n="$spheres" 'BEGIN { d = t * n * 90 / 1.5e8; printf "%.3g", (d > 1e-5 ? d : 1e-5) }')
+fi
+is_number "$vtk_dt" || die "--vtk-dt: '$vtk_dt' is not a number (or auto)"
 mkdir -p "$(dirname "$out")"
 echo "wave   $out: $direction-wave, V estimate $V_estimate m/s, $t_end s simulated in steps of $dt s"
 run_liggghts "$np" "$out.log" "$DECKS/wave.liggghts" -var state "$state" -var out "$out" -var S_q "$S_q" \
