@@ -57,3 +57,8 @@ endforeach()
 # Bad input to the postprocessors and the wave script: a clear message and a non-zero exit.
 add_test(NAME bad_input.wave_postproc COMMAND ${WAVE_TESTS}/bad_wave_input.sh ${CMAKE_BINARY_DIR} ${WAVE_WORK}/bad_input ${PWAVE}/p)
 set_tests_properties(bad_input.wave_postproc PROPERTIES FIXTURES_REQUIRED pwave LABELS "bad_input;wave")
+
+# LIGGGHTS' domain decomposition: an S-wave with 2 MPI ranks gives the serial V_S (0.01 %; measured: equal to
+# 7 digits on the 40-layer lattice).
+add_test(NAME wave.mpi_equals_serial COMMAND sh -c "rm -f ${PWAVE}/s_np* && for np in 1 2; do ${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/wave.sh --state ${PWAVE}/fcc_Sq0_sigma1e5 --packing fcc --S_q 0 --sigma 1e5 --dt 2e-8 --vtk-dt 0 --np $np --out ${PWAVE}/s_np$np > /dev/null || exit 1; done && for m in p-p dl-dt; do a=$(${WAVE_TESTS}/velocity_of.sh ${PWAVE}/s_np1.velocity.csv $m) && b=$(${WAVE_TESTS}/velocity_of.sh ${PWAVE}/s_np2.velocity.csv $m) && awk -v a=$a -v b=$b -v m=$m 'BEGIN { d = a / b - 1; printf \"%s: serial %.6f, 2 ranks %.6f m/s\\n\", m, a, b; exit (d > 1e-4 || d < -1e-4) }' || exit 1; done")
+set_tests_properties(wave.mpi_equals_serial PROPERTIES FIXTURES_REQUIRED pwave LABELS wave)
