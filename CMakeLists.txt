@@ -56,6 +56,14 @@ foreach(tool wave-velocity wave-spectrum lattice-chain wave-plan force-distribut
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
 endforeach()
 
+# Critical time step from the system's highest eigenfrequency (Eigen + Spectra, header-only).
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
+add_executable(critical-timestep postproc/critical_timestep.cpp)
+target_include_directories(critical-timestep PRIVATE ${CMAKE_SOURCE_DIR}/postproc ${SPECTRA_INCLUDE_DIR})
+target_link_libraries(critical-timestep PRIVATE rough_law Eigen3::Eigen)
+target_compile_options(critical-timestep PRIVATE -Wall -Wextra)
+
 # The ParaView index of the snapshots, checked with VTK's own XML reader.
 find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
 add_executable(vtk-series postproc/vtk_series.cpp)

@@ -9,6 +9,7 @@
 
 #include "common/cli.h"
 #include "common/dump_reader.h"
+#include "packing/state_files.h"
 #include "packing/state_measures.h"
 
 namespace {
@@ -24,24 +25,6 @@ and kinetic energy ratio below --max-ke-ratio (default 1e-4). Rattlers: fewer th
 contacts (default 2; 4 is the frictionless criterion), removed repeatedly. Exit 0 ok, 1 check failed, 2 bad input.
 )";
 
-std::map<std::string, double> read_walls(const std::string &path) {
-  std::ifstream in(path);
-  if (!in) throw dump::FormatError(path + ": cannot open file");
-  std::map<std::string, double> v;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream s(line);
-    std::string key;
-    double value;
-    if (!(s >> key >> value)) throw dump::FormatError(path + ":" + std::to_string(n) + ": expected 'key value'");
-    v[key] = value;
-  }
-  for (const char *key : {"lx", "ly", "z_bottom", "z_top"})
-    if (!v.count(key)) throw dump::FormatError(path + ": missing '" + key + "'");
-  return v;
-}
-
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -49,30 +32,11 @@ int main(int argc, char **argv) {
     const cli::Args a(argc, argv, {"state", "sigma", "tolerance", "max-unbalanced", "max-ke-ratio", "summary", "forces", "label", "rattler-contacts"});
     if (a.help()) return std::fputs(usage, stdout), 0;
     const std::string prefix = a.text("state");
-    const auto walls_txt = read_walls(prefix + ".walls.txt");
-    const packing::Box box{walls_txt.at("lx"), walls_txt.at("ly"), walls_txt.at("z_bottom"), walls_txt.at("z_top")};
-
-    const dump::Frame atoms = dump::read(prefix + ".atoms.dump").back();
-    std::vector<packing::Particle> particles;
-    const int id = atoms.column("id"), x = atoms.column("x"), vx = atoms.column("vx"), r = atoms.column("radius"), m = atoms.column("mass");
-    for (const auto &row : atoms.atoms)
-      particles.push_back({static_cast<long>(row[id]), {row[x], row[x + 1], row[x + 2]}, {row[vx], row[vx + 1], row[vx + 2]}, row[r], row[m]});
-
-    const dump::Frame contacts = dump::read(prefix + ".contacts.dump").back();
-    if (contacts.columns.size() != 13) throw dump::FormatError(prefix + ".contacts.dump: expected 13 columns (save_state.liggghts)");
-    std::vector<packing::PairContact> pairs;
-    for (const auto &c : contacts.atoms)
-      pairs.push_back({static_cast<long>(c[6]), static_cast<long>(c[7]), {c[0], c[1], c[2]}, {c[3], c[4], c[5]}, {c[9], c[10], c[11]}, c[12]});
-
-    // Wall contacts: particles with a non-zero stored wall force; overlap from the wall heights.
-    std::vector<packing::WallContact> walls;
-    const int fw = atoms.column("v_wall_fx");
-    for (const auto &row : atoms.atoms) {
-      const double f[3] = {row[fw], row[fw + 1], row[fw + 2]};
-      if (f[0] == 0.0 && f[1] == 0.0 && f[2] == 0.0) continue;
-      const double gap = std::min(row[x + 2] - box.z_bottom, box.z_top - row[x + 2]);
-      walls.push_back({static_cast<long>(row[id]), {f[0], f[1], f[2]}, row[r] - gap});
-    }
+    const packing::SavedState st = packing::read_saved_state(prefix);
+    const packing::Box &box = st.box;
+    const auto &particles = st.particles;
+    const auto &pairs = st.pairs;
+    const auto &walls = st.walls;
 
     const int rattler_contacts = static_cast<int>(a.number("rattler-contacts", 2.0, 0.0, 12.0));
     const packing::StateMeasures s = packing::measure_state(particles, pairs, walls, box, rattler_contacts);

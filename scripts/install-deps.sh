@@ -11,6 +11,7 @@ packages=(
   cmake g++ make                    # build
   libgtest-dev                      # unit tests
   gnuplot-nox                       # PNG figures of the postprocessors (pngcairo)
+  libeigen3-dev libspectra-dev      # sparse stiffness matrix and its largest eigenvalue (critical time step)
 )
 
 missing=()

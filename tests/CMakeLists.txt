@@ -15,6 +15,13 @@ target_compile_options(test_wave PRIVATE -Wall -Wextra)
 add_test(NAME unit.wave COMMAND test_wave)
 set_tests_properties(unit.wave PROPERTIES LABELS unit)
 
+add_executable(test_critical_timestep unit/test_critical_timestep.cpp)
+target_include_directories(test_critical_timestep PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
+target_link_libraries(test_critical_timestep PRIVATE Eigen3::Eigen GTest::gtest_main)
+target_compile_options(test_critical_timestep PRIVATE -Wall -Wextra)
+add_test(NAME unit.critical_timestep COMMAND test_critical_timestep)
+set_tests_properties(unit.critical_timestep PROPERTIES LABELS unit)
+
 set(DECKS ${CMAKE_SOURCE_DIR}/decks)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(IN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/run_in_dir.sh)
@@ -193,3 +200,9 @@ set(RLP_RESUME ${WORK}/preparation.rlp_resume)
 add_test(NAME preparation.rlp_small.resume_identical COMMAND sh -c "rm -rf ${RLP_RESUME} && cp -r ${RLP_DIR} ${RLP_RESUME} && rm ${RLP_RESUME}/rlp_sigma1e5.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --out ${RLP_RESUME} > ${RLP_RESUME}/rerun.txt && grep -q 'kept ${RLP_RESUME}/rlp_sigma1e3' ${RLP_RESUME}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${RLP_DIR}/rlp_sigma1e5.summary.csv ${RLP_RESUME}/rlp_sigma1e5.summary.csv 0")
 set_tests_properties(preparation.rlp_small.resume_identical PROPERTIES FIXTURES_REQUIRED rlp_small LABELS preparation)
 add_subdirectory(wave)
+
+# --- Critical time step of the paper-scale FCC sample at 10 MPa from its eigenfrequencies: the paper
+# reports 7e-7 s from its eigenmode analysis (one significant digit: held within 6.5e-7 .. 7.5e-7 s).
+set(CRIT ${WORK}/stability.fcc_paper)
+add_test(NAME stability.fcc_paper_critical_dt COMMAND sh -c "rm -rf ${CRIT} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${CRIT} --S_q 0 --sigma 1e7 --layers-z 200 > /dev/null && $<TARGET_FILE:critical-timestep> --state ${CRIT}/fcc_Sq0_sigma1e7 --csv ${CRIT}/dt.csv && awk -F, 'NR == 2 { printf \"critical time step %.4g s (paper: 7e-7 s)\\n\", $6; exit !($6 > 6.5e-7 && $6 < 7.5e-7) }' ${CRIT}/dt.csv")
+set_tests_properties(stability.fcc_paper_critical_dt PROPERTIES LABELS stability)

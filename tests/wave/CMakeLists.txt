@@ -62,3 +62,8 @@ set_tests_properties(bad_input.wave_postproc PROPERTIES FIXTURES_REQUIRED pwave 
 # 7 digits on the 40-layer lattice).
 add_test(NAME wave.mpi_equals_serial COMMAND sh -c "rm -f ${PWAVE}/s_np* && for np in 1 2; do ${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/wave.sh --state ${PWAVE}/fcc_Sq0_sigma1e5 --packing fcc --S_q 0 --sigma 1e5 --dt 2e-8 --vtk-dt 0 --np $np --out ${PWAVE}/s_np$np > /dev/null || exit 1; done && for m in p-p dl-dt; do a=$(${WAVE_TESTS}/velocity_of.sh ${PWAVE}/s_np1.velocity.csv $m) && b=$(${WAVE_TESTS}/velocity_of.sh ${PWAVE}/s_np2.velocity.csv $m) && awk -v a=$a -v b=$b -v m=$m 'BEGIN { d = a / b - 1; printf \"%s: serial %.6f, 2 ranks %.6f m/s\\n\", m, a, b; exit (d > 1e-4 || d < -1e-4) }' || exit 1; done")
 set_tests_properties(wave.mpi_equals_serial PROPERTIES FIXTURES_REQUIRED pwave LABELS wave)
+
+# A time step above the critical one (1.5e-6 s for this state, critical-timestep) is caught by the deck's
+# stability guard: the run stops with a message naming the cause, and wave.sh exits with 3.
+add_test(NAME wave.unstable_step_stops COMMAND sh -c "${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/wave.sh --state ${PWAVE}/fcc_Sq0_sigma1e5 --packing fcc --S_q 0 --sigma 1e5 --dt 2e-6 --vtk-dt 0 --out ${PWAVE}/unstable > ${PWAVE}/unstable.txt 2>&1; rc=$?; cat ${PWAVE}/unstable.txt; [ $rc -eq 3 ] && grep -q 'unstable integration' ${PWAVE}/unstable.txt && ! test -f ${PWAVE}/unstable.velocity.csv")
+set_tests_properties(wave.unstable_step_stops PROPERTIES FIXTURES_REQUIRED pwave LABELS wave)

@@ -1,0 +1,127 @@
+// critical-timestep: the critical time step of velocity Verlet for a saved state, 2 / omega_max, from the
+// highest eigenfrequency of the linearised contact network (stability/system_matrix.h; translations and
+// rotations, k_N and k_T of each contact at its current overlap, walls included), by Lanczos iteration
+// (Spectra) on the sparse mass-normalised stiffness. Compared with the simple estimates sqrt(m / k_max)
+// and the Rayleigh time. Writes one CSV row (--csv).
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymEigsSolver.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "common/cli.h"
+#include "packing/state_files.h"
+#include "rough_law.h"
+#include "stability/system_matrix.h"
+
+namespace {
+
+const char *usage =
+    "usage: critical-timestep --state PREFIX [--S_q M] [--G_p PA] [--nu_p NU] [--rho_p KG_M3] [--csv FILE]\n"
+    "                         [--tangential-ratio R]\n"
+    "  Highest eigenfrequency of the saved state's contact network (6 DOF per sphere, walls included) and\n"
+    "  the critical time step 2/omega_max of velocity Verlet, beside sqrt(m/k_max) and the Rayleigh time.\n"
+    "  Material: the paper's (G_p 25 GPa, nu_p 0.2, rho_p 2230 kg/m^3); S_q of the spheres and walls.\n";
+
+int run(const cli::Args &a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string prefix = a.text("state");
+  const double S_q = a.number("S_q", 0.0, 0.0, 1e-3), G = a.number("G_p", 25e9, 1, 1e13), nu = a.number("nu_p", 0.2, -0.99, 0.499),
+               rho = a.number("rho_p", 2230, 1, 1e5);
+  const double E = 2 * G * (1 + nu), E_star = rough::effective_modulus(E, nu, E, nu);
+  const rough::Stages law = rough::paper_stages(rough::combined_roughness(S_q, S_q));
+  const double ratio = a.number("tangential-ratio", rough::tangential_stiffness_ratio(nu), 0.0, 10.0);
+  const packing::SavedState st = packing::read_saved_state(prefix);
+
+  std::map<long, int> index;
+  std::vector<stability::Body> bodies;
+  for (const auto &p : st.particles) {
+    index[p.id] = static_cast<int>(bodies.size());
+    bodies.push_back({p.mass, 0.4 * p.mass * p.radius * p.radius, p.radius});
+  }
+  const auto body = [&](long id) {
+    auto it = index.find(id);
+    if (it == index.end()) throw std::runtime_error(prefix + ": contact names sphere " + std::to_string(id) + ", not in the atoms dump");
+    return it->second;
+  };
+  std::vector<stability::Spring> springs;
+  double k_max = 0;
+  for (const auto &c : st.pairs) {
+    stability::Spring s;
+    s.i = body(c.a);
+    s.j = body(c.b);
+    const auto l = packing::branch(c, st.box);
+    const double len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+    if (!(len > 0) || !(c.delta > 0)) throw std::runtime_error(prefix + ".contacts.dump: a contact with no overlap or no length");
+    for (int k = 0; k < 3; ++k) s.n[k] = l[k] / len;
+    const double Ri = bodies[s.i].radius, Rj = bodies[s.j].radius;
+    s.r_i = Ri, s.r_j = Rj;
+    s.k_N = rough::normal_contact(law, E_star, Ri * Rj / (Ri + Rj), c.delta).k_N;
+    s.k_T = ratio * s.k_N;
+    s.geometric = packing::normal_force(c, l) / len;
+    k_max = std::fmax(k_max, s.k_N);
+    springs.push_back(s);
+  }
+  for (const auto &w : st.walls) {
+    stability::Spring s;
+    s.i = body(w.particle);
+    const double z = st.particles[s.i].x[2];
+    s.n = {0, 0, z - st.box.z_bottom < st.box.z_top - z ? -1.0 : 1.0};
+    s.r_i = bodies[s.i].radius;
+    if (!(w.delta > 0)) continue;  // a wall force with no overlap left (rounding): no spring
+    s.k_N = rough::normal_contact(law, E_star, bodies[s.i].radius, w.delta).k_N;
+    s.k_T = ratio * s.k_N;
+    k_max = std::fmax(k_max, s.k_N);
+    springs.push_back(s);
+  }
+  if (springs.empty()) throw std::runtime_error(prefix + ": no contacts");
+  const Eigen::SparseMatrix<double> A = stability::normalised_stiffness(bodies, springs);
+  Spectra::SparseSymMatProd<double> op(A);
+  const int n = A.rows();
+  Spectra::SymEigsSolver<Spectra::SparseSymMatProd<double>> eigs(op, 1, std::min(n, 30));
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestAlge, 10000, 1e-12);
+  if (eigs.info() != Spectra::CompInfo::Successful) throw std::runtime_error("the eigenvalue iteration did not converge");
+  const double omega_max = std::sqrt(eigs.eigenvalues()[0]);
+  const double dt_crit = 2.0 / omega_max;
+  double m_min = HUGE_VAL, R_min = HUGE_VAL;
+  for (const auto &b : bodies) m_min = std::fmin(m_min, b.mass), R_min = std::fmin(R_min, b.radius);
+  const double dt_simple = std::sqrt(m_min / k_max);
+  const double dt_rayleigh = M_PI * R_min * std::sqrt(rho / G) / (0.1631 * nu + 0.8766);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("critical-timestep %s: %zu spheres, %zu contacts (%zu wall), %d DOF\n", prefix.c_str(), bodies.size(), springs.size(), st.walls.size(), n);
+  std::printf("  omega_max %.6g rad/s (f_max %.6g Hz): critical time step of velocity Verlet 2/omega_max = %.6g s\n", omega_max,
+              omega_max / (2 * M_PI), dt_crit);
+  std::printf("  sqrt(m/k_max) = %.6g s (%.3f x critical), Rayleigh time = %.6g s (%.3f x critical); %.2f s\n", dt_simple, dt_simple / dt_crit,
+              dt_rayleigh, dt_rayleigh / dt_crit, seconds);
+  if (a.has("csv")) {
+    FILE *f = std::fopen(a.text("csv").c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + a.text("csv"));
+    std::fprintf(f, "state,spheres,contacts,dof,omega_max,dt_critical,dt_sqrt_m_over_k,dt_rayleigh,seconds\n%s,%zu,%zu,%d,%.9g,%.9g,%.9g,%.9g,%.3f\n",
+                 prefix.c_str(), bodies.size(), springs.size(), n, omega_max, dt_crit, dt_simple, dt_rayleigh, seconds);
+    std::fclose(f);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  try {
+    const cli::Args a(argc, argv, {"state", "S_q", "G_p", "nu_p", "rho_p", "csv", "tangential-ratio"});
+    if (a.help()) {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    return run(a);
+  } catch (const cli::UsageError &e) {
+    std::fprintf(stderr, "critical-timestep: %s\n%s", e.what(), usage);
+    return 2;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "critical-timestep: %s\n", e.what());
+    return 1;
+  }
+}
