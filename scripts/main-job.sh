@@ -9,7 +9,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/build.sh"
 bin=$root/build
 work=$root/build/main-job
-layers=40; roughness="0 1e-6"; stresses="1e5 1e6"; dt=2e-8
+layers=40; roughness="0 1e-6"; stresses="1e5 1e6"; dt=auto
 LIGGGHTS_ROUGH_BUILD=$bin bash "$root/scripts/study.sh" --out "$work" --packings fcc --S_q "$roughness" \
   --sigma "$stresses" --layers-z "$layers" --dt "$dt" --vtk-dt 2e-5 --np "${NP:-1}"
 echo
@@ -19,7 +19,7 @@ status=0
 for S_q in $roughness; do
   for sigma in $stresses; do
     run=$work/waves/fcc_Sq${S_q}_sigma$sigma; chain=$work/chain_Sq${S_q}_sigma$sigma
-    long=$("$bin/lattice-chain" --S_q "$S_q" --sigma "$sigma" --layers-z $layers --dt $dt --out "$chain" | awk '/long-wave/ { print $12 }')
+    long=$("$bin/lattice-chain" --S_q "$S_q" --sigma "$sigma" --layers-z $layers --dt 2e-8 --out "$chain" | awk '/long-wave/ { print $12 }')
     "$bin/wave-velocity" --run "$chain" --no-plot > /dev/null
     v() { awk -F, -v m="$2" '$1 == m && $5 == "ok" { print $2 }' "$1.velocity.csv"; }
     line=$(awk -v a="$(v "$run" p-p)" -v b="$(v "$chain" p-p)" -v c="$(v "$run" dl-dt)" -v d="$(v "$chain" dl-dt)" -v l="$long" \

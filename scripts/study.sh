@@ -3,13 +3,13 @@
 # each, postprocesses them and writes DIR/report.md (tables and figures: e, C_N, V_S by three methods,
 # G0, n, cut-off frequency, against the analytical model). Finished parts are kept: rerun to resume.
 #   scripts/study.sh [--out study] [--packings "fcc rdp rlp"] [--S_q "0 0.5e-6 1e-6"]
-#                    [--sigma "1e5 2e5 3e5 5e5 1e6 1e7"] [--layers-z 200] [--n 35201] [--np 1] [--dt 1e-8]
+#                    [--sigma "1e5 2e5 3e5 5e5 1e6 1e7"] [--layers-z 200] [--n 35201] [--np 1] [--dt S|auto]
 #                    [--vtk-dt S|auto|0]
 # Paper scale by default (hours to days: see README); --layers-z / --n make smaller samples.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 out=study; packings="fcc rdp rlp"; roughness="0 0.5e-6 1e-6"; stresses="1e5 2e5 3e5 5e5 1e6 1e7"; layers=200; n=35201
-np=1; dt=1e-8; vtk_dt=auto
+np=1; dt=auto; vtk_dt=auto
 while [ $# -gt 0 ]; do
   case $1 in
     --out) out=$2 ;; --packings) packings=$2 ;; --S_q) roughness=$2 ;; --sigma) stresses=$2 ;; --layers-z) layers=$2 ;;
@@ -20,7 +20,7 @@ while [ $# -gt 0 ]; do
   shift 2 || die "option $1 needs a value"
 done
 for p in $packings; do case $p in fcc|rdp|rlp) ;; *) die "--packings: unknown packing '$p' (fcc, rdp, rlp)" ;; esac; done
-for s in $roughness $stresses $dt; do is_number "$s" || die "'$s' is not a number"; done
+for s in $roughness $stresses; do is_number "$s" || die "'$s' is not a number"; done
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
 mkdir -p "$out/states" "$out/waves"
 results="$out/results.csv"

@@ -3,13 +3,13 @@
 # state's stiffness), runs decks/wave.liggghts, then the postprocessors (wave-velocity, wave-spectrum,
 # vtk-series). A run whose results exist is kept (resumable).
 #   scripts/wave.sh --state PREFIX --packing fcc|random --S_q M --sigma PA --out PREFIX
-#                   [--direction x|z] [--dt 1e-8] [--np 1] [--f 2e4] [--A 1e-8] [--pulse cosine|hann]
+#                   [--direction x|z] [--dt S|auto] [--np 1] [--f 2e4] [--A 1e-8] [--pulse cosine|hann]
 #                   [--cycles 3] [--vtk-dt S|auto (0: none)] [--mu 0.2] [--reseat-steps N]
 # Random states were saved on primitive walls: they are first re-seated on the wave deck's mesh walls
 # (--reseat-steps damped steps, default 10000 for random, 0 for FCC, whose restart carries its meshes).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
-state=; packing=; S_q=; sigma=; out=; direction=x; dt=1e-8; np=1; f=2e4; A=1e-8; pulse=cosine; cycles=3; vtk_dt=auto; mu=0.2; reseat=
+state=; packing=; S_q=; sigma=; out=; direction=x; dt=auto; np=1; f=2e4; A=1e-8; pulse=cosine; cycles=3; vtk_dt=auto; mu=0.2; reseat=
 while [ $# -gt 0 ]; do
   case $1 in
     --state) state=$2 ;; --packing) packing=$2 ;; --S_q) S_q=$2 ;; --sigma) sigma=$2 ;; --out) out=$2 ;;
@@ -22,15 +22,25 @@ while [ $# -gt 0 ]; do
 done
 for v in state packing S_q sigma out; do [ -n "${!v}" ] || die "--${v} is required (see --help)"; done
 [ -f "$state.restart" ] || die "--state: no saved state $state.restart (prepare it first)"
-for v in S_q sigma dt f A mu; do is_number "${!v}" || die "--${v//_/-}: '${!v}' is not a number"; done
+for v in S_q sigma f A mu; do is_number "${!v}" || die "--${v//_/-}: '${!v}' is not a number"; done
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
 [ -n "$reseat" ] || { [ "$packing" = random ] && reseat=10000 || reseat=0; }
 [[ $reseat =~ ^[0-9]+$ ]] || die "--reseat-steps must be a non-negative integer, got '$reseat'"
 if [ -f "$out.velocity.csv" ] && [ -f "$out.cutoff.csv" ]; then echo "kept   $out"; exit 0; fi
 
+mkdir -p "$(dirname "$out")"
 plan=$("$BUILD/wave-plan" --state "$state" --packing "$packing" --sigma "$sigma" --S_q "$S_q" --direction "$direction" \
        --f "$f" --pulse "$pulse" --cycles "$cycles") || die "cannot plan the wave run for $state"
 eval "$plan"
+# Time step: auto = the state's critical step of velocity Verlet (critical-timestep: 2/omega_max of its
+# contact network) over the safety factor 4 (README, time step: V_S within 0.06 % of the 1e-9 s result
+# at dt_crit/4 on the lattice; 0.2 % is reached near dt_crit/2).
+if [ "$dt" = auto ]; then
+  "$BUILD/critical-timestep" --state "$state" --S_q "$S_q" --csv "$out.critical.csv" > /dev/null ||
+    die "cannot compute the critical time step of $state"
+  dt=$(awk -F, 'NR == 2 { printf "%.3g", $6 / 4 }' "$out.critical.csv")
+fi
+is_number "$dt" || die "--dt: '$dt' is not a number (or auto)"
 # VTK snapshots: every 1e-5 s (5 per period of the paper's pulse), coarser for large samples so that a run
 # writes at most about 150 MB of snapshots (binary .vtu: about 90 bytes per sphere).
 spheres=$(awk 'NR == 4 { print $1 }' "$state.atoms.dump")
@@ -38,7 +48,6 @@ if [ "$vtk_dt" = auto ]; then
   vtk_dt=$(awk -v t="$t_end" -v n="$spheres" 'BEGIN { d = t * n * 90 / 1.5e8; printf "%.3g", (d > 1e-5 ? d : 1e-5) }')
 fi
 is_number "$vtk_dt" || die "--vtk-dt: '$vtk_dt' is not a number (or auto)"
-mkdir -p "$(dirname "$out")"
 echo "wave   $out: $direction-wave, V estimate $V_estimate m/s, $t_end s simulated in steps of $dt s"
 run_liggghts "$np" "$out.log" "$DECKS/wave.liggghts" -var state "$state" -var out "$out" -var S_q "$S_q" \
   -var z_bottom "$z_bottom" -var z_top "$z_top" -var line_x "$line_x" -var line_y "$line_y" -var line_radius "$line_radius" \

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Speed against accuracy of the wave time step (a benchmark, not a test): one saved state, the paper's
+# S-wave at a series of time steps from 1e-9 s up to and beyond the critical step (critical-timestep),
+# all in one invocation on this machine. For each step: wall time, particle-steps, V_S by P-P and dL/dt,
+# their error against the finest step, the largest kinetic energy [J] (the deck's stability guard stops a
+# run at 4 times the wall's work, README), LIGGGHTS' loop time, and whether the run was stopped as unstable. Writes OUT/sweep.csv and
+# OUT/sweep.png (error against wall time).
+#   bench/timestep_sweep.sh --state PREFIX --packing fcc|random --S_q M --sigma PA --out DIR
+#                           [--steps "1e-9 2e-9 ... 2e-6"] [--label TEXT]
+set -euo pipefail
+source "$(dirname "$0")/../scripts/lib.sh"
+state=; packing=; S_q=; sigma=; out=; label=
+steps="1e-9 2e-9 5e-9 1e-8 2e-8 5e-8 1e-7 2e-7 4e-7 7e-7 1e-6 1.4e-6 2e-6 4e-6"
+while [ $# -gt 0 ]; do
+  case $1 in
+    --state) state=$2 ;; --packing) packing=$2 ;; --S_q) S_q=$2 ;; --sigma) sigma=$2 ;; --out) out=$2 ;;
+    --steps) steps=$2 ;; --label) label=$2 ;;
+    -h|--help) sed -n 2,10p "$0"; exit 0 ;;
+    *) die "unknown option $1 (see --help)" ;;
+  esac
+  shift 2 || die "option $1 needs a value"
+done
+for v in state packing S_q sigma out; do [ -n "${!v}" ] || die "--$v is required"; done
+label=${label:-$(basename "$state")}
+mkdir -p "$out"
+"$BUILD/critical-timestep" --state "$state" --S_q "$S_q" --csv "$out/critical.csv" | sed 's/^/  /'
+dt_crit=$(awk -F, 'NR == 2 { print $6 }' "$out/critical.csv")
+spheres=$(awk 'NR == 4 { print $1 }' "$state.atoms.dump")
+echo "dt,dt_over_critical,wall_s,particle_steps,V_pp,V_dl,ke_max_J,status,loop_s" > "$out/sweep.raw"
+for dt in $steps; do
+  run="$out/dt$dt"; rm -f "$run".*
+  t0=$(date +%s.%N); status=ok
+  bash "$ROOT/scripts/wave.sh" --state "$state" --packing "$packing" --S_q "$S_q" --sigma "$sigma" --dt "$dt" --vtk-dt 0 \
+    --out "$run" > "$run.txt" 2>&1 || status=$([ $? -eq 3 ] && echo unstable || echo failed)
+  t1=$(date +%s.%N)
+  v() { awk -F, -v m="$1" '$1 == m && $5 == "ok" { print $2 }' "$run.velocity.csv" 2>/dev/null; }
+  steps_run=$(grep -h "steps of" "$run.log" | head -1 | awk '{ for (i = 1; i <= NF; i++) if ($i == "x") print $(i-1) * $(i+1) }')
+  ke=$(awk '$1 ~ /^[0-9]+$/ && NF == 9 { if ($7 > m) m = $7 } END { print m + 0 }' "$run.log")
+  loop=$(awk '/^Loop time of/ { s += $4 } END { printf "%.2f", s }' "$run.log")
+  limit=$(awk '/above the limit/ { for (i = 1; i <= NF; i++) if ($i == "limit") print $(i+1) }' "$run.txt" | head -1)
+  echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(v p-p),$(v dl-dt),$ke,$status,$loop" >> "$out/sweep.raw"
+  tail -1 "$out/sweep.raw" | sed 's/^/  /'
+done
+# errors against the finest step (first row)
+awk -F, 'NR == 1 { print $0 ",err_pp_percent,err_dl_percent"; next }
+         NR == 2 { pp = $5; dl = $6 }
+         { e1 = ($5 != "" && pp != "") ? 100 * ($5 / pp - 1) : ""; e2 = ($6 != "" && dl != "") ? 100 * ($6 / dl - 1) : ""
+           print $0 "," e1 "," e2 }' "$out/sweep.raw" > "$out/sweep.csv"
+cat > "$out/sweep.gp" <<GP
+set terminal pngcairo size 900,650 enhanced font 'sans,11'
+set output '$out/sweep.png'
+set datafile separator ','
+set logscale xy
+set grid
+set xlabel 'wall time of the wave run [s] (this machine, one process)'
+set ylabel '|V_S - V_S(dt = 1e-9 s)| / V_S(1e-9 s) [%]'
+set title 'Time step: accuracy against cost, $label (critical step $dt_crit s)'
+set key top right
+plot '$out/sweep.csv' every ::2 using 3:(abs(\$10) > 1e-6 ? abs(\$10) : 1e-6):(sprintf('%s', stringcolumn(1))) with labels offset 0,1 notitle, \
+     '' every ::2 using 3:(abs(\$10) > 1e-6 ? abs(\$10) : 1e-6) with linespoints pt 7 title 'P-P', \
+     '' every ::2 using 3:(abs(\$11) > 1e-6 ? abs(\$11) : 1e-6) with linespoints pt 5 title 'dL/dt', 0.2 with lines dt 2 lc rgb 'red' title '0.2 %'
+GP
+gnuplot "$out/sweep.gp" || echo "gnuplot failed: no chart" >&2
+column -t -s, "$out/sweep.csv"
