@@ -34,7 +34,7 @@ for dt in $steps; do
     --out "$run" > "$run.txt" 2>&1 || status=$([ $? -eq 3 ] && echo unstable || echo failed)
   t1=$(date +%s.%N)
   v() { awk -F, -v m="$1" '$1 == m && $5 == "ok" { print $2 }' "$run.velocity.csv" 2>/dev/null; }
-  steps_run=$(grep -h "steps of" "$run.log" | head -1 | awk '{ for (i = 1; i <= NF; i++) if ($i == "x") print $(i-1) * $(i+1) }')
+  steps_run=$(grep -h "pulse (" "$run.log" | grep "steps of" | head -1 | awk '{ for (i = 1; i <= NF; i++) if ($i == "x") print $(i-1) * $(i+1) }')
   ke=$(awk '$1 ~ /^[0-9]+$/ && NF == 9 { if ($7 > m) m = $7 } END { print m + 0 }' "$run.log")
   loop=$(awk '/^Loop time of/ { s += $4 } END { printf "%.2f", s }' "$run.log")
   limit=$(awk '/above the limit/ { for (i = 1; i <= NF; i++) if ($i == "limit") print $(i+1) }' "$run.txt" | head -1)

@@ -35,12 +35,13 @@ eval "$plan"
 # Time step: auto = the state's critical step of velocity Verlet (critical-timestep: 2/omega_max of its
 # contact network) over the safety factor 4 (README, time step: V_S within 0.06 % of the 1e-9 s result
 # at dt_crit/4 on the lattice; 0.2 % is reached near dt_crit/2).
-if [ "$dt" = auto ]; then
-  "$BUILD/critical-timestep" --state "$state" --S_q "$S_q" --csv "$out.critical.csv" > /dev/null ||
-    die "cannot compute the critical time step of $state"
-  dt=$(awk -F, 'NR == 2 { printf "%.3g", $6 / 4 }' "$out.critical.csv")
-fi
+"$BUILD/critical-timestep" --state "$state" --S_q "$S_q" --csv "$out.critical.csv" > /dev/null ||
+  die "cannot compute the critical time step of $state"
+dt_crit=$(awk -F, 'NR == 2 { print $6 }' "$out.critical.csv")
+[ "$dt" = auto ] && dt=$(awk -v c="$dt_crit" 'BEGIN { printf "%.3g", c / 4 }')
 is_number "$dt" || die "--dt: '$dt' is not a number (or auto)"
+awk -v d="$dt" -v c="$dt_crit" 'BEGIN { exit !(d >= c) }' &&
+  echo "wave.sh: WARNING: time step $dt s is not below the critical step $dt_crit s of this state (velocity Verlet is unstable)" >&2
 # VTK snapshots: every 1e-5 s (5 per period of the paper's pulse), coarser for large samples so that a run
 # writes at most about 150 MB of snapshots (binary .vtu: about 90 bytes per sphere).
 spheres=$(awk 'NR == 4 { print $1 }' "$state.atoms.dump")
