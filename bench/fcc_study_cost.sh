@@ -22,10 +22,10 @@ for log in "$out"/study/waves/*.log; do
   fine=$(awk -v t="$t_end" 'BEGIN { printf "%d", t / 1e-9 }')
   echo "$(basename "$w"),$dt,$steps,$fine" >> "$out/extrapolation.csv"
 done
-# rate at 1e-9 s: a short run of the first state per stress (the rate does not depend on the stress much)
-state=$(ls "$out"/study/states/fcc/*.restart | head -1); state=${state%.restart}
+# rate at 1e-9 s: a short run of the smooth 0.1 MPa state (the rate per step hardly depends on S_q or sigma)
+state=$(ls "$out"/study/states/fcc/*.restart | grep Sq0_ | head -1); state=${state%.restart}
 run_liggghts 1 "$out/rate.log" "$DECKS/wave.liggghts" -var state "$state" -var out "$out/rate" -var z_top "$(awk '$1 == "z_top" { print $2 }' "$state.walls.txt")" \
-  -var dt 1e-9 -var t_end "$(awk -v n="$measure" 'BEGIN { print n * 1e-9 }')" -var vtk_dt 0 -var check_dt 1e-6
+  -var S_q 0 -var dt 1e-9 -var t_end "$(awk -v n="$measure" 'BEGIN { print n * 1e-9 }')" -var vtk_dt 0 -var check_dt 1e-6
 rate=$(awk -v n="$measure" '/^Loop time of/ { s += $4 } END { printf "%.1f", n / s }' "$out/rate.log")
 fine_s=$(awk -F, -v r="$rate" 'NR > 1 { s += $4 / r } END { printf "%.0f", s }' "$out/extrapolation.csv")
 loop_default=$(cat "$out"/study/waves/*.log | awk '/^Loop time of/ { s += $4 } END { printf "%.1f", s }')

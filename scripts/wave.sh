@@ -26,6 +26,11 @@ for v in S_q sigma f A mu; do is_number "${!v}" || die "--${v//_/-}: '${!v}' is 
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
 [ -n "$reseat" ] || { [ "$packing" = random ] && reseat=10000 || reseat=0; }
 [[ $reseat =~ ^[0-9]+$ ]] || die "--reseat-steps must be a non-negative integer, got '$reseat'"
+# the state records the roughness it was prepared with; a wave with another S_q would start out of balance
+state_S_q=$(awk '$1 == "S_q" { print $2 }' "$state.walls.txt" 2>/dev/null)
+if [ -n "$state_S_q" ] && ! awk -v a="$state_S_q" -v b="$S_q" 'BEGIN { exit !(a == b) }'; then
+  die "--S_q $S_q differs from the S_q = $state_S_q m the state $state was prepared with"
+fi
 if [ -f "$out.velocity.csv" ] && [ -f "$out.cutoff.csv" ]; then echo "kept   $out"; exit 0; fi
 
 mkdir -p "$(dirname "$out")"
