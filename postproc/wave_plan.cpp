@@ -59,7 +59,8 @@ int run(const cli::Args &a) {
   }
   double V, V_low;
   if (packing == "fcc") {
-    const int layers = static_cast<int>(std::lround(f.atoms.size() / 16.0));
+    const double n_xy = std::round((f.box[0][1] - f.box[0][0]) / m.D);  // spheres per row (d_xy is within 0.1 % of D)
+    const int layers = static_cast<int>(std::lround(f.atoms.size() / (n_xy * n_xy)));
     const wave::LongWave lw = wave::fcc_long_wave(wave::fcc_chain(m, sigma, layers));
     V = direction == "x" ? lw.V_S : lw.V_P;
     V_low = 0.85 * V;  // lattice dispersion slows a 20 kHz pulse by a few per cent

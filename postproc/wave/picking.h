@@ -37,6 +37,7 @@ struct PeakRule {
   double ambiguity_window = 0.0;   // ... within this time of the first is "multiple peaks" [s]
   double t_from = -HUGE_VAL;       // search window [s]
   double t_to = HUGE_VAL;
+  double neighbourhood = 0.0;      // a peak is the largest value within this time on either side [s]
 };
 
 // First local maximum of sign*y that reaches `fraction` of the largest sign*y after t_from.
@@ -62,11 +63,33 @@ inline Pick first_major_peak(const Series &s, int sign, const PeakRule &rule) {
     const int sg = sign != 0 ? sign : (s.y[i] >= 0 ? 1 : -1);
     const double a = sg * s.y[i - 1], b = sg * s.y[i], c = sg * s.y[i + 1];
     if (!(b >= threshold && b >= a && b > c)) continue;
+    // ripple on a broad peak is not a peak: the largest value within the neighbourhood on either side
+    bool largest_nearby = true;
+    for (std::size_t j = i; j-- > 0 && s.t[i] - s.t[j] <= rule.neighbourhood && largest_nearby;) largest_nearby = sg * s.y[j] <= b;
+    for (std::size_t j = i + 1; j < n && s.t[j] - s.t[i] <= rule.neighbourhood && largest_nearby; ++j) largest_nearby = sg * s.y[j] <= b;
+    if (!largest_nearby) continue;
     if (i + 2 >= n) {
       p.why = "the first major peak is at the end of the record (record too short)";
       return p;
     }
     refine_peak(s, i, p.t, p.value);
+    // time of a broad or rippled top: centroid of the samples within 10 % of the peak around it (for a
+    // smooth symmetric peak this is the parabola's vertex; ripple on a flat top cannot move it much)
+    {
+      std::size_t lo = i, hi = i;
+      const double top = 0.9 * b;
+      while (lo > 0 && sg * s.y[lo - 1] >= top) --lo;
+      while (hi + 1 < n && sg * s.y[hi + 1] >= top) ++hi;
+      if (hi - lo >= 4) {
+        double sw = 0, st = 0;
+        for (std::size_t q = lo; q <= hi; ++q) {
+          const double w = sg * s.y[q] - top;
+          sw += w;
+          st += w * s.t[q];
+        }
+        if (sw > 0) p.t = st / sw;
+      }
+    }
     // multiple peaks: another same-sign local maximum of nearly the same height close by
     for (std::size_t j = i + 1; j + 1 < n && s.t[j] <= s.t[i] + rule.ambiguity_window; ++j) {
       const double bj = sg * s.y[j];
@@ -102,6 +125,7 @@ inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
   v.distance = r.length();
   PeakRule rule;
   rule.ambiguity_window = 0.5 / r.f;
+  rule.neighbourhood = 0.25 / r.f;
   rule.t_to = 1.5 * r.T_pulse;
   const Pick T = first_major_peak(w.transmitter, 0, rule);
   if (!T.ok) {
@@ -147,6 +171,7 @@ inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Ar
   Velocity v;
   PeakRule rule;
   rule.ambiguity_window = 0.5 / r.f;
+  rule.neighbourhood = 0.25 / r.f;
   int candidates = 0, failed = 0;
   std::string first_failure;
   for (std::size_t k = 0; k < L.id.size(); ++k) {
