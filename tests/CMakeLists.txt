@@ -1,5 +1,6 @@
-# Test tiers (labels): unit = the law alone; liggghts = short LIGGGHTS runs against closed forms and
-# stock models; bad_input = errors that name the problem. `ctest -L unit` etc. runs one tier.
+# Test tiers (labels): unit = pure functions (law, wave analysis, stiffness matrix); liggghts = short LIGGGHTS runs against closed forms and
+# stock models; bad_input = errors that name the problem; preparation = sample states; wave = wave runs and
+# postprocessors; stability = critical time step; study = long runs, not in the default suite.
 find_package(GTest REQUIRED)
 
 add_executable(test_rough_law unit/test_rough_law.cpp)
