@@ -24,15 +24,21 @@ foreach(S_q 0 1e-6)
   endforeach()
 endforeach()
 
-# The paper's qualitative results on the lattice.
-add_test(NAME wave.fcc_study.qualitative COMMAND ${WAVE_TESTS}/check_qualitative.sh ${STUDY})
-set_tests_properties(wave.fcc_study.qualitative PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
+# The paper's qualitative results on the lattice, one test each (check_qualitative.sh says which is which).
+set(QUALITATIVE "")
+foreach(check 1 2 3 4)
+  set(names 0 vs_falls_with_roughness relative_fall_larger_at_low_stress n_larger_for_rough cutoff_falls_with_roughness)
+  list(GET names ${check} name)
+  add_test(NAME wave.fcc_study.${name} COMMAND ${WAVE_TESTS}/check_qualitative.sh ${STUDY} ${check})
+  set_tests_properties(wave.fcc_study.${name} PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
+  list(APPEND QUALITATIVE wave.fcc_study.${name})
+endforeach()
 # The report carries the table and its figures.
 add_test(NAME wave.fcc_study.report COMMAND sh -c "grep -q '| fcc | 1 | 0.1 |' ${STUDY}/report.md && test -s ${STUDY}/g0.png && test -s ${STUDY}/forces.png && test -s ${STUDY}/waves/fcc_Sq0_sigma1e5.signals.png && test -s ${STUDY}/waves/fcc_Sq0_sigma1e5.spectrum.png && test -s ${STUDY}/waves/fcc_Sq0_sigma1e5.line.png")
 set_tests_properties(wave.fcc_study.report PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
 # Resuming: a second call keeps every finished wave.
 add_test(NAME wave.fcc_study.resume COMMAND sh -c "${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/study.sh --out ${STUDY} --packings fcc --S_q '0 1e-6' --sigma '1e5 2e5 1e6' --layers-z 80 --dt 2e-8 --vtk-dt 0 > ${STUDY}/rerun.txt && test $(grep -c 'kept   ${STUDY}/waves' ${STUDY}/rerun.txt) -eq 6")
-set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;wave.fcc_study.qualitative;wave.fcc_vs_chain.Sq0_sigma1e5;wave.fcc_vs_chain.Sq0_sigma1e6;wave.fcc_vs_chain.Sq1e-6_sigma1e5;wave.fcc_vs_chain.Sq1e-6_sigma1e6")
+set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;${QUALITATIVE};wave.fcc_vs_chain.Sq0_sigma1e5;wave.fcc_vs_chain.Sq0_sigma1e6;wave.fcc_vs_chain.Sq1e-6_sigma1e5;wave.fcc_vs_chain.Sq1e-6_sigma1e6")
 
 # P-wave (not in the paper) with the VTK series: 40 layers, against the chain; the .pvd indexes every
 # snapshot with its wave time.
