@@ -67,7 +67,7 @@ void write_line(const std::string &out, const wave::LineTraces &L, const std::ve
   }
   plot::png(out + ".line.png",
             "set xlabel 't [ms]'\nset ylabel 'distance from the transmitter z [mm] (traces: displacement)'\n"
-            "set title 'Displacements along the line (paper Fig. 5)'\nset key top left\n"
+            "set title 'Displacements along the line (paper Fig. 5)'\nset key top left\nset yrange [-5:" + std::to_string(1e3 * r.length() + 10) + "]\n"
             "plot for [i=2:" + std::to_string(L.id.size() + 1) + "] '" + out + ".line_traces.csv' using 1:i with lines lc rgb '#606060' notitle, '" +
                 out + ".arrivals.csv' using 3:2 with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima'" + fit,
             900, 800);
