@@ -110,18 +110,5 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  try {
-    const cli::Args a(argc, argv, {"state", "S_q", "G_p", "nu_p", "rho_p", "csv", "tangential-ratio"});
-    if (a.help()) {
-      std::fputs(usage, stdout);
-      return 0;
-    }
-    return run(a);
-  } catch (const cli::UsageError &e) {
-    std::fprintf(stderr, "critical-timestep: %s\n%s", e.what(), usage);
-    return 2;
-  } catch (const std::exception &e) {
-    std::fprintf(stderr, "critical-timestep: %s\n", e.what());
-    return 1;
-  }
+  return cli::run_tool(argc, argv, "critical-timestep", usage, {"state", "S_q", "G_p", "nu_p", "rho_p", "csv", "tangential-ratio"}, {}, run);
 }

@@ -110,19 +110,5 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  try {
-    const cli::Args a(argc, argv, {"sigma", "layers-z", "S_q", "direction", "f", "A", "pulse", "cycles", "dt", "t-end", "record-dt", "line-dt", "out"},
-                      {"long-wave-only"});
-    if (a.help()) {
-      std::fputs(usage, stdout);
-      return 0;
-    }
-    return run(a);
-  } catch (const cli::UsageError &e) {
-    std::fprintf(stderr, "lattice-chain: %s\n%s", e.what(), usage);
-    return 2;
-  } catch (const std::exception &e) {
-    std::fprintf(stderr, "lattice-chain: %s\n", e.what());
-    return 1;
-  }
+  return cli::run_tool(argc, argv, "lattice-chain", usage, {"sigma", "layers-z", "S_q", "direction", "f", "A", "pulse", "cycles", "dt", "t-end", "record-dt", "line-dt", "out"}, {"long-wave-only"}, run);
 }

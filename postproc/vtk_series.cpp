@@ -77,18 +77,5 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  try {
-    const cli::Args a(argc, argv, {"run", "out"});
-    if (a.help()) {
-      std::fputs(usage, stdout);
-      return 0;
-    }
-    return run(a);
-  } catch (const cli::UsageError &e) {
-    std::fprintf(stderr, "vtk-series: %s\n%s", e.what(), usage);
-    return 2;
-  } catch (const std::exception &e) {
-    std::fprintf(stderr, "vtk-series: %s\n", e.what());
-    return 1;
-  }
+  return cli::run_tool(argc, argv, "vtk-series", usage, {"run", "out"}, {}, run);
 }

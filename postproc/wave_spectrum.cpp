@@ -79,18 +79,5 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  try {
-    const cli::Args a(argc, argv, {"run", "out", "threshold", "band"}, {"no-plot"});
-    if (a.help()) {
-      std::fputs(usage, stdout);
-      return 0;
-    }
-    return run(a);
-  } catch (const cli::UsageError &e) {
-    std::fprintf(stderr, "wave-spectrum: %s\n%s", e.what(), usage);
-    return 2;
-  } catch (const std::exception &e) {
-    std::fprintf(stderr, "wave-spectrum: %s\n", e.what());
-    return 1;
-  }
+  return cli::run_tool(argc, argv, "wave-spectrum", usage, {"run", "out", "threshold", "band"}, {"no-plot"}, run);
 }

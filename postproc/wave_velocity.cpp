@@ -118,18 +118,5 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  try {
-    const cli::Args a(argc, argv, {"run", "out"}, {"no-plot"});
-    if (a.help()) {
-      std::fputs(usage, stdout);
-      return 0;
-    }
-    return run(a);
-  } catch (const cli::UsageError &e) {
-    std::fprintf(stderr, "wave-velocity: %s\n%s", e.what(), usage);
-    return 2;
-  } catch (const std::exception &e) {
-    std::fprintf(stderr, "wave-velocity: %s\n", e.what());
-    return 1;
-  }
+  return cli::run_tool(argc, argv, "wave-velocity", usage, {"run", "out"}, {"no-plot"}, run);
 }

@@ -4,7 +4,9 @@
 #define LIGGGHTS_ROUGH_CLI_H
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -70,6 +72,26 @@ class Args {
   std::map<std::string, std::string> values_;
   bool help_ = false;
 };
+
+// The main() of a postprocessor: parses the options, prints `usage` for --help, runs `body` and turns
+// errors into a message naming the tool: exit 2 for a usage error (with the usage), 1 for anything else.
+inline int run_tool(int argc, char **argv, const char *name, const char *usage, const std::set<std::string> &options,
+                    const std::set<std::string> &flags, const std::function<int(const Args &)> &body) {
+  try {
+    const Args a(argc, argv, options, flags);
+    if (a.help()) {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    return body(a);
+  } catch (const UsageError &e) {
+    std::fprintf(stderr, "%s: %s\n%s", name, e.what(), usage);
+    return 2;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "%s: %s\n", name, e.what());
+    return 1;
+  }
+}
 
 }  // namespace cli
 
