@@ -62,16 +62,10 @@ int run(const cli::Args &a) {
     std::sort(N.begin(), N.end());
     double mean = 0;
     for (double x : N) mean += x / N.size();
-    const std::string csv = out + "." + std::to_string(s) + ".csv";
-    FILE *h = std::fopen(csv.c_str(), "w");
-    if (!h) throw std::runtime_error("cannot write " + csv);
-    std::fprintf(h, "N,%s\n", labels[s].c_str());
-    for (std::size_t i = 0; i < N.size(); ++i) {
-      std::fprintf(f, "%s,%.9g,%.9g\n", labels[s].c_str(), N[i], (i + 1.0) / N.size());
-      std::fprintf(h, "%.9g,%.9g\n", N[i], (i + 1.0) / N.size());
-    }
-    std::fclose(h);
-    plots += std::string(plots.empty() ? "plot " : ", ") + "'" + csv + "' using 1:2 with steps lw 2";
+    for (std::size_t i = 0; i < N.size(); ++i) std::fprintf(f, "%s,%.9g,%.9g\n", labels[s].c_str(), N[i], (i + 1.0) / N.size());
+    // the figure reads each state's rows from OUT.csv
+    plots += std::string(plots.empty() ? "plot " : ", ") + "'" + out + ".csv' using 2:(strcol(1) eq '" + labels[s] +
+             "' ? $3 : NaN) with steps lw 2 title '" + labels[s] + "'";
     for (std::size_t k = 0; k < roughness.size(); ++k) {
       const double above = static_cast<double>(N.end() - std::upper_bound(N.begin(), N.end(), N_T1[k])) / N.size();
       std::fprintf(g, "%s,%zu,%.9g,%.9g,%.9g,%.9g\n", labels[s].c_str(), N.size(), mean, roughness[k], N_T1[k], above);

@@ -102,14 +102,11 @@ int run(const cli::Args &a) {
     const int c = fit(false, n, a0);
     fit(true, na, aa);
     std::fprintf(fits, "%s,%.6g,%d,%s,%s,%s\n", g.first.first.c_str(), g.first.second, c, cell(n, "%.4f").c_str(), cell(a0).c_str(), cell(na, "%.4f").c_str());
-    const std::string csv = out + "." + g.first.first + "_" + cell(g.first.second) + ".csv";
-    FILE *h = std::fopen(csv.c_str(), "w");
-    if (!h) throw std::runtime_error("cannot write " + csv);
-    std::fprintf(h, "sigma_kPa,%s S_q=%s um DEM,analytic\n", g.first.first.c_str(), cell(1e6 * g.first.second).c_str());
-    for (const Row *r : v) std::fprintf(h, "%.6g,%s,%.6g\n", 1e-3 * r->sigma, cell(1e-6 * r->G0).c_str(), 1e-6 * r->G0_analytic);
-    std::fclose(h);
-    plots += std::string(plots.empty() ? "plot " : ", ") + "'" + csv + "' using 1:2 with linespoints lw 2 pt 7 lc " + std::to_string(style) +
-             ", '' using 1:3 with lines dt 2 lc " + std::to_string(style) + " title 'analytic'";
+    // the figure reads this group's rows from OUT.csv (x: sigma' in kPa, y: G0 and its analytic value in MPa)
+    const std::string pick = "(strcol(1) eq '" + g.first.first + "' && strcol(2) eq '" + cell(g.first.second) + "' ? $";
+    plots += std::string(plots.empty() ? "plot " : ", ") + "'" + out + ".csv' using ($3/1e3):" + pick + "11 : NaN) with linespoints lw 2 pt 7 lc " +
+             std::to_string(style) + " title '" + g.first.first + " S_q=" + cell(1e6 * g.first.second) + " um DEM', '' using ($3/1e3):" + pick +
+             "12 : NaN) with lines dt 2 lc " + std::to_string(style) + " title 'analytic'";
     ++style;
   }
   std::fclose(fits);

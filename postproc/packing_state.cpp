@@ -2,9 +2,6 @@
 // check of the preparation issue (every principal stress within a tolerance of sigma', quasi-static).
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 
 #include "common/cli.h"

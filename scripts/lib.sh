@@ -22,3 +22,9 @@ run_liggghts() {
 
 # is_number VALUE: a finite decimal or exponent number
 is_number() { [[ $1 =~ ^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$ ]]; }
+
+# csv_value FILE.csv COLUMN: that column of the first data row of a one-header CSV file
+csv_value() { awk -F, -v c="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i } NR == 2 && k { print $k }' "$1"; }
+
+# velocity_of RUN METHOD: the velocity of METHOD (p-p, dl-dt, xcorr) in RUN.velocity.csv, empty without an answer
+velocity_of() { awk -F, -v m="$2" '$1 == m && $5 == "ok" { print $2 }' "$1.velocity.csv"; }

@@ -6,6 +6,7 @@
 # long-wave lattice value. A few minutes on 2 cores; the report is build/main-job/report.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/scripts/lib.sh"
 bash "$root/scripts/build.sh"
 bin=$root/build
 work=$root/build/main-job
@@ -21,8 +22,7 @@ for S_q in $roughness; do
     run=$work/waves/fcc_Sq${S_q}_sigma$sigma; chain=$work/chain_Sq${S_q}_sigma$sigma
     long=$("$bin/lattice-chain" --S_q "$S_q" --sigma "$sigma" --layers-z $layers --dt 2e-8 --out "$chain" | awk '/long-wave/ { print $12 }')
     "$bin/wave-velocity" --run "$chain" --no-plot > /dev/null
-    v() { awk -F, -v m="$2" '$1 == m && $5 == "ok" { print $2 }' "$1.velocity.csv"; }
-    line=$(awk -v a="$(v "$run" p-p)" -v b="$(v "$chain" p-p)" -v c="$(v "$run" dl-dt)" -v d="$(v "$chain" dl-dt)" -v l="$long" \
+    line=$(awk -v a="$(velocity_of "$run" p-p)" -v b="$(velocity_of "$chain" p-p)" -v c="$(velocity_of "$run" dl-dt)" -v d="$(velocity_of "$chain" dl-dt)" -v l="$long" \
       'BEGIN { e1 = 100 * (a / b - 1); e2 = 100 * (c / d - 1); ok = (e1 < 0.5 && e1 > -0.5 && e2 < 0.5 && e2 > -0.5)
                printf "%8.2f (%8.2f) %+6.3f%% | %8.2f (%8.2f) %+6.3f%% | %8.2f  %s", a, b, e1, c, d, e2, l, ok ? "ok" : "OFF"; exit !ok }') || status=1
     printf "%-8s %-9s | %s\n" "$S_q" "$sigma" "$line"

@@ -28,13 +28,6 @@ echo "packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz" > "$resu
 total=0; for p in $packings; do for q in $roughness; do for s in $stresses; do total=$((total + 1)); done; done; done
 count=0; started=$(date +%s)
 
-value() {  # value FILE.csv METHOD: the velocity of one method ('' when it has no answer)
-  awk -F, -v m="$2" '$1 == m && $5 == "ok" { print $2 }' "$1"
-}
-column_of() {  # column_of FILE.csv NAME: that column of the first data row
-  awk -F, -v c="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i } NR == 2 { print $k }' "$1"
-}
-
 for p in $packings; do
   for q in $roughness; do
     if [ "$p" = fcc ]; then
@@ -53,7 +46,7 @@ for p in $packings; do
       bash "$ROOT/scripts/wave.sh" --state "$state" --packing "$kind" --S_q "$q" --sigma "$s" --out "$wave" --np "$np" --dt "$dt" \
         --vtk-dt "$vtk_dt" | sed 's/^/  /'
       cutoff=$(awk -F, 'NR == 2 && $5 == "ok" { print $1 }' "$wave.cutoff.csv")
-      echo "$p,$q,$s,$size,$(column_of "$state.summary.csv" void_ratio),$(column_of "$state.summary.csv" C_N),$(value "$wave.velocity.csv" p-p),$(value "$wave.velocity.csv" dl-dt),$(value "$wave.velocity.csv" xcorr),$cutoff" >> "$results.tmp"
+      echo "$p,$q,$s,$size,$(csv_value "$state.summary.csv" void_ratio),$(csv_value "$state.summary.csv" C_N),$(velocity_of "$wave" p-p),$(velocity_of "$wave" dl-dt),$(velocity_of "$wave" xcorr),$cutoff" >> "$results.tmp"
     done
   done
 done

@@ -54,15 +54,14 @@ if [ "$vtk_dt" = auto ]; then
   vtk_dt=$(awk -v t="$t_end" -v n="$spheres" 'BEGIN { d = t * n * 90 / 1.5e8; printf "%.3g", (d > 1e-5 ? d : 1e-5) }')
 fi
 is_number "$vtk_dt" || die "--vtk-dt: '$vtk_dt' is not a number (or auto)"
+rm -f "$out.unstable.txt"  # written by the deck only when its stability guard stops the run
 echo "wave   $out: $direction-wave, V estimate $V_estimate m/s, $t_end s simulated in steps of $dt s"
 run_liggghts "$np" "$out.log" "$DECKS/wave.liggghts" -var state "$state" -var out "$out" -var S_q "$S_q" \
   -var z_bottom "$z_bottom" -var z_top "$z_top" -var line_x "$line_x" -var line_y "$line_y" -var line_radius "$line_radius" \
   -var t_end "$t_end" -var V_estimate "$V_estimate" -var dt "$dt" -var direction "$direction" -var f "$f" -var A "$A" -var pulse "$pulse" \
   -var cycles "$cycles" -var vtk_dt "$vtk_dt" -var mu_wave "$mu" -var reseat_steps "$reseat"
-rm -f "$out.unstable.txt.old"
 if [ -f "$out.unstable.txt" ]; then
-  mv "$out.unstable.txt" "$out.unstable.txt.old"
-  echo "wave.sh: $out stopped: $(cat "$out.unstable.txt.old")" >&2
+  echo "wave.sh: $out stopped: $(cat "$out.unstable.txt")" >&2
   exit 3
 fi
 [ "$vtk_dt" = 0 ] || "$BUILD/vtk-series" --run "$out" > /dev/null

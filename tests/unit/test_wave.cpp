@@ -85,13 +85,19 @@ wave::WallSignals synthetic(double delay, double gain, double record_dt, double 
   return w;
 }
 
-TEST(Picking, PeakToPeakReturnsTheDelay) {
+// A run of the paper's pulse (20 kHz, one period) between walls 0.1 m apart.
+wave::RunInfo synthetic_run() {
   wave::RunInfo r;
   r.direction = "x";
   r.f = 2e4;
   r.T_pulse = 5e-5;
   r.z_bottom = 0;
   r.z_top = 0.1;
+  return r;
+}
+
+TEST(Picking, PeakToPeakReturnsTheDelay) {
+  const wave::RunInfo r = synthetic_run();
   for (double delay : {1.234567e-4, 3.5e-4}) {
     const wave::WallSignals w = synthetic(delay, 0.7, 1e-7, delay + 2e-4);
     const wave::Velocity v = wave::peak_to_peak(r, w);
@@ -104,11 +110,7 @@ TEST(Picking, PeakToPeakReturnsTheDelay) {
 }
 
 TEST(Picking, ReportsInsteadOfGuessing) {
-  wave::RunInfo r;
-  r.direction = "x";
-  r.f = 2e4;
-  r.T_pulse = 5e-5;
-  r.z_top = 0.1;
+  const wave::RunInfo r = synthetic_run();
   // nothing arrives
   wave::WallSignals w = synthetic(1e-4, 0.0, 1e-7, 3e-4);
   EXPECT_FALSE(wave::peak_to_peak(r, w).ok);

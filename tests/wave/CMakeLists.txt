@@ -26,8 +26,8 @@ endforeach()
 
 # The paper's qualitative results on the lattice, one test each (check_qualitative.sh says which is which).
 set(QUALITATIVE "")
+set(names 0 vs_falls_with_roughness relative_fall_larger_at_low_stress n_larger_for_rough cutoff_falls_with_roughness)
 foreach(check 1 2 3 4)
-  set(names 0 vs_falls_with_roughness relative_fall_larger_at_low_stress n_larger_for_rough cutoff_falls_with_roughness)
   list(GET names ${check} name)
   add_test(NAME wave.fcc_study.${name} COMMAND ${WAVE_TESTS}/check_qualitative.sh ${STUDY} ${check})
   set_tests_properties(wave.fcc_study.${name} PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
