@@ -10,6 +10,7 @@
 #include "common/cli.h"
 #include "wave/analytic.h"
 #include "wave/chain_dynamics.h"
+#include "wave/plan.h"
 #include "wave/pulse.h"
 
 namespace {
@@ -45,7 +46,7 @@ int run(const cli::Args &a) {
   const double H = k.geometry.H;
   const double V = shear ? lw.V_S : lw.V_P;
   const double dt = a.number("dt", 1e-9, 1e-14, 1e-5);
-  const double t_end = a.number("t-end", 2.0 * p.duration() + 2.0 * H / (0.85 * V), 0, 10);
+  const double t_end = a.number("t-end", wave::simulated_time(p.duration(), H, wave::lower_speed_bound(V, true)), 0, 10);
   const double record_dt = a.number("record-dt", 1e-7, dt, 1), line_dt = a.number("line-dt", 2e-7, dt, 1);
   const long record_every = std::max(1L, std::lround(record_dt / dt)), line_every = std::max(1L, std::lround(line_dt / dt));
   const long steps = std::lround(t_end / dt);

@@ -12,6 +12,7 @@
 #include "common/dump_reader.h"
 #include "common/keyvalue.h"
 #include "wave/analytic.h"
+#include "wave/plan.h"
 #include "wave/pulse.h"
 
 namespace {
@@ -57,21 +58,18 @@ int run(const cli::Args &a) {
       line_y = r[cy];
     }
   }
-  double V, V_low;
+  double V;
   if (packing == "fcc") {
     const double n_xy = std::round((f.box[0][1] - f.box[0][0]) / m.D);  // spheres per row (d_xy is within 0.1 % of D)
     const int layers = static_cast<int>(std::lround(f.atoms.size() / (n_xy * n_xy)));
     const wave::LongWave lw = wave::fcc_long_wave(wave::fcc_chain(m, sigma, layers));
     V = direction == "x" ? lw.V_S : lw.V_P;
-    V_low = 0.85 * V;  // lattice dispersion slows a 20 kHz pulse by a few per cent
   } else {
     const wave::RandomAnalytic ra = wave::random_isotropic(m, sigma, e, C_N);
     V = direction == "x" ? ra.V_S : ra.V_P;
-    V_low = 0.5 * V;
   }
   const double H = z_top - z_bottom;
-  // the spectra need the receiver up to its first peak plus one more transit (wave-spectrum)
-  const double t_end = 2.0 * p.duration() + 2.0 * H / V_low;
+  const double t_end = wave::simulated_time(p.duration(), H, wave::lower_speed_bound(V, packing == "fcc"));
   std::printf("z_bottom=%.17g\nz_top=%.17g\nline_x=%.17g\nline_y=%.17g\nline_radius=%.17g\nV_estimate=%.6g\nt_end=%.6g\n", z_bottom, z_top, line_x,
               line_y, 0.5 * m.D, V, t_end);
   return 0;

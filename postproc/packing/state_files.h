@@ -4,13 +4,11 @@
 #define LIGGGHTS_ROUGH_STATE_FILES_H
 
 #include <algorithm>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "common/dump_reader.h"
+#include "common/keyvalue.h"
 #include "packing/state_measures.h"
 
 namespace packing {
@@ -22,28 +20,10 @@ struct SavedState {
   std::vector<WallContact> walls;
 };
 
-inline std::map<std::string, double> read_walls_txt(const std::string &path) {
-  std::ifstream in(path);
-  if (!in) throw dump::FormatError(path + ": cannot open file");
-  std::map<std::string, double> v;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream s(line);
-    std::string key;
-    double value;
-    if (!(s >> key >> value)) throw dump::FormatError(path + ":" + std::to_string(n) + ": expected 'key value'");
-    v[key] = value;
-  }
-  for (const char *key : {"lx", "ly", "z_bottom", "z_top"})
-    if (!v.count(key)) throw dump::FormatError(path + ": missing '" + key + "'");
-  return v;
-}
-
 inline SavedState read_saved_state(const std::string &prefix) {
   SavedState st;
-  const auto walls_txt = read_walls_txt(prefix + ".walls.txt");
-  st.box = Box{walls_txt.at("lx"), walls_txt.at("ly"), walls_txt.at("z_bottom"), walls_txt.at("z_top")};
+  const keyvalue::File walls_txt(prefix + ".walls.txt");
+  st.box = Box{walls_txt.number("lx"), walls_txt.number("ly"), walls_txt.number("z_bottom"), walls_txt.number("z_top")};
 
   const dump::Frame atoms = dump::read(prefix + ".atoms.dump").back();
   const int id = atoms.column("id"), x = atoms.column("x"), vx = atoms.column("vx"), r = atoms.column("radius"), m = atoms.column("mass");
