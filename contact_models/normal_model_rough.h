@@ -8,6 +8,10 @@
 //   roughnessDelta2Coefficient      scalar, optional (default 1.24): delta_2 = k2 S_q*   [-]  (rough)
 //   cavarrettaDelta2                scalar, required by rough/cavarretta: delta_2 (Eq. 8) [m]
 // Setting: `normalDampingRatio z` (default 0 = no damping): viscous force -2 z sqrt(m_eff k_N) v_n.
+//   preparationDampingRatio         scalar, optional (default 0): added to normalDampingRatio while the
+//                                   fix exists. A device for preparation decks: it is read at every run's
+//                                   set-up, so `unfix` removes it, and a restart file carries no fixes, so
+//                                   a state saved from a damped preparation is undamped when read again.
 //
 // sidata.kn is the TANGENT stiffness dN/d(delta) (stock models pass a secant one); sidata.kt is
 // k_T = (4 G*/E*) k_N, i.e. Eq. 15 for equal materials, for the tangential model `rough`.
@@ -60,6 +64,10 @@ class RoughNormalModelCore : public NormalModelBase {
     registry.connect("youngsModulus", E, caller_.c_str());
     registry.connect("poissonsRatio", nu, caller_.c_str());
 
+    device_damping_ratio_ = optional_scalar("preparationDampingRatio", 0.0);
+    if (!(device_damping_ratio_ >= 0.0) || !std::isfinite(device_damping_ratio_))
+      error_all("preparationDampingRatio must be a finite number >= 0 (critical damping ratio, dimensionless; 0 = off)");
+
     const int ntypes = registry.max_type();
     const std::vector<double> S_q = per_type_roughness(ntypes);
     double k1 = rough::default_delta_1_coefficient, k2 = rough::default_delta_2_coefficient, cav_delta_2 = 0.0;
@@ -106,8 +114,9 @@ class RoughNormalModelCore : public NormalModelBase {
 
     double Fn = contact.N;
     double gamman = 0.0;
-    if (damping_ratio_ > 0.0) {
-      gamman = 2.0 * damping_ratio_ * std::sqrt(sidata.meff * contact.k_N);
+    const double damping_ratio = damping_ratio_ + device_damping_ratio_;
+    if (damping_ratio > 0.0) {
+      gamman = 2.0 * damping_ratio * std::sqrt(sidata.meff * contact.k_N);
       Fn -= gamman * sidata.vn;
       if (Fn < 0.0) Fn = 0.0;  // the law has no adhesion; damping must not pull surfaces together
     }
@@ -173,6 +182,7 @@ class RoughNormalModelCore : public NormalModelBase {
   const bool cavarretta_;
   const std::string caller_;
   double damping_ratio_ = 0.0;
+  double device_damping_ratio_ = 0.0;
   double cached_radi_ = -1.0, cached_radj_ = -1.0, cached_sqrt_R_star_ = 0.0;
   int stride_ = 0;
   int memo_offset_ = 0;

@@ -73,7 +73,7 @@ for i in "${!stages[@]}"; do
     stage_numbers "$sigma"
     echo "[$((i + 1))/$total] $packing sigma' = $sigma Pa (mu = $mu, dt = $dt s, $n spheres, $np rank(s)) ..."
     t0=$(date +%s)
-    if [ "$frictionless" = 1 ]; then limits=(-var tolerance 0.03 -var max_unbalanced 5e-2 -var settle_tolerance 1); check=()
+    if [ "$frictionless" = 1 ]; then limits=(-var tolerance 0.03 -var max_unbalanced 5e-2 -var max_ke_ratio 1e300 -var settle_tolerance 1); check=()
     elif [ "$sigma" = 1e3 ]; then limits=(-var tolerance 0.008 -var settle_tolerance 0.03); check=(--tolerance 0.03 --max-unbalanced 1e-3)
     else limits=(-var tolerance 0.008 -var settle_tolerance 0.01); check=(--tolerance 0.01 --max-unbalanced 1e-3); fi
     run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" "${limits[@]}" -var start "$start" -var restart_in "$restart_in" \
