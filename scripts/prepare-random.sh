@@ -42,15 +42,24 @@ out=${out:-${packing}_Sq${S_q}_n${n}}
 mkdir -p "$out"
 
 D=2.54e-3; rho=2230
+# Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample. Length at
+# aspect ratio 10 and solid fraction 0.62: L/D = (100 n (pi/6) / 0.62)^(1/3); with the step below
+# (dt = 0.15 sqrt(m / k_N(10 N))) and V_S about 0.5 D sqrt(k_N(N) / m) (measured on the random packings)
+# a transit takes (2 / 0.15) 10^(1/6) L/D = 19.6 L/D steps for Hertzian contacts. At least 1,300 steps.
+L_over_D=$(awk -v n="$n" 'BEGIN { printf "%.4g", (100 * n * 3.141592653589793 / 6 / 0.62)^(1/3) }')
+chunk=$(awk -v l="$L_over_D" 'BEGIN { c = 23.5 * l; printf "%d", (c > 1300 ? c : 1300) }')
 # Servo and time step from the law (rough-law overlap): delta_target at N = sigma' D^2, and
-# dt = 0.1 sqrt(m / k_N) with k_N at a high contact force 10 sigma' D^2.
+# dt = 0.15 sqrt(m / k_N) with k_N at a high contact force 10 sigma' D^2. Margin: critical-timestep on
+# the 2,000-sphere RLP state at 1 kPa gives 3.2e-6 s, 0.62 of that with the preparation's contact damping
+# ratio 0.5 (velocity Verlet: 2 (sqrt(1 + z^2) - z) / omega), against dt = 8.3e-7 s here; a stress
+# overshoot stiffens the contacts, and the margin lasts up to about 60 times the target stress.
 stage_numbers() {
   local sigma=$1
   local N=$(awk -v s="$sigma" -v d=$D 'BEGIN { printf "%.10g", s * d * d }')
   local N_high=$(awk -v s="$sigma" -v d=$D 'BEGIN { printf "%.10g", 10 * s * d * d }')
   delta_target=$("$BUILD/rough-law" overlap --S_q "$S_q" --N "$N" | awk '{ print $1 }')
   local k=$("$BUILD/rough-law" overlap --S_q "$S_q" --N "$N_high" | awk '{ print $2 }')
-  dt=$(awk -v k="$k" -v d=$D -v r=$rho 'BEGIN { m = r * 3.141592653589793 * d^3 / 6; printf "%.3g", 0.1 * sqrt(m / k) }')
+  dt=$(awk -v k="$k" -v d=$D -v r=$rho 'BEGIN { m = r * 3.141592653589793 * d^3 / 6; printf "%.3g", 0.15 * sqrt(m / k) }')
   [ -n "$delta_target" ] && [ -n "$dt" ] || die "rough-law could not evaluate the law for S_q=$S_q sigma'=$sigma"
 }
 
@@ -71,13 +80,13 @@ for i in "${!stages[@]}"; do
     if [ "$i" -eq 0 ]; then start=random_cloud; mu=$mu_first; else start=random_resume; mu=0.15; fi
     frictionless=0; [ "$name" != "$sigma" ] && frictionless=1
     stage_numbers "$sigma"
-    echo "[$((i + 1))/$total] $packing sigma' = $sigma Pa (mu = $mu, dt = $dt s, $n spheres, $np rank(s)) ..."
+    echo "[$((i + 1))/$total] $packing sigma' = $sigma Pa (mu = $mu, dt = $dt s, $chunk steps per servo update, $n spheres, $np rank(s)) ..."
     t0=$(date +%s)
     if [ "$frictionless" = 1 ]; then limits=(-var tolerance 0.03 -var max_unbalanced 5e-2 -var max_ke_ratio 1e300 -var settle_tolerance 1); check=()
     elif [ "$sigma" = 1e3 ]; then limits=(-var tolerance 0.008 -var settle_tolerance 0.03); check=(--tolerance 0.03 --max-unbalanced 1e-3)
     else limits=(-var tolerance 0.008 -var settle_tolerance 0.01); check=(--tolerance 0.01 --max-unbalanced 1e-3); fi
     run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" "${limits[@]}" -var start "$start" -var restart_in "$restart_in" \
-      -var z_top_start "$z_top" -var n_particles "$n" -var S_q "$S_q" -var mu "$mu" -var sigma "$sigma" -var dt "$dt" \
+      -var z_top_start "$z_top" -var n_particles "$n" -var chunk "$chunk" -var S_q "$S_q" -var mu "$mu" -var sigma "$sigma" -var dt "$dt" \
       -var delta_target "$delta_target" -var seed "$seed" -var state "$state"
     grep -h "servo update\|saved:\|undamped steps:" "$state.log" | tail -3 | sed 's/^/    /'
     [ -f "$state.restart" ] || { echo "stage sigma' = $sigma Pa did not converge, see $state.log" >&2; exit 1; }

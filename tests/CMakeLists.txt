@@ -167,17 +167,19 @@ set(RESUME_DIR ${WORK}/preparation.fcc_resume)
 add_test(NAME preparation.fcc_resume COMMAND sh -c "rm -rf ${RESUME_DIR} && mkdir -p ${RESUME_DIR} && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.* ${FCC_DIR}/fcc_Sq0_sigma1e6.* ${RESUME_DIR}/ && rm ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${RESUME_DIR} --S_q 0 --sigma '1e5 1e6' --layers-z 40 > ${RESUME_DIR}/rerun.txt && grep -q 'kept   ${RESUME_DIR}/fcc_Sq0_sigma1e5' ${RESUME_DIR}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${FCC_DIR}/fcc_Sq0_sigma1e6.summary.csv ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv 0")
 set_tests_properties(preparation.fcc_resume PROPERTIES FIXTURES_REQUIRED fcc_states LABELS preparation)
 
-# --- Random packings at the issue's test size (about 2,000 spheres; label `study`, not in the default
-# suite, which scripts/test.sh runs with -LE study; roughly 20-40 min each on one core).
+# --- Random packings at the issue's test size (2,000 spheres; about 80 s for RDP, 50 s for RLP on one
+# core): cloud -> 1 kPa (RDP frictionless, then mu = 0.15 at 1 kPa) -> 0.1 MPa. The driver fails unless
+# every saved state holds without damping and passes packing-state's equilibrium check (stresses within
+# 1 %, 3 % at 1 kPa); the check then holds e and C_N to the known ranges and RLP looser than RDP.
 foreach(packing rdp rlp)
-  add_test(NAME study.preparation.${packing}_2000 COMMAND sh -c "rm -rf ${WORK}/study.${packing} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing ${packing} --n 2000 --sigma 1e5 --out ${WORK}/study.${packing}")
-  set_tests_properties(study.preparation.${packing}_2000 PROPERTIES FIXTURES_SETUP study_${packing} LABELS study TIMEOUT 14400)
+  add_test(NAME preparation.${packing}_2000.run COMMAND sh -c "rm -rf ${WORK}/preparation.${packing}_2000 && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing ${packing} --n 2000 --sigma 1e5 --out ${WORK}/preparation.${packing}_2000")
+  set_tests_properties(preparation.${packing}_2000.run PROPERTIES FIXTURES_SETUP ${packing}_2000 LABELS preparation TIMEOUT 3600)
 endforeach()
-add_test(NAME study.preparation.random_2000_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_random_states.sh ${WORK}/study.rdp ${WORK}/study.rlp)
-set_tests_properties(study.preparation.random_2000_ranges PROPERTIES FIXTURES_REQUIRED "study_rdp;study_rlp" LABELS study)
+add_test(NAME preparation.random_2000_ranges_rlp_looser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_random_states.sh ${WORK}/preparation.rdp_2000 ${WORK}/preparation.rlp_2000)
+set_tests_properties(preparation.random_2000_ranges_rlp_looser PROPERTIES FIXTURES_REQUIRED "rdp_2000;rlp_2000" LABELS preparation)
 
-# --- Random dense and loose packings at reduced size in the default suite: 500 spheres (the issue asks
-# for about 2,000, which the `study` tests above run; 500 keep each path to 2-4 min on one core):
+# --- Random dense and loose packings of 500 spheres, the states the random wave tests start from (a wave
+# through 500 spheres costs a sixth of one through 2,000):
 # RDP cloud -> 1 kPa frictionless -> mu = 0.15 at 1 kPa -> 0.1 MPa; RLP cloud -> 1 kPa (mu = 0.15) -> 0.1 MPa.
 # The driver itself fails unless every saved state holds without damping and passes packing-state's
 # equilibrium check; the tests then check the known ranges and that RLP is looser than RDP.
@@ -200,6 +202,19 @@ set_tests_properties(preparation.rlp_looser_than_rdp PROPERTIES FIXTURES_REQUIRE
 set(RLP_RESUME ${WORK}/preparation.rlp_resume)
 add_test(NAME preparation.rlp_small.resume_identical COMMAND sh -c "rm -rf ${RLP_RESUME} && cp -r ${RLP_DIR} ${RLP_RESUME} && rm ${RLP_RESUME}/rlp_sigma1e5.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --out ${RLP_RESUME} > ${RLP_RESUME}/rerun.txt && grep -q 'kept ${RLP_RESUME}/rlp_sigma1e3' ${RLP_RESUME}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${RLP_DIR}/rlp_sigma1e5.summary.csv ${RLP_RESUME}/rlp_sigma1e5.summary.csv 0")
 set_tests_properties(preparation.rlp_small.resume_identical PROPERTIES FIXTURES_REQUIRED rlp_small LABELS preparation)
+# The RLP path with 2 MPI ranks (LIGGGHTS' domain decomposition). Unlike the lattice, a jamming packing
+# is chaotic: another summation order makes another realization, so the 2-rank states must pass the same
+# equilibrium checks (the driver) and match the serial ones as realizations do. Held: e within 5 %, C_N
+# without rattlers within 3.7 %, three standard deviations of four serial seeds at 0.1 MPa (e: 0.6136-
+# 0.6365, s.d. 1.7 %; C_N: 5.127-5.281, s.d. 1.2 %); RDP and RLP differ by 14 % in C_N.
+set(RLP_MPI ${WORK}/preparation.rlp_small_mpi)
+add_test(NAME preparation.rlp_small_mpi.run COMMAND sh -c "rm -rf ${RLP_MPI} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --np 2 --out ${RLP_MPI}")
+set_tests_properties(preparation.rlp_small_mpi.run PROPERTIES FIXTURES_SETUP rlp_small_mpi LABELS preparation TIMEOUT 3600 PROCESSORS 2)
+foreach(sigma 1e3 1e5)
+  add_test(NAME preparation.rlp_small_mpi_like_serial_sigma${sigma} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_realizations.sh
+    ${RLP_DIR}/rlp_sigma${sigma}.summary.csv ${RLP_MPI}/rlp_sigma${sigma}.summary.csv 0.05 0.037)
+  set_tests_properties(preparation.rlp_small_mpi_like_serial_sigma${sigma} PROPERTIES FIXTURES_REQUIRED "rlp_small;rlp_small_mpi" LABELS preparation)
+endforeach()
 add_subdirectory(wave)
 
 # --- Critical time step of the paper-scale FCC sample at 10 MPa from its eigenfrequencies: the paper
