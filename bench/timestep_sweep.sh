@@ -2,8 +2,9 @@
 # Speed against accuracy of the wave time step (a benchmark, not a test): one saved state, the paper's
 # S-wave at a series of time steps from 1e-9 s up to and beyond the critical step (critical-timestep),
 # all in one invocation on this machine. For each step: wall time, particle-steps, V_S by P-P and dL/dt,
-# their error against the finest step, the largest kinetic energy [J] (the deck's stability guard stops a
-# run at 4 times the wall's work, README), LIGGGHTS' loop time, and whether the run was stopped as unstable. Writes OUT/sweep.csv and
+# their error against the finest step, the received signal's RMS and largest difference from the finest
+# step's (wave-signal-difference), the largest kinetic energy [J] (the deck's stability guard stops a
+# run at 2 times the wall's work, README), LIGGGHTS' loop time, and whether the run was stopped as unstable. Writes OUT/sweep.csv and
 # OUT/sweep.png (error against wall time).
 #   bench/timestep_sweep.sh --state PREFIX --packing fcc|random --S_q M --sigma PA --out DIR
 #                           [--steps "1e-9 2e-9 ... 2e-6"] [--label TEXT]
@@ -26,7 +27,8 @@ mkdir -p "$out"
 "$BUILD/critical-timestep" --state "$state" --S_q "$S_q" --csv "$out/critical.csv" | sed 's/^/  /'
 dt_crit=$(awk -F, 'NR == 2 { print $6 }' "$out/critical.csv")
 spheres=$(awk 'NR == 4 { print $1 }' "$state.atoms.dump")
-echo "dt,dt_over_critical,wall_s,particle_steps,V_pp,V_dl,ke_max_J,status,loop_s" > "$out/sweep.raw"
+echo "dt,dt_over_critical,wall_s,particle_steps,V_pp,V_dl,ke_max_J,status,loop_s,signal_rms_percent,signal_max_percent" > "$out/sweep.raw"
+finest=""
 for dt in $steps; do
   run="$out/dt$dt"; rm -f "$run".*
   t0=$(date +%s.%N); status=ok
@@ -38,7 +40,11 @@ for dt in $steps; do
   ke=$(awk '$1 ~ /^[0-9]+$/ && NF == 9 { if ($7 > m) m = $7 } END { print m + 0 }' "$run.log")
   loop=$(awk '/^Loop time of/ { s += $4 } END { printf "%.2f", s }' "$run.log")
   limit=$(awk '/above the limit/ { for (i = 1; i <= NF; i++) if ($i == "limit") print $(i+1) }' "$run.txt" | head -1)
-  echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(v p-p),$(v dl-dt),$ke,$status,$loop" >> "$out/sweep.raw"
+  # the received signal against the finest step's (wave-signal-difference: RMS and largest difference
+  # relative to the reference peak, in per cent)
+  finest=${finest:-$run}
+  signal=$([ "$status" = ok ] && "$BUILD/wave-signal-difference" --reference "$finest" --run "$run" 2>/dev/null | tail -1 | awk '{ printf "%.4g,%.4g", 100 * $1, 100 * $2 }')
+  echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(v p-p),$(v dl-dt),$ke,$status,$loop,${signal:-,}" >> "$out/sweep.raw"
   tail -1 "$out/sweep.raw" | sed 's/^/  /'
 done
 # errors against the finest step (first row)
@@ -53,12 +59,13 @@ set datafile separator ','
 set logscale xy
 set grid
 set xlabel 'wall time of the wave run [s] (this machine, one process)'
-set ylabel '|V_S - V_S(dt = 1e-9 s)| / V_S(1e-9 s) [%]'
+set ylabel 'difference from dt = 1e-9 s [%]'
 set title 'Time step: accuracy against cost, $label (critical step $dt_crit s)'
 set key top right
-plot '$out/sweep.csv' every ::2 using 3:(abs(\$10) > 1e-6 ? abs(\$10) : 1e-6):(sprintf('%s', stringcolumn(1))) with labels offset 0,1 notitle, \
-     '' every ::2 using 3:(abs(\$10) > 1e-6 ? abs(\$10) : 1e-6) with linespoints pt 7 title 'P-P', \
-     '' every ::2 using 3:(abs(\$11) > 1e-6 ? abs(\$11) : 1e-6) with linespoints pt 5 title 'dL/dt', 0.2 with lines dt 2 lc rgb 'red' title '0.2 %'
+plot '$out/sweep.csv' every ::2 using 3:(abs(\$12) > 1e-6 ? abs(\$12) : 1e-6):(sprintf('%s', stringcolumn(1))) with labels offset 0,1 notitle, \
+     '' every ::2 using 3:(abs(\$12) > 1e-6 ? abs(\$12) : 1e-6) with linespoints pt 7 title 'V_S P-P', \
+     '' every ::2 using 3:(abs(\$13) > 1e-6 ? abs(\$13) : 1e-6) with linespoints pt 5 title 'V_S dL/dt', \
+     '' every ::2 using 3:(\$10 > 1e-6 ? \$10 : 1e-6) with linespoints pt 9 title 'received signal (RMS, % of peak)', 0.2 with lines dt 2 lc rgb 'red' title '0.2 %'
 GP
 gnuplot "$out/sweep.gp" || echo "gnuplot failed: no chart" >&2
 column -t -s, "$out/sweep.csv"

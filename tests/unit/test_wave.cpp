@@ -9,6 +9,7 @@
 #include "wave/chain_dynamics.h"
 #include "wave/picking.h"
 #include "wave/pulse.h"
+#include "wave/signal_difference.h"
 #include "wave/spectrum.h"
 
 namespace {
@@ -192,3 +193,28 @@ TEST(Pulse, StartsAndEndsAtRest) {
 }
 
 }  // namespace
+
+// sin(w t) against sin(w (t - tau)) over whole periods: the difference 2 sin(w tau / 2) cos(...) has RMS
+// sqrt(2) |sin(w tau / 2)| and peak 2 |sin(w tau / 2)| of the unit reference peak; records of the other
+// signal at a different spacing are interpolated (error O(h^2), far below the 1e-3 held here).
+TEST(SignalDifference, DelayedSineAgainstItsAnalyticDifference) {
+  const double w = 2 * M_PI * 2e4, tau = 1e-6;
+  wave::Series ref, other;
+  for (int i = 0; i <= 4000; ++i) {
+    ref.t.push_back(i * 2.5e-8);
+    ref.y.push_back(std::sin(w * ref.t.back()));
+  }
+  for (int i = 0; i <= 7000; ++i) {
+    other.t.push_back(i * 1.5e-8);
+    other.y.push_back(std::sin(w * (other.t.back() - tau)));
+  }
+  const wave::SignalDifference d = wave::signal_difference(ref, other);
+  const double s = std::fabs(std::sin(w * tau / 2));
+  EXPECT_NEAR(d.rms, std::sqrt(2.0) * s, 1e-3 * s);
+  EXPECT_NEAR(d.max, 2 * s, 1e-3 * s);
+  EXPECT_EQ(d.points, 4001u);
+  const wave::SignalDifference same = wave::signal_difference(ref, ref);
+  EXPECT_LT(same.rms, 1e-15);
+  wave::Series late{{1.0, 2.0}, {0.0, 1.0}};
+  EXPECT_THROW(wave::signal_difference(ref, late), std::runtime_error);
+}
