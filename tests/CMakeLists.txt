@@ -167,7 +167,7 @@ set(RESUME_DIR ${WORK}/preparation.fcc_resume)
 add_test(NAME preparation.fcc_resume COMMAND sh -c "rm -rf ${RESUME_DIR} && mkdir -p ${RESUME_DIR} && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.* ${FCC_DIR}/fcc_Sq0_sigma1e6.* ${RESUME_DIR}/ && rm ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${RESUME_DIR} --S_q 0 --sigma '1e5 1e6' --layers-z 40 > ${RESUME_DIR}/rerun.txt && grep -q 'kept   ${RESUME_DIR}/fcc_Sq0_sigma1e5' ${RESUME_DIR}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${FCC_DIR}/fcc_Sq0_sigma1e6.summary.csv ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv 0")
 set_tests_properties(preparation.fcc_resume PROPERTIES FIXTURES_REQUIRED fcc_states LABELS preparation)
 
-# --- Random packings at the issue's test size (2,000 spheres; about 50 s for RDP, 40 s for RLP on one
+# --- Random packings at the issue's test size (2,000 spheres; about 85 s for RDP, 50 s for RLP on one
 # core): cloud -> 1 kPa (RDP frictionless, then mu = 0.15 at 1 kPa) -> 0.1 MPa. The driver fails unless
 # every saved state holds without damping and passes packing-state's equilibrium check (stresses within
 # 1 %, 3 % at 1 kPa); the check then holds e and C_N to the known ranges and RLP looser than RDP.
