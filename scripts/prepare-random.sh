@@ -63,6 +63,18 @@ stage_numbers() {
   [ -n "$delta_target" ] && [ -n "$dt" ] || die "rough-law could not evaluate the law for S_q=$S_q sigma'=$sigma"
 }
 
+# Progress within a stage: the servo's latest progress line (every 10 updates) from LIGGGHTS' screen
+# output, shown every 30 s when it changed.
+watch_servo() {
+  local screen=$1 last=""
+  while sleep 30 < /dev/null > /dev/null 2>&1; do  # (sleep holds no pipe of the caller when killed)
+    local line; line=$(grep "^servo update" "$screen" 2>/dev/null | tail -1 | cut -c1-170 || true)
+    [ -n "$line" ] && [ "$line" != "$last" ] && echo "    ... $line" && last=$line
+  done
+}
+watcher=""
+trap '[ -n "$watcher" ] && kill "$watcher" 2>/dev/null' EXIT
+
 # RDP: the frictionless cloud is first brought to 1 kPa without being held to equilibrium (barely jammed
 # frictionless packings keep creeping), then mu is raised to 0.15 and the 1 kPa state is made static.
 stages=("1e3" $stresses)
@@ -85,9 +97,11 @@ for i in "${!stages[@]}"; do
     if [ "$frictionless" = 1 ]; then limits=(-var tolerance 0.03 -var max_unbalanced 5e-2 -var max_ke_ratio 1e300 -var settle_tolerance 1); check=()
     elif [ "$sigma" = 1e3 ]; then limits=(-var tolerance 0.008 -var settle_tolerance 0.03); check=(--tolerance 0.03 --max-unbalanced 1e-3)
     else limits=(-var tolerance 0.008 -var settle_tolerance 0.01); check=(--tolerance 0.01 --max-unbalanced 1e-3); fi
+    watch_servo "$state.log.screen" & watcher=$!
     run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" "${limits[@]}" -var start "$start" -var restart_in "$restart_in" \
       -var z_top_start "$z_top" -var n_particles "$n" -var chunk "$chunk" -var S_q "$S_q" -var mu "$mu" -var sigma "$sigma" -var dt "$dt" \
       -var delta_target "$delta_target" -var seed "$seed" -var state "$state"
+    kill "$watcher" 2>/dev/null; watcher=""
     grep -h "servo update\|saved:\|undamped steps:" "$state.log" | tail -3 | sed 's/^/    /'
     [ -f "$state.restart" ] || { echo "stage sigma' = $sigma Pa did not converge, see $state.log" >&2; exit 1; }
     [ "$frictionless" = 1 ] || grep -q '^held 1 ' "$state.undamped.txt" 2>/dev/null || {

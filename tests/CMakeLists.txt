@@ -205,14 +205,14 @@ set_tests_properties(preparation.rlp_small.resume_identical PROPERTIES FIXTURES_
 # The RLP path with 2 MPI ranks (LIGGGHTS' domain decomposition). Unlike the lattice, a jamming packing
 # is chaotic: another summation order makes another realization, so the 2-rank states must pass the same
 # equilibrium checks (the driver) and match the serial ones as realizations do. Held: e within 5 %, C_N
-# without rattlers within 3.7 %, three standard deviations of four serial seeds at 0.1 MPa (e: 0.6136-
-# 0.6365, s.d. 1.7 %; C_N: 5.127-5.281, s.d. 1.2 %); RDP and RLP differ by 14 % in C_N.
+# without rattlers within 5.5 %, about three standard deviations of four serial seeds at 0.1 MPa (e:
+# 0.6225-0.6415, s.d. 1.4 %; C_N: 5.136-5.346, s.d. 1.8 %); RDP and RLP differ by 13 % in C_N.
 set(RLP_MPI ${WORK}/preparation.rlp_small_mpi)
 add_test(NAME preparation.rlp_small_mpi.run COMMAND sh -c "rm -rf ${RLP_MPI} && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --np 2 --out ${RLP_MPI}")
 set_tests_properties(preparation.rlp_small_mpi.run PROPERTIES FIXTURES_SETUP rlp_small_mpi LABELS preparation TIMEOUT 3600 PROCESSORS 2)
 foreach(sigma 1e3 1e5)
   add_test(NAME preparation.rlp_small_mpi_like_serial_sigma${sigma} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_realizations.sh
-    ${RLP_DIR}/rlp_sigma${sigma}.summary.csv ${RLP_MPI}/rlp_sigma${sigma}.summary.csv 0.05 0.037)
+    ${RLP_DIR}/rlp_sigma${sigma}.summary.csv ${RLP_MPI}/rlp_sigma${sigma}.summary.csv 0.05 0.055)
   set_tests_properties(preparation.rlp_small_mpi_like_serial_sigma${sigma} PROPERTIES FIXTURES_REQUIRED "rlp_small;rlp_small_mpi" LABELS preparation)
 endforeach()
 add_subdirectory(wave)
