@@ -74,8 +74,9 @@ set_tests_properties(wave.mpi_equals_serial PROPERTIES FIXTURES_REQUIRED pwave L
 add_test(NAME wave.unstable_step_stops COMMAND sh -c "${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/wave.sh --state ${PWAVE}/fcc_Sq0_sigma1e5 --packing fcc --S_q 0 --sigma 1e5 --dt 2e-6 --vtk-dt 0 --out ${PWAVE}/unstable > ${PWAVE}/unstable.txt 2>&1; rc=$?; cat ${PWAVE}/unstable.txt; [ $rc -eq 3 ] && grep -q 'unstable integration' ${PWAVE}/unstable.txt && ! test -f ${PWAVE}/unstable.velocity.csv")
 set_tests_properties(wave.unstable_step_stops PROPERTIES FIXTURES_REQUIRED pwave LABELS wave)
 
-# The paper's roughness result on a random dense packing of 2,000 spheres (label `study`: preparation of
-# two RDP paths to 1 MPa and four waves, several minutes): V_S falls with S_q, more at 0.1 than at 1 MPa.
+# The paper's roughness result on a random dense packing of 2,000 spheres (two RDP paths to 1 MPa and
+# four waves through the study driver, about 4 min on one core): V_S falls with S_q, more at 0.1 than at
+# 1 MPa (measured: 363.8 -> 280.7 m/s, -22.8 %, at 0.1 MPa; 542.2 -> 502.2 m/s, -7.4 %, at 1 MPa).
 set(RDP_STUDY ${WAVE_WORK}/rdp_study)
-add_test(NAME study.rdp_2000_roughness COMMAND sh -c "rm -rf ${RDP_STUDY} && ${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/study.sh --out ${RDP_STUDY} --packings rdp --S_q '0 1e-6' --sigma '1e5 1e6' --n 2000 --vtk-dt 0 && ${WAVE_TESTS}/check_random_roughness.sh ${RDP_STUDY} rdp")
-set_tests_properties(study.rdp_2000_roughness PROPERTIES LABELS study TIMEOUT 7200)
+add_test(NAME wave.rdp_2000_roughness COMMAND sh -c "rm -rf ${RDP_STUDY} && ${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/study.sh --out ${RDP_STUDY} --packings rdp --S_q '0 1e-6' --sigma '1e5 1e6' --n 2000 --vtk-dt 0 && ${WAVE_TESTS}/check_random_roughness.sh ${RDP_STUDY} rdp")
+set_tests_properties(wave.rdp_2000_roughness PROPERTIES LABELS wave TIMEOUT 7200)
