@@ -43,7 +43,10 @@ for dt in $steps; do
   # the received signal against the finest step's (wave-signal-difference: RMS and largest difference
   # relative to the reference peak, in per cent)
   finest=${finest:-$run}
-  signal=$([ "$status" = ok ] && "$BUILD/wave-signal-difference" --reference "$finest" --run "$run" 2>/dev/null | tail -1 | awk '{ printf "%.4g,%.4g", 100 * $1, 100 * $2 }')
+  signal=""
+  if [ "$status" = ok ]; then
+    signal=$("$BUILD/wave-signal-difference" --reference "$finest" --run "$run" 2>/dev/null | tail -1 | awk '{ printf "%.4g,%.4g", 100 * $1, 100 * $2 }' || true)
+  fi
   echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(v p-p),$(v dl-dt),$ke,$status,$loop,${signal:-,}" >> "$out/sweep.raw"
   tail -1 "$out/sweep.raw" | sed 's/^/  /'
 done
