@@ -5,7 +5,7 @@
 #   scripts/study.sh [--out study] [--packings "fcc rdp rlp"] [--S_q "0 0.5e-6 1e-6"]
 #                    [--sigma "1e5 2e5 3e5 5e5 1e6 1e7"] [--layers-z 200] [--n 35201] [--np 1] [--dt S|auto]
 #                    [--vtk-dt S|auto|0]
-# Paper scale by default (hours to days: see README); --layers-z / --n make smaller samples.
+# Paper scale by default (hours: see README); --layers-z / --n make smaller samples.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 out=study; packings="fcc rdp rlp"; roughness="0 0.5e-6 1e-6"; stresses="1e5 2e5 3e5 5e5 1e6 1e7"; layers=200; n=35201
