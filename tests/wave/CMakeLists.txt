@@ -78,5 +78,5 @@ set_tests_properties(wave.unstable_step_stops PROPERTIES FIXTURES_REQUIRED pwave
 # four waves through the study driver, about 4 min on one core): V_S falls with S_q, more at 0.1 than at
 # 1 MPa (measured: 363.8 -> 280.7 m/s, -22.8 %, at 0.1 MPa; 542.2 -> 502.2 m/s, -7.4 %, at 1 MPa).
 set(RDP_STUDY ${WAVE_WORK}/rdp_study)
-add_test(NAME wave.rdp_2000_roughness COMMAND sh -c "rm -rf ${RDP_STUDY} && ${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/study.sh --out ${RDP_STUDY} --packings rdp --S_q '0 1e-6' --sigma '1e5 1e6' --n 2000 --vtk-dt 0 && ${WAVE_TESTS}/check_random_roughness.sh ${RDP_STUDY} rdp")
+add_test(NAME wave.rdp_2000_roughness COMMAND sh -c "rm -rf ${RDP_STUDY} && ${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/study.sh --out ${RDP_STUDY} --packings rdp --S_q '0 1e-6' --sigma '1e5 1e6' --n 2000 --vtk-dt 0 && ${WAVE_TESTS}/check_qualitative.sh ${RDP_STUDY} 1 rdp '100000 1000000' && ${WAVE_TESTS}/check_qualitative.sh ${RDP_STUDY} 2 rdp '100000 1000000'")
 set_tests_properties(wave.rdp_2000_roughness PROPERTIES LABELS wave TIMEOUT 7200)
