@@ -6,7 +6,8 @@
 # last saved state, and a resumed path gives the same states as an uninterrupted one (each stage always
 # starts from the saved restart file).
 #   scripts/prepare-random.sh --packing rdp|rlp [--n 35201] [--S_q 0] [--sigma "1e5 2e5 3e5 5e5 1e6 1e7"]
-#                             [--out DIR] [--np 1] [--seed 15485863]
+#                             [--out DIR] [--np 1] [--seed 15485863] [--aspect 10]
+# --aspect is the cloud's length over its width (paper: about 10); the width is periodic.
 # For RDP the frictionless cloud is first taken to 1 kPa within 3 % without an equilibrium requirement
 # (state ${packing}_sigma1e3_frictionless); mu is then raised and the 1 kPa state made static.
 # The 1 kPa state starts the path but is not one of the paper's states: the servo holds it to the same
@@ -14,12 +15,12 @@
 # (frictionless packings at 1 kPa are barely jammed). Every later state must stay within 1 %.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
-packing=""; n=35201; S_q=0; stresses="1e5 2e5 3e5 5e5 1e6 1e7"; out=""; np=1; seed=15485863
+packing=""; n=35201; S_q=0; stresses="1e5 2e5 3e5 5e5 1e6 1e7"; out=""; np=1; seed=15485863; aspect=10
 while [ $# -gt 0 ]; do
   case $1 in
     --packing) packing=$2 ;; --n) n=$2 ;; --S_q) S_q=$2 ;; --sigma) stresses=$2 ;; --out) out=$2 ;;
-    --np) np=$2 ;; --seed) seed=$2 ;;
-    -h|--help) sed -n 2,9p "$0"; exit 0 ;;
+    --np) np=$2 ;; --seed) seed=$2 ;; --aspect) aspect=$2 ;;
+    -h|--help) sed -n 2,10p "$0"; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
   shift 2 || die "option $1 needs a value"
@@ -32,6 +33,7 @@ esac
 [[ $n =~ ^[0-9]+$ ]] && [ "$n" -ge 10 ] || die "--n must be an integer >= 10, got '$n'"
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
 is_number "$S_q" || die "--S_q: '$S_q' is not a number"
+is_number "$aspect" && awk -v a="$aspect" 'BEGIN { exit !(a >= 0.5 && a <= 100) }' || die "--aspect must be a number in [0.5, 100], got '$aspect'"
 previous=1e3
 for s in $stresses; do
   is_number "$s" || die "--sigma: '$s' is not a number"
@@ -43,10 +45,10 @@ mkdir -p "$out"
 
 D=2.54e-3; rho=2230
 # Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample. Length at
-# aspect ratio 10 and solid fraction 0.62: L/D = (100 n (pi/6) / 0.62)^(1/3); with the step below
+# aspect ratio a and solid fraction 0.62: L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the step below
 # (dt = 0.15 sqrt(m / k_N(10 N))) and V_S about 0.5 D sqrt(k_N(N) / m) (measured on the random packings)
 # a transit takes (2 / 0.15) 10^(1/6) L/D = 19.6 L/D steps for Hertzian contacts. At least 1,300 steps.
-L_over_D=$(awk -v n="$n" 'BEGIN { printf "%.4g", (100 * n * 3.141592653589793 / 6 / 0.62)^(1/3) }')
+L_over_D=$(awk -v n="$n" -v a="$aspect" 'BEGIN { printf "%.4g", (a * a * n * 3.141592653589793 / 6 / 0.62)^(1/3) }')
 chunk=$(awk -v l="$L_over_D" 'BEGIN { c = 23.5 * l; printf "%d", (c > 1300 ? c : 1300) }')
 # Servo and time step from the law (rough-law overlap): delta_target at N = sigma' D^2, and
 # dt = 0.15 sqrt(m / k_N) with k_N at a high contact force 10 sigma' D^2. Margin: critical-timestep on
@@ -100,7 +102,7 @@ for i in "${!stages[@]}"; do
     watch_servo "$state.log.screen" & watcher=$!
     run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" "${limits[@]}" -var start "$start" -var restart_in "$restart_in" \
       -var z_top_start "$z_top" -var n_particles "$n" -var chunk "$chunk" -var S_q "$S_q" -var mu "$mu" -var sigma "$sigma" -var dt "$dt" \
-      -var delta_target "$delta_target" -var seed "$seed" -var state "$state"
+      -var delta_target "$delta_target" -var seed "$seed" -var aspect "$aspect" -var state "$state"
     kill "$watcher" 2>/dev/null; watcher=""
     grep -h "servo update\|saved:\|undamped steps:" "$state.log" | tail -3 | sed 's/^/    /'
     [ -f "$state.restart" ] || { echo "stage sigma' = $sigma Pa did not converge, see $state.log" >&2; exit 1; }
