@@ -48,7 +48,7 @@ target_compile_options(packing-state PRIVATE -Wall -Wextra)
 # Wave postprocessors (FFTW for spectra and cross-correlation, gnuplot at run time for the PNG figures).
 find_library(FFTW3_LIBRARY fftw3 REQUIRED)
 find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
-foreach(tool wave-velocity wave-spectrum lattice-chain wave-plan force-distribution g0-table wave-signal-difference)
+foreach(tool wave-velocity wave-spectrum lattice-chain wave-plan force-distribution g0-table wave-signal-difference wave-energy)
   string(REPLACE "-" "_" source ${tool})
   add_executable(${tool} postproc/${source}.cpp)
   target_include_directories(${tool} PRIVATE ${CMAKE_SOURCE_DIR}/postproc ${FFTW3_INCLUDE_DIR})

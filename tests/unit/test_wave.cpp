@@ -7,6 +7,7 @@
 
 #include "wave/analytic.h"
 #include "wave/chain_dynamics.h"
+#include "wave/energy_balance.h"
 #include "wave/picking.h"
 #include "wave/pulse.h"
 #include "wave/signal_difference.h"
@@ -218,3 +219,67 @@ TEST(SignalDifference, DelayedSineAgainstItsAnalyticDifference) {
   wave::Series late{{1.0, 2.0}, {0.0, 1.0}};
   EXPECT_THROW(wave::signal_difference(ref, late), std::runtime_error);
 }
+
+namespace {
+
+// Work of a wall with X = A (1 - cos w t) against a force F = F0 sin(w2 t) that is no function of X (for
+// F linear in X the trapezoid rule would already be exact): W = -integral F dX has the closed form
+//   W(t) = -F0 A w / 2 [sin((w2 - w) t) / (w2 - w) - sin((w2 + w) t) / (w2 + w)].
+// The piecewise-cubic rule is 4th order: halving the spacing divides the error by about 16 (held at > 10),
+// and at 100 records per period it is below 1e-5 of F0 A (measured 1.9e-6; the trapezoid rule's error,
+// about (w2 h)^2 / 12 ~ 1e-3, would fail both).
+double wall_work_error(int records_per_period) {
+  const double w = 2 * M_PI * 2e4, w2 = 1.7 * w, A = 1e-8, F0 = 0.3, h = 2 * M_PI / w / records_per_period;
+  std::vector<wave::WallRecord> r;
+  for (int i = 1; i <= 2 * records_per_period; ++i) {
+    const double t = i * h;
+    r.push_back({t, A * (1 - std::cos(w * t)), F0 * std::sin(w2 * t)});
+  }
+  const std::vector<double> W = wave::wall_work(r, true);
+  double worst = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const double t = r[i].t;
+    const double exact = -F0 * A * w / 2 * (std::sin((w2 - w) * t) / (w2 - w) - std::sin((w2 + w) * t) / (w2 + w));
+    worst = std::fmax(worst, std::fabs(W[i] - exact));
+  }
+  return worst / (F0 * A);
+}
+
+TEST(EnergyBalance, WallWorkAgainstClosedForm) {
+  const double coarse = wall_work_error(100), fine = wall_work_error(200);
+  EXPECT_LT(coarse, 1e-5);
+  EXPECT_GT(coarse / fine, 10.0);
+  EXPECT_THROW(wave::wall_work({{1, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, false), std::invalid_argument);
+}
+
+// The incremental tangential spring stores integral F dF / k_T. With F = F1 sin(w t) and k_T = k0 (1 + a
+// sin(w t)), u = sin(w t): E = F1^2 / k0 [u / a - ln(1 + a u) / a^2], while F^2 / (2 k_T) would differ at
+// first order in a. A contact that opens is counted as released with the energy it held.
+TEST(EnergyBalance, TangentialAccountFollowsTheIncrementalSpring) {
+  const double w = 2 * M_PI * 2e4, F1 = 0.01, k0 = 1e6, a = 0.3, h = 2 * M_PI / w / 400;
+  wave::TangentialAccount account;
+  double worst = 0;
+  for (int i = 0; i <= 100; ++i) {  // a quarter period: u from 0 to 1
+    const double u = std::sin(w * i * h);
+    account.advance({{7, F1 * F1 * u * u, k0 * (1 + a * u)}});
+    const double exact = F1 * F1 / k0 * (u / a - std::log(1 + a * u) / (a * a));
+    worst = std::fmax(worst, std::fabs(account.stored() - exact));
+  }
+  const double scale = F1 * F1 / (2 * k0);
+  EXPECT_LT(worst, 1e-4 * scale);
+  const double held = account.stored();
+  account.advance({{8, 0.0, k0}});
+  EXPECT_DOUBLE_EQ(account.released(), held);
+  EXPECT_EQ(account.closed(), 1);
+  EXPECT_EQ(account.opened(), 1);
+  EXPECT_THROW(account.advance({{9, 1.0, k0}, {9, 1.0, k0}}), std::invalid_argument);
+  EXPECT_THROW(account.advance({{9, 1.0, 0.0}}), std::invalid_argument);
+}
+
+TEST(EnergyBalance, KineticEnergyOfASpinningSphere) {
+  const double v[3] = {1, 2, 2}, omega[3] = {0, 0, 2};
+  // 1/2 m v^2 = 9, 1/2 (2/5 m r^2) omega^2 = 0.4
+  EXPECT_DOUBLE_EQ(wave::sphere_kinetic_energy(2.0, 0.5, v, omega), 9.4);
+}
+
+}  // namespace

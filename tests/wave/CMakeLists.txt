@@ -74,6 +74,13 @@ set_tests_properties(wave.mpi_equals_serial PROPERTIES FIXTURES_REQUIRED pwave L
 add_test(NAME wave.unstable_step_stops COMMAND sh -c "${ENV_BUILD} ${CMAKE_SOURCE_DIR}/scripts/wave.sh --state ${PWAVE}/fcc_Sq0_sigma1e5 --packing fcc --S_q 0 --sigma 1e5 --dt 2e-6 --vtk-dt 0 --out ${PWAVE}/unstable > ${PWAVE}/unstable.txt 2>&1; rc=$?; cat ${PWAVE}/unstable.txt; [ $rc -eq 3 ] && grep -q 'unstable integration' ${PWAVE}/unstable.txt && ! test -f ${PWAVE}/unstable.velocity.csv")
 set_tests_properties(wave.unstable_step_stops PROPERTIES FIXTURES_REQUIRED pwave LABELS wave)
 
+# Energy drift: the balance kinetic + elastic - work of the transmitter follows velocity Verlet's (w dt)^2
+# error (check_energy_balance.sh).
+add_test(NAME wave.energy_balance_dt2 COMMAND sh -c "${ENV_BUILD} ${WAVE_TESTS}/check_energy_balance.sh ${PWAVE}/fcc_Sq0_sigma1e5 ${WAVE_WORK}/energy")
+set_tests_properties(wave.energy_balance_dt2 PROPERTIES FIXTURES_REQUIRED pwave LABELS wave)
+add_test(NAME bad_input.wave_energy COMMAND ${WAVE_TESTS}/bad_energy_input.sh ${CMAKE_BINARY_DIR} ${WAVE_WORK}/bad_energy ${PWAVE}/fcc_Sq0_sigma1e5 ${PWAVE}/p)
+set_tests_properties(bad_input.wave_energy PROPERTIES FIXTURES_REQUIRED pwave LABELS bad_input)
+
 # The paper's roughness result on a random dense packing of 2,000 spheres (two RDP paths to 1 MPa and
 # four waves through the study driver, about 4 min on one core): V_S falls with S_q, more at 0.1 than at
 # 1 MPa (measured: 363.8 -> 280.7 m/s, -22.8 %, at 0.1 MPa; 542.2 -> 502.2 m/s, -7.4 %, at 1 MPa).

@@ -1,0 +1,179 @@
+// wave-energy: the energy balance of one wave run recorded with energy_dt > 0 (decks/wave_energy_1.liggghts):
+// kinetic + elastic energy of the spheres, less their value at the start, less the work of the
+// transmitter wall (wave/energy_balance.h, docs/energy_balance.md), as a fraction of the energy the wall
+// put in. The contact forces in the record are checked against the rough law at the recorded overlaps,
+// so a record of another material, roughness or column layout is refused rather than balanced wrongly.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/cli.h"
+#include "common/dump_reader.h"
+#include "common/keyvalue.h"
+#include "common/table_reader.h"
+#include "rough_law.h"
+#include "wave/energy_balance.h"
+#include "wave/run_files.h"
+
+namespace {
+
+const char *usage =
+    "usage: wave-energy --run PREFIX [--csv FILE]\n"
+    "  Reads PREFIX.wave.txt, PREFIX.walls.txt and the energy record PREFIX.energy_{atoms,pairs,walls}.dump\n"
+    "  (wave.sh --energy-dt S) and writes FILE (default PREFIX.energy.csv): per record t, kinetic energy,\n"
+    "  changes of the normal and tangential contact energies, work W of the transmitter and the balance,\n"
+    "  all in J. Last line printed: largest |balance| / W_in and the final balance / W_in, where W_in is\n"
+    "  the largest work of the transmitter (the wave's energy).\n";
+
+// Columns of the local dumps, in LIGGGHTS' fixed order (docs/notes.md): pair/gran/local id force_normal
+// force_tangential delta; wall/gran/local id force delta.
+constexpr std::size_t pair_columns = 10, wall_columns = 7;
+
+struct Law {
+  rough::Stages stages;
+  double E_star = 0, tangential_ratio = 0;
+};
+
+// Checks one contact's normal force against the law; returns the tangential stiffness.
+double checked_k_T(const Law &law, double R_star, double delta, double F_N, double N_scale, const std::string &where) {
+  const rough::NormalContact c = rough::normal_contact(law.stages, law.E_star, R_star, delta);
+  if (std::fabs(c.N - F_N) > 1e-6 * std::max(c.N, N_scale))
+  {
+    char text[200];
+    std::snprintf(text, sizeof text, ": normal force %.6g N differs from the rough law's %.6g N at the recorded overlap %.6g m", F_N, c.N, delta);
+    throw std::runtime_error(where + text + " (G_p, nu_p or S_q of PREFIX.wave.txt not those of the run, or not a wave_energy_1 record)");
+  }
+  return law.tangential_ratio * c.k_N;
+}
+
+int run(const cli::Args &a) {
+  const std::string prefix = a.text("run");
+  const wave::RunInfo info = wave::read_info(prefix);
+  const keyvalue::File kv(prefix + ".wave.txt");
+  if (!kv.has("energy_dt") || !(kv.number("energy_dt") > 0))
+    throw std::runtime_error(prefix + ".wave.txt: the run has no energy record (run it with wave.sh --energy-dt S)");
+  const double G_p = kv.number("G_p"), nu_p = kv.number("nu_p");
+  if (!(G_p > 0) || !(nu_p > -1 && nu_p < 0.5)) throw std::runtime_error(prefix + ".wave.txt: needs G_p > 0 and -1 < nu_p < 0.5");
+  Law law;
+  const double E = 2 * G_p * (1 + nu_p);
+  law.E_star = rough::effective_modulus(E, nu_p, E, nu_p);
+  law.stages = rough::paper_stages(rough::combined_roughness(info.S_q, info.S_q));
+  law.tangential_ratio = rough::tangential_stiffness_ratio(nu_p);
+
+  // work of the transmitter along its motion
+  const auto rows = table::read(prefix + ".walls.txt", 8, 2);
+  const int c = info.shear() ? 0 : 2;
+  std::vector<wave::WallRecord> records;
+  for (const auto &r : rows) records.push_back({r[0], r[1], r[2 + c]});
+  const std::vector<double> W = wave::wall_work(records, true);
+  std::vector<double> t_rec;
+  for (const auto &r : records) t_rec.push_back(r.t);
+  t_rec.insert(t_rec.begin(), 0.0);
+  std::vector<double> W_rec = W;
+  W_rec.insert(W_rec.begin(), 0.0);
+
+  const auto atoms = dump::read(prefix + ".energy_atoms.dump");
+  const auto pairs = dump::read(prefix + ".energy_pairs.dump");
+  const auto walls = dump::read(prefix + ".energy_walls.dump");
+  std::map<long, const dump::Frame *> pair_at, wall_at;
+  for (const auto &f : pairs) pair_at.emplace(f.step, &f);
+  for (const auto &f : walls) wall_at.emplace(f.step, &f);
+
+  const std::string csv = a.text("csv", prefix + ".energy.csv");
+  std::FILE *out = std::fopen(csv.c_str(), "w");
+  if (!out) throw std::runtime_error(csv + ": cannot write");
+  std::fprintf(out, "t_s,kinetic_J,normal_change_J,tangential_change_J,work_J,balance_J\n");
+
+  wave::TangentialAccount tangential;
+  double K0 = 0, EN0 = 0, ET0 = 0, W_in = 0, largest = 0, t_largest = 0, final_balance = 0;
+  long last_step = -1, used = 0;
+  std::vector<double> balance_of;
+  for (const auto &f : atoms) {
+    if (f.step == last_step) continue;  // a dump written twice at one step (a run's set-up)
+    last_step = f.step;
+    const double t = (f.step - info.step0) * info.dt;
+    if (t < -0.5 * info.dt) continue;  // before the pulse (re-seating)
+    auto ip = pair_at.find(f.step), iw = wall_at.find(f.step);
+    if (ip == pair_at.end() || iw == wall_at.end())
+      throw std::runtime_error(prefix + ": the energy record has spheres but no contacts at step " + std::to_string(f.step) + " (truncated?)");
+    const dump::Frame &P = *ip->second, &Wf = *iw->second;
+    if ((!P.atoms.empty() && P.atoms[0].size() != pair_columns) || (!Wf.atoms.empty() && Wf.atoms[0].size() != wall_columns))
+      throw std::runtime_error(prefix + ": contact records need " + std::to_string(pair_columns) + " and " + std::to_string(wall_columns) +
+                               " columns (decks/wave_energy_1.liggghts)");
+    const int cid = f.column("id"), cm = f.column("mass"), cr = f.column("radius"), cv = f.column("vx"), cw = f.column("omegax");
+    std::map<long, double> radius;
+    double K = 0;
+    for (const auto &s : f.atoms) {
+      const double v[3] = {s[cv], s[cv + 1], s[cv + 2]}, w[3] = {s[cw], s[cw + 1], s[cw + 2]};
+      K += wave::sphere_kinetic_energy(s[cm], s[cr], v, w);
+      radius[static_cast<long>(s[cid])] = s[cr];
+    }
+    const auto radius_of = [&](double id) {
+      auto it = radius.find(static_cast<long>(id));
+      if (it == radius.end()) throw std::runtime_error(prefix + ": contact with sphere " + std::to_string(static_cast<long>(id)) + ", which the record lacks");
+      return it->second;
+    };
+    // mean normal force: the scale of the law check for nearly open contacts
+    double N_sum = 0;
+    for (const auto &p : P.atoms) N_sum += std::sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
+    const double N_scale = P.atoms.empty() ? 1.0 : N_sum / P.atoms.size();
+    double EN = 0;
+    std::vector<wave::TangentialSample> samples;
+    samples.reserve(P.atoms.size() + Wf.atoms.size());
+    const std::string at = prefix + " step " + std::to_string(f.step);
+    for (const auto &p : P.atoms) {
+      const double delta = p[9];
+      if (!(delta > 0)) continue;
+      const double Ri = radius_of(p[0]), Rj = radius_of(p[1]), R_star = Ri * Rj / (Ri + Rj);
+      const double F_N = std::sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
+      const double k_T = checked_k_T(law, R_star, delta, F_N, N_scale, at + " pair " + std::to_string(long(p[0])) + "-" + std::to_string(long(p[1])));
+      EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
+      const long lo = std::min(long(p[0]), long(p[1])), hi = std::max(long(p[0]), long(p[1]));
+      samples.push_back({(std::uint64_t(lo) << 32) | std::uint64_t(hi), p[6] * p[6] + p[7] * p[7] + p[8] * p[8], k_T});
+    }
+    for (const auto &q : Wf.atoms) {  // horizontal walls: the normal is z
+      const double delta = q[6];
+      if (!(delta > 0)) continue;
+      const double R_star = radius_of(q[2]);
+      const double k_T = checked_k_T(law, R_star, delta, std::fabs(q[5]), N_scale, at + " wall contact of sphere " + std::to_string(long(q[2])));
+      EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
+      const std::uint64_t key = (std::uint64_t(1) << 63) | (std::uint64_t(q[0]) << 56) | (std::uint64_t(q[1]) << 40) | std::uint64_t(q[2]);
+      samples.push_back({key, q[3] * q[3] + q[4] * q[4], k_T});
+    }
+    tangential.advance(samples);
+    const double ET = tangential.stored() + tangential.released();
+    if (used == 0) {
+      K0 = K;
+      EN0 = EN;
+      ET0 = ET;
+    }
+    const double w = wave::interpolate(t_rec, W_rec, t);
+    W_in = std::max(W_in, w);
+    const double balance = (K - K0) + (EN - EN0) + (ET - ET0) - w;
+    balance_of.push_back(balance);
+    std::fprintf(out, "%.9g,%.12g,%.12g,%.12g,%.12g,%.6g\n", t, K, EN - EN0, ET - ET0, w, balance);
+    if (std::fabs(balance) > largest) {
+      largest = std::fabs(balance);
+      t_largest = t;
+    }
+    final_balance = balance;
+    ++used;
+  }
+  std::fclose(out);
+  if (used < 2) throw std::runtime_error(prefix + ": the energy record holds " + std::to_string(used) + " record(s) from the pulse on, at least 2 needed");
+  if (!(W_in > 0)) throw std::runtime_error(prefix + ": the transmitter did no work on the spheres (no pulse in the record?)");
+  std::printf("wave energy %s: %ld records, work of the transmitter W_in = %.6g J\n", prefix.c_str(), used, W_in);
+  std::printf("balance (kinetic + elastic - work): largest %.4g %% of W_in (t = %.6g s), at the end %.4g %%\n", 100 * largest / W_in, t_largest,
+              100 * final_balance / W_in);
+  std::printf("contacts formed %ld, opened %ld (their tangential energy %.4g %% of W_in, kept in the balance)\n", tangential.opened(),
+              tangential.closed(), 100 * tangential.released() / W_in);
+  std::printf("%.6g %.6g\n", largest / W_in, final_balance / W_in);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) { return cli::run_tool(argc, argv, "wave-energy", usage, {"run", "csv"}, {}, run); }
