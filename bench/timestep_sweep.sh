@@ -4,19 +4,22 @@
 # all in one invocation on this machine. For each step: wall time, particle-steps, V_S by P-P and dL/dt,
 # their error against the finest step, the received signal's RMS and largest difference from the finest
 # step's (wave-signal-difference), the largest kinetic energy [J] (the deck's stability guard stops a
-# run at 2 times the wall's work, README), LIGGGHTS' loop time, and whether the run was stopped as unstable. Writes OUT/sweep.csv and
-# OUT/sweep.png (error against wall time).
+# run at 2 times the wall's work, README), LIGGGHTS' loop time, whether the run was stopped as unstable,
+# and the energy drift: the largest |kinetic + elastic - work of the transmitter| as a fraction of the
+# wave's energy (wave-energy), from a second run at the same step with the energy record every
+# --energy-dt s (0: none), so that the record's output does not enter the timed run. Writes OUT/sweep.csv
+# and OUT/sweep.png (error against wall time).
 #   bench/timestep_sweep.sh --state PREFIX --packing fcc|random --S_q M --sigma PA --out DIR
-#                           [--steps "1e-9 2e-9 ... 2e-6"] [--label TEXT]
+#                           [--steps "1e-9 2e-9 ... 2e-6"] [--label TEXT] [--energy-dt 1e-5]
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-state=; packing=; S_q=; sigma=; out=; label=
+state=; packing=; S_q=; sigma=; out=; label=; energy_dt=1e-5
 steps="1e-9 2e-9 5e-9 1e-8 2e-8 5e-8 1e-7 2e-7 4e-7 7e-7 1e-6 1.4e-6 2e-6 4e-6"
 while [ $# -gt 0 ]; do
   case $1 in
     --state) state=$2 ;; --packing) packing=$2 ;; --S_q) S_q=$2 ;; --sigma) sigma=$2 ;; --out) out=$2 ;;
-    --steps) steps=$2 ;; --label) label=$2 ;;
-    -h|--help) sed -n 2,10p "$0"; exit 0 ;;
+    --steps) steps=$2 ;; --label) label=$2 ;; --energy-dt) energy_dt=$2 ;;
+    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
   shift 2 || die "option $1 needs a value"
@@ -27,7 +30,7 @@ mkdir -p "$out"
 "$BUILD/critical-timestep" --state "$state" --S_q "$S_q" --csv "$out/critical.csv" | sed 's/^/  /'
 dt_crit=$(awk -F, 'NR == 2 { print $6 }' "$out/critical.csv")
 spheres=$(awk 'NR == 4 { print $1 }' "$state.atoms.dump")
-echo "dt,dt_over_critical,wall_s,particle_steps,V_pp,V_dl,ke_max_J,status,loop_s,signal_rms_percent,signal_max_percent" > "$out/sweep.raw"
+echo "dt,dt_over_critical,wall_s,particle_steps,V_pp,V_dl,ke_max_J,status,loop_s,signal_rms_percent,signal_max_percent,energy_balance_percent" > "$out/sweep.raw"
 finest=""
 for dt in $steps; do
   run="$out/dt$dt"; rm -f "$run".*
@@ -47,7 +50,15 @@ for dt in $steps; do
   if [ "$status" = ok ]; then
     signal=$("$BUILD/wave-signal-difference" --reference "$finest" --run "$run" 2>/dev/null | tail -1 | awk '{ printf "%.4g,%.4g", 100 * $1, 100 * $2 }' || true)
   fi
-  echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(v p-p),$(v dl-dt),$ke,$status,$loop,${signal:-,}" >> "$out/sweep.raw"
+  # energy drift: the same step again with the energy record (its dumps are large: only the balance is kept)
+  energy=""
+  if awk -v e="$energy_dt" 'BEGIN { exit !(e > 0) }'; then
+    bash "$ROOT/scripts/wave.sh" --state "$state" --packing "$packing" --S_q "$S_q" --sigma "$sigma" --dt "$dt" --vtk-dt 0 \
+      --energy-dt "$energy_dt" --out "$run.energy_run" > "$run.energy_run.txt" 2>&1 || true
+    energy=$(tail -1 "$run.energy_run.energy.txt" 2>/dev/null | awk 'NF == 2 { printf "%.4g", 100 * $1 }' || true)
+    rm -f "$run".energy_run.energy_*.dump
+  fi
+  echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(v p-p),$(v dl-dt),$ke,$status,$loop,${signal:-,},$energy" >> "$out/sweep.raw"
   tail -1 "$out/sweep.raw" | sed 's/^/  /'
 done
 # errors against the finest step (first row)
@@ -62,13 +73,15 @@ set datafile separator ','
 set logscale xy
 set grid
 set xlabel 'wall time of the wave run [s] (this machine, one process)'
-set ylabel 'difference from dt = 1e-9 s [%]'
+set ylabel 'difference from dt = 1e-9 s; energy drift [%]'
 set title 'Time step: accuracy against cost, $label (critical step $dt_crit s)'
 set key top right
-plot '$out/sweep.csv' every ::2 using 3:(abs(\$12) > 1e-6 ? abs(\$12) : 1e-6):(sprintf('%s', stringcolumn(1))) with labels offset 0,1 notitle, \
-     '' every ::2 using 3:(abs(\$12) > 1e-6 ? abs(\$12) : 1e-6) with linespoints pt 7 title 'V_S P-P', \
-     '' every ::2 using 3:(abs(\$13) > 1e-6 ? abs(\$13) : 1e-6) with linespoints pt 5 title 'V_S dL/dt', \
-     '' every ::2 using 3:(\$10 > 1e-6 ? \$10 : 1e-6) with linespoints pt 9 title 'received signal (RMS, % of peak)', 0.2 with lines dt 2 lc rgb 'red' title '0.2 %'
+plot '$out/sweep.csv' every ::2 using 3:(abs(\$13) > 1e-6 ? abs(\$13) : 1e-6):(sprintf('%s', stringcolumn(1))) with labels offset 0,1 notitle, \
+     '' every ::2 using 3:(abs(\$13) > 1e-6 ? abs(\$13) : 1e-6) with linespoints pt 7 title 'V_S P-P', \
+     '' every ::2 using 3:(abs(\$14) > 1e-6 ? abs(\$14) : 1e-6) with linespoints pt 5 title 'V_S dL/dt', \
+     '' every ::2 using 3:(\$10 > 1e-6 ? \$10 : 1e-6) with linespoints pt 9 title 'received signal (RMS, % of peak)', \
+     '' every ::1 using 3:(\$12 > 1e-6 ? \$12 : 1e-6) with linespoints pt 11 title 'energy drift (% of the wave energy)', \
+     0.2 with lines dt 2 lc rgb 'red' title '0.2 %'
 GP
 gnuplot "$out/sweep.gp" || echo "gnuplot failed: no chart" >&2
 column -t -s, "$out/sweep.csv"
