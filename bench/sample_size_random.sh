@@ -7,10 +7,10 @@
 # reference size (the first of --sizes) in per cent with its standard error.
 # Writes OUT/runs.csv (one row per realization) and OUT/sizes.csv (one row per size).
 #   bench/sample_size_random.sh [--packing rdp] [--S_q 0] [--sigma 1e5] [--sizes "40x10 40x6 40x4 80x6 20x6"]
-#                               [--seeds "15485863 32452843 49979687"] [--np 1] [--out sample_size_random]
+#                               [--seeds "15485863 49979687 67867967"] [--np 1] [--out sample_size_random]
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-packing=rdp; S_q=0; sigma=1e5; sizes="40x10 40x6 40x4 80x6 20x6"; seeds="15485863 32452843 49979687"; np=1; out=sample_size_random
+packing=rdp; S_q=0; sigma=1e5; sizes="40x10 40x6 40x4 80x6 20x6"; seeds="15485863 49979687 67867967"; np=1; out=sample_size_random
 while [ $# -gt 0 ]; do
   case $1 in
     --packing) packing=$2 ;; --S_q) S_q=$2 ;; --sigma) sigma=$2 ;; --sizes) sizes=$2 ;; --seeds) seeds=$2 ;;

@@ -32,6 +32,11 @@ case $packing in
 esac
 [[ $n =~ ^[0-9]+$ ]] && [ "$n" -ge 10 ] || die "--n must be an integer >= 10, got '$n'"
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
+# LIGGGHTS aborts without a message on a seed that is not a prime above 10000, or that another fix of the
+# deck already uses (decks/random_cloud.liggghts: the sphere template and the size distribution).
+[[ $seed =~ ^[0-9]+$ ]] && awk -v n="$seed" 'BEGIN { if (n <= 10000) exit 1; for (p = 2; p * p <= n; p++) if (n % p == 0) exit 1 }' ||
+  die "--seed must be a prime above 10000 (LIGGGHTS' requirement), got '$seed'"
+case $seed in 15485867|32452843) die "--seed $seed is used by the deck's sphere template or size distribution; choose another prime" ;; esac
 is_number "$S_q" || die "--S_q: '$S_q' is not a number"
 is_number "$aspect" && awk -v a="$aspect" 'BEGIN { exit !(a >= 0.5 && a <= 100) }' || die "--aspect must be a number in [0.5, 100], got '$aspect'"
 previous=1e3

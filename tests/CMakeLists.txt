@@ -146,6 +146,10 @@ add_test(NAME bad_input.rough_law_table_malformed COMMAND ${IN_DIR} ${BAD} sh -c
 add_test(NAME bad_input.rough_law_negative_roughness COMMAND ${EXPECT_ERROR} "option --S_q: -1e-6 is outside the allowed range" ${ROUGH_LAW} stages --S_q -1e-6)
 add_test(NAME bad_input.fcc_impossible_stress COMMAND ${EXPECT_ERROR} "option --sigma: -5 is outside the allowed range" ${ROUGH_LAW} fcc-state --S_q 0 --sigma -5 --layers-z 40)
 add_test(NAME bad_input.prepare_fcc_bad_option COMMAND ${EXPECT_ERROR} "--layers-z must be an integer >= 2" ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --layers-z 1)
+add_test(NAME bad_input.prepare_random_seed_not_prime COMMAND ${EXPECT_ERROR} "--seed must be a prime above 10000" ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --seed 10001)
+add_test(NAME bad_input.prepare_random_seed_taken COMMAND ${EXPECT_ERROR} "--seed 32452843 is used by the deck" ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --seed 32452843)
+add_test(NAME bad_input.prepare_random_aspect COMMAND ${EXPECT_ERROR} "--aspect must be a number in" ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --aspect 0)
+set_tests_properties(bad_input.prepare_random_seed_not_prime bad_input.prepare_random_seed_taken bad_input.prepare_random_aspect PROPERTIES LABELS bad_input)
 set_tests_properties(bad_input.packing_state_truncated bad_input.packing_state_malformed PROPERTIES FIXTURES_REQUIRED fcc_states)
 set_tests_properties(bad_input.packing_state_missing bad_input.packing_state_truncated bad_input.packing_state_malformed
   bad_input.rough_law_table_malformed bad_input.rough_law_negative_roughness bad_input.fcc_impossible_stress
