@@ -68,12 +68,16 @@ int run(const cli::Args &a) {
   const int c = info.shear() ? 0 : 2;
   std::vector<wave::WallRecord> records;
   for (const auto &r : rows) records.push_back({r[0], r[1], r[2 + c]});
-  const std::vector<double> W = wave::wall_work(records, true);
+  // the records start one interval after the pulse's start (fix print writes after a step), unless a
+  // record at t = 0 exists
+  const bool starts_later = records.front().t > 0.5 * info.dt;
+  std::vector<double> W_rec = wave::wall_work(records, starts_later);
   std::vector<double> t_rec;
   for (const auto &r : records) t_rec.push_back(r.t);
-  t_rec.insert(t_rec.begin(), 0.0);
-  std::vector<double> W_rec = W;
-  W_rec.insert(W_rec.begin(), 0.0);
+  if (starts_later) {
+    t_rec.insert(t_rec.begin(), 0.0);
+    W_rec.insert(W_rec.begin(), 0.0);
+  }
 
   const auto atoms = dump::read(prefix + ".energy_atoms.dump");
   const auto pairs = dump::read(prefix + ".energy_pairs.dump");
