@@ -58,6 +58,7 @@ awk -F, 'NR == 1 { next }
       for (j = 7; j <= 8; j++) line = line "," (mu[key, j] == "" ? "" : sprintf("%.2f,%.2f", mu[key, j], se[key, j]))
       for (j = 7; j <= 8; j++) {
         if (mu[key, j] == "" || mu[ref, j] == "") { line = line ",,"; continue }
+        if (key == ref) { line = line ",0,"; continue }  # the reference itself
         d = 100 * (mu[key, j] / mu[ref, j] - 1)
         e = 100 * sqrt((se[key, j] / mu[ref, j])^2 + (mu[key, j] * se[ref, j] / mu[ref, j]^2)^2)
         line = line "," sprintf("%.2f,%.2f", d, e) }
