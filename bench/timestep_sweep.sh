@@ -7,19 +7,22 @@
 # run at 2 times the wall's work, README), LIGGGHTS' loop time, whether the run was stopped as unstable,
 # and the energy drift: the largest |kinetic + elastic - work of the transmitter| as a fraction of the
 # wave's energy (wave-energy), from a second run at the same step with the energy record every
-# --energy-dt s (0: none), so that the record's output does not enter the timed run. Writes OUT/sweep.csv
-# and OUT/sweep.png (error against wall time).
+# --energy-dt s (0: none), so that the record's output does not enter the timed run. The balance's
+# excursion oscillates at twice the pulse frequency (period 2.5e-5 s at 20 kHz), so records every 1e-5 s
+# caught its peaks only by chance (40-layer FCC: 0.98e-3 of the wave's energy at dt = 7e-7 s and 0.97e-3
+# at 1e-6 s, against 1.1e-3 and 2.0e-3 from (omega dt)^2 / 8); hence records every 2e-6 s.
+# Writes OUT/sweep.csv and OUT/sweep.png (error against wall time).
 #   bench/timestep_sweep.sh --state PREFIX --packing fcc|random --S_q M --sigma PA --out DIR
-#                           [--steps "1e-9 2e-9 ... 2e-6"] [--label TEXT] [--energy-dt 1e-5]
+#                           [--steps "1e-9 2e-9 ... 2e-6"] [--label TEXT] [--energy-dt 2e-6]
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-state=; packing=; S_q=; sigma=; out=; label=; energy_dt=1e-5
+state=; packing=; S_q=; sigma=; out=; label=; energy_dt=2e-6
 steps="1e-9 2e-9 5e-9 1e-8 2e-8 5e-8 1e-7 2e-7 4e-7 7e-7 1e-6 1.4e-6 2e-6 4e-6"
 while [ $# -gt 0 ]; do
   case $1 in
     --state) state=$2 ;; --packing) packing=$2 ;; --S_q) S_q=$2 ;; --sigma) sigma=$2 ;; --out) out=$2 ;;
     --steps) steps=$2 ;; --label) label=$2 ;; --energy-dt) energy_dt=$2 ;;
-    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,17p "$0"; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
   shift 2 || die "option $1 needs a value"
