@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "common/cli.h"
@@ -128,15 +129,18 @@ int run(const cli::Args &a) {
     std::vector<wave::TangentialSample> samples;
     samples.reserve(P.atoms.size() + Wf.atoms.size());
     const std::string at = prefix + " step " + std::to_string(f.step);
+    std::unordered_set<std::uint64_t> seen;  // with MPI ranks a pair across two ranks is listed by both
     for (const auto &p : P.atoms) {
       const double delta = p[9];
       if (!(delta > 0)) continue;
+      const long lo = std::min(long(p[0]), long(p[1])), hi = std::max(long(p[0]), long(p[1]));
+      const std::uint64_t key = (std::uint64_t(lo) << 32) | std::uint64_t(hi);
+      if (!seen.insert(key).second) continue;
       const double Ri = radius_of(p[0]), Rj = radius_of(p[1]), R_star = Ri * Rj / (Ri + Rj);
       const double F_N = std::sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
       const double k_T = checked_k_T(law, R_star, delta, F_N, N_scale, at + " pair " + std::to_string(long(p[0])) + "-" + std::to_string(long(p[1])));
       EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
-      const long lo = std::min(long(p[0]), long(p[1])), hi = std::max(long(p[0]), long(p[1]));
-      samples.push_back({(std::uint64_t(lo) << 32) | std::uint64_t(hi), p[6] * p[6] + p[7] * p[7] + p[8] * p[8], k_T});
+      samples.push_back({key, p[6] * p[6] + p[7] * p[7] + p[8] * p[8], k_T});
     }
     for (const auto &q : Wf.atoms) {  // horizontal walls: the normal is z
       const double delta = q[6];
@@ -145,6 +149,7 @@ int run(const cli::Args &a) {
       const double k_T = checked_k_T(law, R_star, delta, std::fabs(q[5]), N_scale, at + " wall contact of sphere " + std::to_string(long(q[2])));
       EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
       const std::uint64_t key = (std::uint64_t(1) << 63) | (std::uint64_t(q[0]) << 56) | (std::uint64_t(q[1]) << 40) | std::uint64_t(q[2]);
+      if (!seen.insert(key).second) continue;
       samples.push_back({key, q[3] * q[3] + q[4] * q[4], k_T});
     }
     tangential.advance(samples);
