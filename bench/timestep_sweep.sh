@@ -74,6 +74,7 @@ set terminal pngcairo size 900,650 enhanced font 'sans,11'
 set output '$out/sweep.png'
 set datafile separator ','
 set logscale xy
+set format y '10^{%L}'
 set grid
 set xlabel 'wall time of the wave run [s] (this machine, one process)'
 set ylabel 'difference from dt = 1e-9 s; energy drift [%]'
