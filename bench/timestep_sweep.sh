@@ -14,19 +14,26 @@
 # Writes OUT/sweep.csv and OUT/sweep.png (error against wall time).
 #   bench/timestep_sweep.sh --state PREFIX --packing fcc|random --S_q M --sigma PA --out DIR
 #                           [--steps "1e-9 2e-9 ... 2e-6"] [--label TEXT] [--energy-dt 2e-6]
+#   bench/timestep_sweep.sh --out DIR --report-only [--label TEXT]   (table and chart again from DIR/sweep.raw)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-state=; packing=; S_q=; sigma=; out=; label=; energy_dt=2e-6
+state=; packing=; S_q=; sigma=; out=; label=; energy_dt=2e-6; report_only=0
 steps="1e-9 2e-9 5e-9 1e-8 2e-8 5e-8 1e-7 2e-7 4e-7 7e-7 1e-6 1.4e-6 2e-6 4e-6"
 while [ $# -gt 0 ]; do
   case $1 in
     --state) state=$2 ;; --packing) packing=$2 ;; --S_q) S_q=$2 ;; --sigma) sigma=$2 ;; --out) out=$2 ;;
     --steps) steps=$2 ;; --label) label=$2 ;; --energy-dt) energy_dt=$2 ;;
-    -h|--help) sed -n 2,17p "$0"; exit 0 ;;
+    --report-only) report_only=1; shift; continue ;;
+    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
   shift 2 || die "option $1 needs a value"
 done
+if [ "$report_only" = 1 ]; then
+  [ -n "$out" ] && [ -f "$out/sweep.raw" ] && [ -f "$out/critical.csv" ] || die "--report-only needs --out DIR with sweep.raw and critical.csv"
+  label=${label:-$(basename "$out")}
+  dt_crit=$(awk -F, 'NR == 2 { print $6 }' "$out/critical.csv")
+else
 for v in state packing S_q sigma out; do [ -n "${!v}" ] || die "--$v is required"; done
 label=${label:-$(basename "$state")}
 mkdir -p "$out"
@@ -58,17 +65,20 @@ for dt in $steps; do
   if awk -v e="$energy_dt" 'BEGIN { exit !(e > 0) }'; then
     bash "$ROOT/scripts/wave.sh" --state "$state" --packing "$packing" --S_q "$S_q" --sigma "$sigma" --dt "$dt" --vtk-dt 0 \
       --energy-dt "$energy_dt" --out "$run.energy_run" > "$run.energy_run.txt" 2>&1 || true
-    energy=$(tail -1 "$run.energy_run.energy.txt" 2>/dev/null | awk 'NF == 2 { printf "%.4g", 100 * $1 }' || true)
+    energy=$(tail -1 "$run.energy_run.energy.txt" 2>/dev/null | awk 'NF == 2 { printf "%.6g", 100 * $1 }' || true)
     rm -f "$run".energy_run.energy_*.dump
   fi
   echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(v p-p),$(v dl-dt),$ke,$status,$loop,${signal:-,},$energy" >> "$out/sweep.raw"
   tail -1 "$out/sweep.raw" | sed 's/^/  /'
 done
-# errors against the finest step (first row)
-awk -F, 'NR == 1 { print $0 ",err_pp_percent,err_dl_percent"; next }
-         NR == 2 { pp = $5; dl = $6 }
+fi
+# errors against the finest step (first row); the energy drift beyond the finest step's balance, which in
+# a random packing holds the friction of the few contacts that slide (docs/energy_balance.md)
+awk -F, 'NR == 1 { print $0 ",err_pp_percent,err_dl_percent,energy_drift_vs_finest_percent"; next }
+         NR == 2 { pp = $5; dl = $6; eb = $12 }
          { e1 = ($5 != "" && pp != "") ? 100 * ($5 / pp - 1) : ""; e2 = ($6 != "" && dl != "") ? 100 * ($6 / dl - 1) : ""
-           print $0 "," e1 "," e2 }' "$out/sweep.raw" > "$out/sweep.csv"
+           e3 = ($12 != "" && eb != "") ? sprintf("%.4g", $12 - eb) : ""
+           print $0 "," e1 "," e2 "," e3 }' "$out/sweep.raw" > "$out/sweep.csv"
 cat > "$out/sweep.gp" <<GP
 set terminal pngcairo size 900,650 enhanced font 'sans,11'
 set output '$out/sweep.png'
@@ -84,8 +94,8 @@ plot '$out/sweep.csv' every ::2 using 3:(abs(\$13) > 1e-6 ? abs(\$13) : 1e-6):(s
      '' every ::2 using 3:(abs(\$13) > 1e-6 ? abs(\$13) : 1e-6) with linespoints pt 7 title 'V_S P-P', \
      '' every ::2 using 3:(abs(\$14) > 1e-6 ? abs(\$14) : 1e-6) with linespoints pt 5 title 'V_S dL/dt', \
      '' every ::2 using 3:(\$10 > 1e-6 ? \$10 : 1e-6) with linespoints pt 9 title 'received signal (RMS, % of peak)', \
-     '' every ::1 using 3:(\$12 > 1e-6 ? \$12 : 1e-6) with linespoints pt 11 title 'energy drift (% of the wave energy)', \
+     '' every ::2 using 3:(abs(\$15) > 1e-6 ? abs(\$15) : 1e-6) with linespoints pt 11 title 'energy drift beyond the finest step (% of the wave energy)', \
      0.2 with lines dt 2 lc rgb 'red' title '0.2 %'
 GP
 gnuplot "$out/sweep.gp" || echo "gnuplot failed: no chart" >&2
-column -t -s, "$out/sweep.csv"
+sed 's/,,/,-,/g; s/,,/,-,/g; s/,$/,-/' "$out/sweep.csv" | column -t -s,  # (column merges empty fields)
