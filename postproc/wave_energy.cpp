@@ -14,6 +14,7 @@
 #include "common/cli.h"
 #include "common/dump_reader.h"
 #include "common/keyvalue.h"
+#include "common/plot.h"
 #include "common/table_reader.h"
 #include "rough_law.h"
 #include "wave/energy_balance.h"
@@ -22,12 +23,13 @@
 namespace {
 
 const char *usage =
-    "usage: wave-energy --run PREFIX [--csv FILE]\n"
+    "usage: wave-energy --run PREFIX [--csv FILE] [--no-plot]\n"
     "  Reads PREFIX.wave.txt, PREFIX.walls.txt and the energy record PREFIX.energy_{atoms,pairs,walls}.dump\n"
     "  (wave.sh --energy-dt S) and writes FILE (default PREFIX.energy.csv): per record t, kinetic energy,\n"
     "  changes of the normal and tangential contact energies, work W of the transmitter and the balance,\n"
     "  all in J. Last line printed: largest |balance| / W_in and the final balance / W_in, where W_in is\n"
-    "  the largest work of the transmitter (the wave's energy).\n";
+    "  the largest work of the transmitter (the wave's energy). The figure FILE.png (FILE without .csv)\n"
+    "  shows the energies over W_in and the balance, unless --no-plot.\n";
 
 // Columns of the local dumps, in LIGGGHTS' fixed order (docs/notes.md): pair/gran/local id force_normal
 // force_tangential delta; wall/gran/local id force delta.
@@ -174,6 +176,21 @@ int run(const cli::Args &a) {
   std::fclose(out);
   if (used < 2) throw std::runtime_error(prefix + ": the energy record holds " + std::to_string(used) + " record(s) from the pulse on, at least 2 needed");
   if (!(W_in > 0)) throw std::runtime_error(prefix + ": the transmitter did no work on the spheres (no pulse in the record?)");
+  if (!a.has("no-plot")) {
+    const std::string stem = csv.size() > 4 && csv.compare(csv.size() - 4, 4, ".csv") == 0 ? csv.substr(0, csv.size() - 4) : csv;
+    char scale[64];
+    std::snprintf(scale, sizeof scale, "%.9g", W_in);
+    const std::string w = scale;
+    plot::png(stem + ".png",
+              "set xlabel 't [ms]'\nset ylabel 'energy / W_{in}'\nset y2label 'balance / W_{in}'\nset y2tics\nset ytics nomirror\n"
+              "set title 'Energy balance of the wave (W_{in} = " + w + " J, docs/energy\\_balance.md)'\nset key outside bottom center horizontal\n"
+              "plot '" + csv + "' using ($1*1e3):($2/" + w + ") with lines lw 2 title 'kinetic', "
+              "'' using ($1*1e3):($3/" + w + ") with lines lw 2 title 'normal (change)', "
+              "'' using ($1*1e3):($4/" + w + ") with lines lw 2 title 'tangential (change)', "
+              "'' using ($1*1e3):($5/" + w + ") with lines lw 2 title 'work of the transmitter', "
+              "'' using ($1*1e3):($6/" + w + ") axes x1y2 with lines lw 2 dt 2 title 'balance (right axis)'",
+              900, 650);
+  }
   std::printf("wave energy %s: %ld records, work of the transmitter W_in = %.6g J\n", prefix.c_str(), used, W_in);
   std::printf("balance (kinetic + elastic - work): largest %.4g %% of W_in (t = %.6g s), at the end %.4g %%\n", 100 * largest / W_in, t_largest,
               100 * final_balance / W_in);
@@ -185,4 +202,4 @@ int run(const cli::Args &a) {
 
 }  // namespace
 
-int main(int argc, char **argv) { return cli::run_tool(argc, argv, "wave-energy", usage, {"run", "csv"}, {}, run); }
+int main(int argc, char **argv) { return cli::run_tool(argc, argv, "wave-energy", usage, {"run", "csv"}, {"no-plot"}, run); }
