@@ -35,10 +35,9 @@ for size in $sizes; do
     state="$dir/${packing}_sigma$sigma"
     bash "$ROOT/scripts/wave.sh" --state "$state" --packing random --S_q "$S_q" --sigma "$sigma" --vtk-dt 0 --np "$np" \
       --out "$dir/wave" > "$dir.wave.txt" 2>&1 || { echo "   wave failed: $dir.wave.txt"; continue; }
-    v() { awk -F, -v m="$1" '$1 == m && $5 == "ok" { print $2 }' "$dir/wave.velocity.csv"; }
-    e=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } { print $c["void_ratio"] }' "$state.summary.csv")
-    cn=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } { print $c["C_N_without_rattlers"] }' "$state.summary.csv")
-    echo "$L,$W,$seed,$n,$e,$cn,$(v p-p),$(v dl-dt),$(v xcorr)" | tee -a "$out/runs.csv" | sed 's/^/   /'
+    row="$L,$W,$seed,$n,$(csv_value "$state.summary.csv" void_ratio),$(csv_value "$state.summary.csv" C_N_without_rattlers)"
+    row="$row,$(velocity_of "$dir/wave" p-p),$(velocity_of "$dir/wave" dl-dt),$(velocity_of "$dir/wave" xcorr)"
+    echo "$row" | tee -a "$out/runs.csv" | sed 's/^/   /'
   done
 done
 # per size: mean, standard error of the mean (sd / sqrt(k)); difference from the reference size with

@@ -48,7 +48,6 @@ for dt in $steps; do
   bash "$ROOT/scripts/wave.sh" --state "$state" --packing "$packing" --S_q "$S_q" --sigma "$sigma" --dt "$dt" --vtk-dt 0 \
     --out "$run" > "$run.txt" 2>&1 || status=$([ $? -eq 3 ] && echo unstable || echo failed)
   t1=$(date +%s.%N)
-  v() { awk -F, -v m="$1" '$1 == m && $5 == "ok" { print $2 }' "$run.velocity.csv" 2>/dev/null; }
   steps_run=$(grep -h "pulse (" "$run.log" | grep "steps of" | head -1 | awk '{ for (i = 1; i <= NF; i++) if ($i == "x") print $(i-1) * $(i+1) }')
   ke=$(awk '$1 ~ /^[0-9]+$/ && NF == 9 { if ($7 > m) m = $7 } END { print m + 0 }' "$run.log")
   loop=$(awk '/^Loop time of/ { s += $4 } END { printf "%.2f", s }' "$run.log")
@@ -68,7 +67,7 @@ for dt in $steps; do
     energy=$(tail -1 "$run.energy_run.energy.txt" 2>/dev/null | awk 'NF == 2 { printf "%.6g", 100 * $1 }' || true)
     rm -f "$run".energy_run.energy_*.dump
   fi
-  echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(v p-p),$(v dl-dt),$ke,$status,$loop,${signal:-,},$energy" >> "$out/sweep.raw"
+  echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(velocity_of "$run" p-p 2>/dev/null),$(velocity_of "$run" dl-dt 2>/dev/null),$ke,$status,$loop,${signal:-,},$energy" >> "$out/sweep.raw"
   tail -1 "$out/sweep.raw" | sed 's/^/  /'
 done
 fi
