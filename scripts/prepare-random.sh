@@ -36,7 +36,10 @@ esac
 # deck already uses (decks/random_cloud.liggghts: the sphere template and the size distribution).
 [[ $seed =~ ^[0-9]+$ ]] && awk -v n="$seed" 'BEGIN { if (n <= 10000) exit 1; for (p = 2; p * p <= n; p++) if (n % p == 0) exit 1 }' ||
   die "--seed must be a prime above 10000 (LIGGGHTS' requirement), got '$seed'"
-case $seed in 15485867|32452843) die "--seed $seed is used by the deck's sphere template or size distribution; choose another prime" ;; esac
+taken=$(grep -oE '(particletemplate/sphere|particledistribution/discrete) [0-9]+' "$DECKS/random_cloud.liggghts" | awk '{ print $2 }')
+for t in $taken; do
+  [ "$seed" != "$t" ] || die "--seed $seed is used by the deck's sphere template or size distribution ($DECKS/random_cloud.liggghts); choose another prime"
+done
 is_number "$S_q" || die "--S_q: '$S_q' is not a number"
 is_number "$aspect" && awk -v a="$aspect" 'BEGIN { exit !(a >= 0.5 && a <= 100) }' || die "--aspect must be a number in [0.5, 100], got '$aspect'"
 previous=1e3
