@@ -73,14 +73,7 @@ int run(const cli::Args &a) {
   for (const auto &r : rows) records.push_back({r[0], r[1], r[2 + c]});
   // the records start one interval after the pulse's start (fix print writes after a step), unless a
   // record at t = 0 exists
-  const bool starts_later = records.front().t > 0.5 * info.dt;
-  std::vector<double> W_rec = wave::wall_work(records, starts_later);
-  std::vector<double> t_rec;
-  for (const auto &r : records) t_rec.push_back(r.t);
-  if (starts_later) {
-    t_rec.insert(t_rec.begin(), 0.0);
-    W_rec.insert(W_rec.begin(), 0.0);
-  }
+  const wave::WorkSeries work = wave::wall_work(records, records.front().t > 0.5 * info.dt);
 
   const auto atoms = dump::read(prefix + ".energy_atoms.dump");
   const auto pairs = dump::read(prefix + ".energy_pairs.dump");
@@ -161,7 +154,7 @@ int run(const cli::Args &a) {
       EN0 = EN;
       ET0 = ET;
     }
-    const double w = wave::interpolate(t_rec, W_rec, t);
+    const double w = work.at(t);
     W_in = std::max(W_in, w);
     const double balance = (K - K0) + (EN - EN0) + (ET - ET0) - w;
     balance_of.push_back(balance);

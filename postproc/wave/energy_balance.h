@@ -89,10 +89,23 @@ class TangentialAccount {
 // are the cubics through the four nearest records and F X' is integrated exactly (3-point Gauss-Legendre,
 // degree 5), so the work is accurate to O(h^4) in the record spacing h: the trapezoid rule's (omega h)^2
 // / 12, 1.3e-5 of the wave's energy at h = 1e-7 s and 20 kHz, would hide the integrator's own error at
-// small steps. With prepend_start the record list starts at t = 0 with X = 0 (the pulse's start, which
-// wall records do not hold) and F extrapolated by the same cubic.
+// small steps. With prepend_start the series starts at t = 0 with X = 0 and W = 0 (the pulse's start,
+// which wall records do not hold), F there extrapolated by the same cubic.
 struct WallRecord {
   double t = 0.0, X = 0.0, F = 0.0;
+};
+
+// W(t) at the records; at(t) interpolates linearly (the nearest end outside them).
+struct WorkSeries {
+  std::vector<double> t, W;
+  double at(double time) const {
+    if (t.empty()) throw std::invalid_argument("work series: no records");
+    if (time <= t.front()) return W.front();
+    if (time >= t.back()) return W.back();
+    const std::size_t hi = std::lower_bound(t.begin(), t.end(), time) - t.begin();
+    const double s = (time - t[hi - 1]) / (t[hi] - t[hi - 1]);
+    return W[hi - 1] + s * (W[hi] - W[hi - 1]);
+  }
 };
 
 namespace detail {
@@ -114,7 +127,7 @@ inline void cubic_at(const double xs[4], const double ys[4], double x, double &v
 }
 }  // namespace detail
 
-inline std::vector<double> wall_work(std::vector<WallRecord> r, bool prepend_start) {
+inline WorkSeries wall_work(std::vector<WallRecord> r, bool prepend_start) {
   for (std::size_t i = 1; i < r.size(); ++i)
     if (!(r[i].t > r[i - 1].t)) throw std::invalid_argument("wall work: record times must increase");
   if (prepend_start) {
@@ -126,7 +139,10 @@ inline std::vector<double> wall_work(std::vector<WallRecord> r, bool prepend_sta
   }
   const std::size_t n = r.size();
   if (n < 4) throw std::invalid_argument("wall work: at least 4 records needed");
-  std::vector<double> W(n, 0.0);
+  WorkSeries out;
+  out.t.resize(n);
+  out.W.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) out.t[i] = r[i].t;
   const double g = std::sqrt(0.6), gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0}, gx[3] = {-g, 0.0, g};
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const std::size_t first = i == 0 ? 0 : std::min(i - 1, n - 4);  // the 4 records around [i, i+1]
@@ -144,21 +160,9 @@ inline std::vector<double> wall_work(std::vector<WallRecord> r, bool prepend_sta
       detail::cubic_at(ts, Xs, mid + half * gx[q], X, dX);
       sum += gw[q] * F * dX;
     }
-    W[i + 1] = W[i] - half * sum;
+    out.W[i + 1] = out.W[i] - half * sum;
   }
-  if (prepend_start) W.erase(W.begin());
-  return W;
-}
-
-// Linear interpolation of y(t) at t (t within the records, else the nearest end).
-inline double interpolate(const std::vector<double> &t, const std::vector<double> &y, double at) {
-  if (t.empty()) throw std::invalid_argument("interpolate: no records");
-  if (at <= t.front()) return y.front();
-  if (at >= t.back()) return y.back();
-  std::size_t hi = 1;
-  while (t[hi] < at) ++hi;
-  const double s = (at - t[hi - 1]) / (t[hi] - t[hi - 1]);
-  return y[hi - 1] + s * (y[hi] - y[hi - 1]);
+  return out;
 }
 
 }  // namespace wave
