@@ -6,15 +6,8 @@ set -uo pipefail
 build=$1; work=$2; state=$3; plain=$4; root=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$work"; mkdir -p "$work"
 fails=0
-expect() {  # expect PATTERN COMMAND...: non-zero exit (not a crash) and PATTERN in the message
-  local pattern=$1; shift
-  local out; out=$("$@" 2>&1); local rc=$?
-  if [ $rc -eq 0 ] || [ $rc -ge 128 ] || ! grep -q -- "$pattern" <<< "$out"; then
-    echo "FAIL ($rc): $* -> $out"; fails=$((fails + 1))
-  else
-    echo "ok   ($rc): $(head -1 <<< "$out")"
-  fi
-}
+# expect REGEX COMMAND...: a non-zero exit (not a crash) with REGEX (extended) in the message (expect_error.sh)
+expect() { "$root/tests/expect_error.sh" "$@" | sed 's/^/  /' || { echo "  FAIL: $*"; fails=$((fails + 1)); }; }
 good=$work/good
 LIGGGHTS_ROUGH_BUILD=$build bash "$root/scripts/wave.sh" --state "$state" --packing fcc --S_q 0 --sigma 1e5 --vtk-dt 0 --energy-dt 4e-5 --out "$good" > "$work/good.txt" 2>&1 ||
   { cat "$work/good.txt"; echo "FAIL: the energy run itself"; exit 1; }
@@ -22,7 +15,7 @@ LIGGGHTS_ROUGH_BUILD=$build bash "$root/scripts/wave.sh" --state "$state" --pack
 copy() { for s in wave.txt walls.txt energy_atoms.dump energy_pairs.dump energy_walls.dump; do cp "$good.$s" "$work/$1.$s"; done; }
 expect "no energy record" "$build/wave-energy" --run "$plain" --csv "$work/plain.csv"
 copy cut; head -c 300000 "$good.energy_pairs.dump" > "$work/cut.energy_pairs.dump"
-expect "truncated\|fewer than" "$build/wave-energy" --run "$work/cut"
+expect "truncated|fewer than" "$build/wave-energy" --run "$work/cut"
 copy rough; sed -i 's/^S_q .*/S_q 1e-6/' "$work/rough.wave.txt"
 expect "differs from the rough law" "$build/wave-energy" --run "$work/rough"
 copy nomodulus; grep -v '^G_p' "$good.wave.txt" > "$work/nomodulus.wave.txt"

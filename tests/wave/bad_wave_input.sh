@@ -5,27 +5,20 @@ set -uo pipefail
 build=$1; work=$2; good=$3; root=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$work"; mkdir -p "$work"
 fails=0
-expect() {  # expect PATTERN COMMAND...: non-zero exit (not a crash) and PATTERN in the message
-  local pattern=$1; shift
-  local out; out=$("$@" 2>&1); local rc=$?
-  if [ $rc -eq 0 ] || [ $rc -ge 128 ] || ! grep -q -- "$pattern" <<< "$out"; then
-    echo "FAIL ($rc): $* -> $out"; fails=$((fails + 1))
-  else
-    echo "ok   ($rc): $(head -1 <<< "$out")"
-  fi
-}
+# expect REGEX COMMAND...: a non-zero exit (not a crash) with REGEX (extended) in the message (expect_error.sh)
+expect() { "$root/tests/expect_error.sh" "$@" | sed 's/^/  /' || { echo "  FAIL: $*"; fails=$((fails + 1)); }; }
 copy() { for s in wave.txt walls.txt line.dump; do cp "$good.$s" "$work/$1.$s"; done; }
 expect "cannot open" "$build/wave-velocity" --run "$work/missing"
 copy truncated; head -c 20000 "$good.walls.txt" > "$work/truncated.walls.txt"
-expect "truncated\|columns" "$build/wave-velocity" --run "$work/truncated"
+expect "truncated|columns" "$build/wave-velocity" --run "$work/truncated"
 copy garbage; sed -i '50s/.*/1e-5 abc 0 0 0 0 0 0/' "$work/garbage.walls.txt"
 expect "not a finite number" "$build/wave-spectrum" --run "$work/garbage"
 copy nokey; grep -v '^area' "$good.wave.txt" > "$work/nokey.wave.txt"
 expect "no value for 'area'" "$build/wave-velocity" --run "$work/nokey"
 copy cutline; head -n 200 "$good.line.dump" > "$work/cutline.line.dump"
-expect "truncated\|fewer than\|frames" "$build/wave-velocity" --run "$work/cutline"
+expect "truncated|fewer than|frames" "$build/wave-velocity" --run "$work/cutline"
 expect "unknown option" "$build/wave-velocity" --run "$good" --bogus 1
-expect "truncated\|columns" "$build/wave-signal-difference" --reference "$good" --run "$work/truncated"
+expect "truncated|columns" "$build/wave-signal-difference" --reference "$good" --run "$work/truncated"
 expect "missing required option --run" "$build/wave-signal-difference" --reference "$good"
 expect "unknown packing" "$build/g0-table" --results <(printf 'packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz\nhex,0,1e5,0,0.5,6,300,,,\n')
 expect "truncated" "$build/g0-table" --results <(printf 'packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz\nfcc,0,1e5\n')
@@ -34,6 +27,6 @@ state=$(dirname "$good")/fcc_Sq0_sigma1e5
 expect "differs from the S_q" bash "$root/scripts/wave.sh" --state "$state" --packing fcc --S_q 1e-6 --sigma 1e5 --out "$work/x"
 expect "must be fcc or random" "$build/wave-plan" --state "$good" --packing hex --sigma 1e5
 expect "unknown shape" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --pulse square --out "$work/c"
-expect "must be x (S-wave) or z" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --direction y --out "$work/c"
+expect "must be x \\(S-wave\\) or z" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --direction y --out "$work/c"
 expect "option --sigma" "$build/lattice-chain" --sigma 0 --layers-z 10 --out "$work/c"
 exit $fails
