@@ -12,6 +12,7 @@ packages=(
   libgtest-dev                      # unit tests
   gnuplot-nox                       # PNG figures of the postprocessors (pngcairo)
   libeigen3-dev libspectra-dev      # sparse stiffness matrix and its largest eigenvalue (critical time step)
+  bsdextrautils                     # `column` for the benchmarks' tables (bench/; priority optional in Debian 12)
 )
 
 missing=()
