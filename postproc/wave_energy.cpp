@@ -40,14 +40,15 @@ struct Law {
   double E_star = 0, tangential_ratio = 0;
 };
 
-// Checks one contact's normal force against the law; returns the tangential stiffness.
-double checked_k_T(const Law &law, double R_star, double delta, double F_N, double N_scale, const std::string &where) {
+// Checks one contact's normal force against the law; returns the tangential stiffness. `where()` names
+// the contact, built only for the message.
+template <typename Where>
+double checked_k_T(const Law &law, double R_star, double delta, double F_N, double N_scale, const Where &where) {
   const rough::NormalContact c = rough::normal_contact(law.stages, law.E_star, R_star, delta);
-  if (std::fabs(c.N - F_N) > 1e-6 * std::max(c.N, N_scale))
-  {
+  if (std::fabs(c.N - F_N) > 1e-6 * std::max(c.N, N_scale)) {
     char text[200];
     std::snprintf(text, sizeof text, ": normal force %.6g N differs from the rough law's %.6g N at the recorded overlap %.6g m", F_N, c.N, delta);
-    throw std::runtime_error(where + text + " (G_p, nu_p or S_q of PREFIX.wave.txt not those of the run, or not a wave_energy_1 record)");
+    throw std::runtime_error(where() + text + " (G_p, nu_p or S_q of PREFIX.wave.txt not those of the run, or not a wave_energy_1 record)");
   }
   return law.tangential_ratio * c.k_N;
 }
@@ -87,10 +88,22 @@ int run(const cli::Args &a) {
   if (!out) throw std::runtime_error(csv + ": cannot write");
   std::fprintf(out, "t_s,kinetic_J,normal_change_J,tangential_change_J,work_J,balance_J\n");
 
+  // radii by sphere id, from the first record (a wave neither adds nor removes spheres)
+  std::map<long, double> radius;
+  if (!atoms.empty()) {
+    const dump::Frame &f0 = atoms.front();
+    const int cid = f0.column("id"), cr = f0.column("radius");
+    for (const auto &s : f0.atoms) radius[static_cast<long>(s[cid])] = s[cr];
+  }
+  const auto radius_of = [&](double id) {
+    auto it = radius.find(static_cast<long>(id));
+    if (it == radius.end()) throw std::runtime_error(prefix + ": contact with sphere " + std::to_string(static_cast<long>(id)) + ", which the record lacks");
+    return it->second;
+  };
+
   wave::TangentialAccount tangential;
   double K0 = 0, EN0 = 0, ET0 = 0, W_in = 0, largest = 0, t_largest = 0, final_balance = 0;
   long last_step = -1, used = 0;
-  std::vector<double> balance_of;
   for (const auto &f : atoms) {
     if (f.step == last_step) continue;  // a dump written twice at one step (a run's set-up)
     last_step = f.step;
@@ -103,19 +116,12 @@ int run(const cli::Args &a) {
     if ((!P.atoms.empty() && P.atoms[0].size() != pair_columns) || (!Wf.atoms.empty() && Wf.atoms[0].size() != wall_columns))
       throw std::runtime_error(prefix + ": contact records need " + std::to_string(pair_columns) + " and " + std::to_string(wall_columns) +
                                " columns (decks/wave_energy_1.liggghts)");
-    const int cid = f.column("id"), cm = f.column("mass"), cr = f.column("radius"), cv = f.column("vx"), cw = f.column("omegax");
-    std::map<long, double> radius;
+    const int cm = f.column("mass"), cr = f.column("radius"), cv = f.column("vx"), cw = f.column("omegax");
     double K = 0;
     for (const auto &s : f.atoms) {
       const double v[3] = {s[cv], s[cv + 1], s[cv + 2]}, w[3] = {s[cw], s[cw + 1], s[cw + 2]};
       K += wave::sphere_kinetic_energy(s[cm], s[cr], v, w);
-      radius[static_cast<long>(s[cid])] = s[cr];
     }
-    const auto radius_of = [&](double id) {
-      auto it = radius.find(static_cast<long>(id));
-      if (it == radius.end()) throw std::runtime_error(prefix + ": contact with sphere " + std::to_string(static_cast<long>(id)) + ", which the record lacks");
-      return it->second;
-    };
     // mean normal force: the scale of the law check for nearly open contacts
     double N_sum = 0;
     for (const auto &p : P.atoms) N_sum += std::sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
@@ -123,7 +129,7 @@ int run(const cli::Args &a) {
     double EN = 0;
     std::vector<wave::TangentialSample> samples;
     samples.reserve(P.atoms.size() + Wf.atoms.size());
-    const std::string at = prefix + " step " + std::to_string(f.step);
+    const auto at = [&](const std::string &what) { return prefix + " step " + std::to_string(f.step) + " " + what; };
     std::unordered_set<std::uint64_t> seen;  // with MPI ranks a pair across two ranks is listed by both
     for (const auto &p : P.atoms) {
       const double delta = p[9];
@@ -133,18 +139,18 @@ int run(const cli::Args &a) {
       if (!seen.insert(key).second) continue;
       const double Ri = radius_of(p[0]), Rj = radius_of(p[1]), R_star = Ri * Rj / (Ri + Rj);
       const double F_N = std::sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
-      const double k_T = checked_k_T(law, R_star, delta, F_N, N_scale, at + " pair " + std::to_string(long(p[0])) + "-" + std::to_string(long(p[1])));
+      const double k_T = checked_k_T(law, R_star, delta, F_N, N_scale, [&] { return at("pair " + std::to_string(lo) + "-" + std::to_string(hi)); });
       EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
       samples.push_back({key, p[6] * p[6] + p[7] * p[7] + p[8] * p[8], k_T});
     }
     for (const auto &q : Wf.atoms) {  // horizontal walls: the normal is z
       const double delta = q[6];
       if (!(delta > 0)) continue;
-      const double R_star = radius_of(q[2]);
-      const double k_T = checked_k_T(law, R_star, delta, std::fabs(q[5]), N_scale, at + " wall contact of sphere " + std::to_string(long(q[2])));
-      EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
       const std::uint64_t key = (std::uint64_t(1) << 63) | (std::uint64_t(q[0]) << 56) | (std::uint64_t(q[1]) << 40) | std::uint64_t(q[2]);
       if (!seen.insert(key).second) continue;
+      const double R_star = radius_of(q[2]);
+      const double k_T = checked_k_T(law, R_star, delta, std::fabs(q[5]), N_scale, [&] { return at("wall contact of sphere " + std::to_string(long(q[2]))); });
+      EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
       samples.push_back({key, q[3] * q[3] + q[4] * q[4], k_T});
     }
     tangential.advance(samples);
@@ -157,7 +163,6 @@ int run(const cli::Args &a) {
     const double w = work.at(t);
     W_in = std::max(W_in, w);
     const double balance = (K - K0) + (EN - EN0) + (ET - ET0) - w;
-    balance_of.push_back(balance);
     std::fprintf(out, "%.9g,%.12g,%.12g,%.12g,%.12g,%.6g\n", t, K, EN - EN0, ET - ET0, w, balance);
     if (std::fabs(balance) > largest) {
       largest = std::fabs(balance);
