@@ -74,7 +74,7 @@ int run(const cli::Args &a) {
   for (const auto &r : rows) records.push_back({r[0], r[1], r[2 + c]});
   // the records start one interval after the pulse's start (fix print writes after a step), unless a
   // record at t = 0 exists
-  const wave::WorkSeries work = wave::wall_work(records, records.front().t > 0.5 * info.dt);
+  const wave::Series work = wave::wall_work(records, records.front().t > 0.5 * info.dt);
 
   const auto atoms = dump::read(prefix + ".energy_atoms.dump");
   const auto pairs = dump::read(prefix + ".energy_pairs.dump");
@@ -160,7 +160,7 @@ int run(const cli::Args &a) {
       EN0 = EN;
       ET0 = ET;
     }
-    const double w = work.at(t);
+    const double w = wave::value_at(work, t);
     W_in = std::max(W_in, w);
     const double balance = (K - K0) + (EN - EN0) + (ET - ET0) - w;
     std::fprintf(out, "%.9g,%.12g,%.12g,%.12g,%.12g,%.6g\n", t, K, EN - EN0, ET - ET0, w, balance);

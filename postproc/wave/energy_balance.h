@@ -19,6 +19,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "wave/series.h"
+
 namespace wave {
 
 // Translational plus rotational kinetic energy of one solid sphere [J].
@@ -95,18 +97,6 @@ struct WallRecord {
   double t = 0.0, X = 0.0, F = 0.0;
 };
 
-// W(t) at the records; at(t) interpolates linearly (the nearest end outside them).
-struct WorkSeries {
-  std::vector<double> t, W;
-  double at(double time) const {
-    if (t.empty()) throw std::invalid_argument("work series: no records");
-    if (time <= t.front()) return W.front();
-    if (time >= t.back()) return W.back();
-    const std::size_t hi = std::lower_bound(t.begin(), t.end(), time) - t.begin();
-    const double s = (time - t[hi - 1]) / (t[hi] - t[hi - 1]);
-    return W[hi - 1] + s * (W[hi] - W[hi - 1]);
-  }
-};
 
 namespace detail {
 // Value and derivative at x of the cubic through (xs[i], ys[i]), i = 0..3 (Lagrange form).
@@ -127,7 +117,7 @@ inline void cubic_at(const double xs[4], const double ys[4], double x, double &v
 }
 }  // namespace detail
 
-inline WorkSeries wall_work(std::vector<WallRecord> r, bool prepend_start) {
+inline Series wall_work(std::vector<WallRecord> r, bool prepend_start) {
   for (std::size_t i = 1; i < r.size(); ++i)
     if (!(r[i].t > r[i - 1].t)) throw std::invalid_argument("wall work: record times must increase");
   if (prepend_start) {
@@ -139,9 +129,9 @@ inline WorkSeries wall_work(std::vector<WallRecord> r, bool prepend_start) {
   }
   const std::size_t n = r.size();
   if (n < 4) throw std::invalid_argument("wall work: at least 4 records needed");
-  WorkSeries out;
+  Series out;  // W(t) at the records
   out.t.resize(n);
-  out.W.assign(n, 0.0);
+  out.y.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) out.t[i] = r[i].t;
   const double g = std::sqrt(0.6), gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0}, gx[3] = {-g, 0.0, g};
   for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -160,7 +150,7 @@ inline WorkSeries wall_work(std::vector<WallRecord> r, bool prepend_start) {
       detail::cubic_at(ts, Xs, mid + half * gx[q], X, dX);
       sum += gw[q] * F * dX;
     }
-    out.W[i + 1] = out.W[i] - half * sum;
+    out.y[i + 1] = out.y[i] - half * sum;
   }
   return out;
 }

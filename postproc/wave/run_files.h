@@ -17,12 +17,9 @@
 #include "common/dump_reader.h"
 #include "common/keyvalue.h"
 #include "common/table_reader.h"
+#include "wave/series.h"
 
 namespace wave {
-
-struct Series {
-  std::vector<double> t, y;
-};
 
 struct RunInfo {
   std::string prefix, direction, pulse;

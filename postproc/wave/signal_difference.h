@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <stdexcept>
 
-#include "wave/run_files.h"
+#include "wave/series.h"
 
 namespace wave {
 
@@ -27,15 +27,10 @@ inline SignalDifference signal_difference(const Series &ref, const Series &other
   if (!(peak > 0)) throw std::runtime_error("signal difference: the reference signal is zero throughout");
   SignalDifference d;
   double sum2 = 0;
-  std::size_t j = 0;
   for (std::size_t i = 0; i < ref.t.size(); ++i) {
     const double t = ref.t[i];
     if (t < other.t.front() || t > other.t.back()) continue;
-    while (j + 2 < other.t.size() && other.t[j + 1] < t) ++j;
-    const double t0 = other.t[j], t1 = other.t[j + 1];
-    const double w = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
-    const double y = other.y[j] + w * (other.y[j + 1] - other.y[j]);
-    const double e = (y - ref.y[i]) / peak;
+    const double e = (value_at(other, t) - ref.y[i]) / peak;
     sum2 += e * e;
     d.max = std::fmax(d.max, std::fabs(e));
     d.t_end = t;

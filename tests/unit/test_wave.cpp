@@ -235,12 +235,12 @@ double wall_work_error(int records_per_period) {
     const double t = i * h;
     r.push_back({t, A * (1 - std::cos(w * t)), F0 * std::sin(w2 * t)});
   }
-  const wave::WorkSeries W = wave::wall_work(r, true);  // starts at t = 0, W = 0
+  const wave::Series W = wave::wall_work(r, true);  // starts at t = 0, W = 0
   double worst = 0;
   for (std::size_t i = 0; i < W.t.size(); ++i) {
     const double t = W.t[i];
     const double exact = -F0 * A * w / 2 * (std::sin((w2 - w) * t) / (w2 - w) - std::sin((w2 + w) * t) / (w2 + w));
-    worst = std::fmax(worst, std::fabs(W.W[i] - exact));
+    worst = std::fmax(worst, std::fabs(W.y[i] - exact));
   }
   return worst / (F0 * A);
 }
