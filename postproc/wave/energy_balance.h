@@ -12,10 +12,10 @@
 #ifndef LIGGGHTS_ROUGH_WAVE_ENERGY_BALANCE_H
 #define LIGGGHTS_ROUGH_WAVE_ENERGY_BALANCE_H
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
-#include <algorithm>
 #include <unordered_map>
 #include <vector>
 
