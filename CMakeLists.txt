@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(liggghts_rough VERSION 0.1 LANGUAGES CXX)
+project(liggghts_rough VERSION 0.5 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,44 +32,50 @@ target_link_libraries(liggghts-rough PRIVATE liggghts_rough_models)
 target_link_options(liggghts-rough PRIVATE -Wl,--no-as-needed)
 target_compile_options(liggghts-rough PRIVATE -w)
 
-add_executable(rough-law postproc/rough_law_tool.cpp)
-target_include_directories(rough-law PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
-target_link_libraries(rough-law PRIVATE rough_law)
-target_compile_options(rough-law PRIVATE -Wall -Wextra)
-
-add_executable(compare-dumps postproc/compare_dumps.cpp)
-target_include_directories(compare-dumps PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
-target_compile_options(compare-dumps PRIVATE -Wall -Wextra)
-
-add_executable(packing-state postproc/packing_state.cpp)
-target_include_directories(packing-state PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
-target_compile_options(packing-state PRIVATE -Wall -Wextra)
-
-# Wave postprocessors (FFTW for spectra and cross-correlation, gnuplot at run time for the PNG figures).
+# Engine-free library of the tools (postproc/lib: readers, waves, packings, study files and manifests)
+# and the one material (contact_models/material.h). The paper's numbers live in studies/paper.toml only;
+# tools read a study file or a manifest, and fall back to the paper's study file.
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
 find_library(FFTW3_LIBRARY fftw3 REQUIRED)
 find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
-foreach(tool wave-velocity wave-spectrum lattice-chain wave-plan force-distribution g0-table wave-signal-difference wave-energy)
+add_library(liggghts_rough_lib INTERFACE)
+target_include_directories(liggghts_rough_lib INTERFACE ${CMAKE_SOURCE_DIR}/postproc/lib ${FFTW3_INCLUDE_DIR})
+target_link_libraries(liggghts_rough_lib INTERFACE rough_law tomlplusplus::tomlplusplus CLI11::CLI11 ${FFTW3_LIBRARY})
+target_compile_definitions(liggghts_rough_lib INTERFACE
+  LIGGGHTS_ROUGH_DEFAULT_STUDY="${CMAKE_SOURCE_DIR}/studies/paper.toml"
+  LIGGGHTS_ROUGH_VERSION="${PROJECT_VERSION}")
+
+# One executable per postproc/tools/<name>.cpp, named after it (underscores as dashes). Figures: gnuplot
+# at run time (PNG), never through a shell.
+foreach(tool rough-law compare-dumps packing-state wave-velocity wave-spectrum lattice-chain wave-plan
+             force-distribution g0-table wave-signal-difference wave-energy study-plan)
   string(REPLACE "-" "_" source ${tool})
-  add_executable(${tool} postproc/${source}.cpp)
-  target_include_directories(${tool} PRIVATE ${CMAKE_SOURCE_DIR}/postproc ${FFTW3_INCLUDE_DIR})
-  target_link_libraries(${tool} PRIVATE rough_law ${FFTW3_LIBRARY})
+  add_executable(${tool} postproc/tools/${source}.cpp)
+  target_link_libraries(${tool} PRIVATE liggghts_rough_lib)
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
 endforeach()
 
 # Critical time step from the system's highest eigenfrequency (Eigen + Spectra, header-only).
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)
-add_executable(critical-timestep postproc/critical_timestep.cpp)
-target_include_directories(critical-timestep PRIVATE ${CMAKE_SOURCE_DIR}/postproc ${SPECTRA_INCLUDE_DIR})
-target_link_libraries(critical-timestep PRIVATE rough_law Eigen3::Eigen)
+add_executable(critical-timestep postproc/tools/critical_timestep.cpp)
+target_include_directories(critical-timestep PRIVATE ${SPECTRA_INCLUDE_DIR})
+target_link_libraries(critical-timestep PRIVATE liggghts_rough_lib Eigen3::Eigen)
 target_compile_options(critical-timestep PRIVATE -Wall -Wextra)
 
 # The ParaView index of the snapshots, checked with VTK's own XML reader.
 find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
-add_executable(vtk-series postproc/vtk_series.cpp)
-target_include_directories(vtk-series PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
-target_link_libraries(vtk-series PRIVATE ${VTK_LIBRARIES})
+add_executable(vtk-series postproc/tools/vtk_series.cpp)
+target_link_libraries(vtk-series PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
 target_compile_options(vtk-series PRIVATE -Wall -Wextra)
+
+# The paper's material as a LIGGGHTS include for the decks that tests run by hand (contact decks):
+# written from studies/paper.toml by the planner, so no deck carries a material number.
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/paper_material.liggghts
+  COMMAND study-plan material ${CMAKE_SOURCE_DIR}/studies/paper.toml --out ${CMAKE_BINARY_DIR}/paper_material.liggghts
+  DEPENDS study-plan ${CMAKE_SOURCE_DIR}/studies/paper.toml)
+add_custom_target(paper_material ALL DEPENDS ${CMAKE_BINARY_DIR}/paper_material.liggghts)
 
 enable_testing()
 add_subdirectory(tests)

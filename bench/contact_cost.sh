@@ -11,7 +11,8 @@ repeats=${3:-5}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-"$build/liggghts-rough" -in "$here/../decks/benchmark_contact_cost.liggghts" -var deckdir "$here/../decks" \
+"$build/liggghts-rough" -in "$here/../decks/tests/benchmark_contact_cost.liggghts" -var deckdir "$here/../decks" \
+  -var material "$build/paper_material.liggghts" \
   -var steps "$steps" -var repeats "$repeats" -var S_q_rough "${S_q_ROUGH:-1e-6}" -log bench.log > /dev/null
 echo "contact cost on the 3,200-sphere FCC lattice: $steps steps x $repeats repeats per model, serial, $(date -u +%F)"
 grep -E '^BENCHMARK|^Loop time' bench.log | paste - - | awk '

@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
-# Writes DIR/report.md for a finished study (scripts/study.sh): the tables and figures in one Markdown file.
-#   scripts/study-report.sh DIR "PACKINGS" "S_Q" "SIGMAS"
+# Writes DIR/report.md for a finished study (scripts/study.sh): the tables and figures in one Markdown
+# file. The study is DIR/study.toml; the wave records listed are the study's own (study-plan jobs).
+#   scripts/study-report.sh DIR
 set -euo pipefail
-dir=$1; packings=$2; roughness=$3; stresses=$4
+source "$(dirname "$0")/lib.sh"
+dir=${1:?usage: study-report.sh DIR}
+effective=$dir/study.toml
+get() { "$BUILD/study-plan" get "$effective" "$1"; }
 {
   echo "# liggghts-rough study report"
   echo
-  echo "Generated $(date -u +%Y-%m-%dT%H:%MZ) by scripts/study.sh: packings $packings; S_q = $roughness m; sigma' = $stresses Pa."
-  echo "Shear waves: one period of a phase-shifted sine, f = 20 kHz, 2A = 20 nm; mu = 0.2 during the wave; no damping."
+  echo "Generated $(date -u +%Y-%m-%dT%H:%MZ) by scripts/study.sh from study.toml: packings $(get samples.packings);"
+  echo "S_q = $(get particles.roughness) m; sigma' = $(get stress.mean) Pa."
+  echo "Wave: $(get wave.kind)-wave, pulse $(get wave.pulse), f = $(get wave.frequency) Hz, 2A = $(get wave.double_amplitude) m;"
+  echo "mu = $(get friction.wave) during the wave; no damping."
   echo "Picking rules and the analytical model: README.md (Picking rules) and docs/wave_analytic.md."
   echo
   echo "## V_S, G0, n and cut-off frequency against sigma' and S_q (paper Tables 1-2, Fig. 8)"
@@ -16,9 +22,7 @@ dir=$1; packings=$2; roughness=$3; stresses=$4
   echo
   echo "Power-law fits G0 = a sigma'^n per packing and roughness (DEM and analytical):"
   echo
-  echo "| packing | S_q [m] | points | n (DEM) | n (analytic) |"
-  echo "|---|---|---|---|---|"
-  awk -F, 'NR > 1 { printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $6 }' "$dir/g0.fits.csv"
+  cat "$dir/g0.fits.md"
   echo
   echo "![G0 against sigma'](g0.png)"
   echo
@@ -32,12 +36,13 @@ dir=$1; packings=$2; roughness=$3; stresses=$4
   echo
   echo "## Wave records"
   echo
-  for f in "$dir"/waves/*.velocity.csv; do
-    w=$(basename "$f" .velocity.csv)
+  while IFS= read -r -u 3 job; do
+    eval "$job"   # packing, S_q, sigma, state, wave
+    w=$(basename "$wave")
     echo "### $w"
     echo
     echo "![stresses](waves/$w.signals.png) ![line](waves/$w.line.png) ![spectrum](waves/$w.spectrum.png)"
     echo
-    if [ -f "$dir/waves/$w.pvd" ]; then echo "ParaView: open waves/$w.pvd (wave time in seconds)."; echo; fi
-  done
+    if [ -f "$wave.pvd" ]; then echo "ParaView: open waves/$w.pvd (wave time in seconds)."; echo; fi
+  done 3< <("$BUILD/study-plan" jobs "$effective" --out "$dir" --kind wave)
 } > "$dir/report.md"

@@ -4,21 +4,19 @@
 find_package(GTest REQUIRED)
 
 add_executable(test_rough_law unit/test_rough_law.cpp)
-target_link_libraries(test_rough_law PRIVATE rough_law GTest::gtest_main)
+target_link_libraries(test_rough_law PRIVATE liggghts_rough_lib GTest::gtest_main)
 target_compile_options(test_rough_law PRIVATE -Wall -Wextra)
 add_test(NAME unit.rough_law COMMAND test_rough_law)
 set_tests_properties(unit.rough_law PROPERTIES LABELS unit)
 
 add_executable(test_wave unit/test_wave.cpp)
-target_include_directories(test_wave PRIVATE ${CMAKE_SOURCE_DIR}/postproc ${FFTW3_INCLUDE_DIR})
-target_link_libraries(test_wave PRIVATE rough_law ${FFTW3_LIBRARY} GTest::gtest_main)
+target_link_libraries(test_wave PRIVATE liggghts_rough_lib GTest::gtest_main)
 target_compile_options(test_wave PRIVATE -Wall -Wextra)
 add_test(NAME unit.wave COMMAND test_wave)
 set_tests_properties(unit.wave PROPERTIES LABELS unit)
 
 add_executable(test_critical_timestep unit/test_critical_timestep.cpp)
-target_include_directories(test_critical_timestep PRIVATE ${CMAKE_SOURCE_DIR}/postproc)
-target_link_libraries(test_critical_timestep PRIVATE Eigen3::Eigen GTest::gtest_main)
+target_link_libraries(test_critical_timestep PRIVATE liggghts_rough_lib Eigen3::Eigen GTest::gtest_main)
 target_compile_options(test_critical_timestep PRIVATE -Wall -Wextra)
 add_test(NAME unit.critical_timestep COMMAND test_critical_timestep)
 set_tests_properties(unit.critical_timestep PROPERTIES LABELS unit)
@@ -29,6 +27,8 @@ set(IN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/run_in_dir.sh)
 set(EXPECT_ERROR ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
 set(LIGGGHTS_ROUGH $<TARGET_FILE:liggghts-rough>)
 set(ROUGH_LAW $<TARGET_FILE:rough-law>)
+# The paper's material for the decks run by hand (written from studies/paper.toml at build time).
+set(PAPER_MATERIAL ${CMAKE_BINARY_DIR}/paper_material.liggghts)
 
 # rough-law's --partner for a deck partner: sphere, or wall for wall_primitive / wall_mesh.
 function(law_partner_of partner out)
@@ -50,7 +50,7 @@ endfunction()
 # A contact deck of decks/ run by liggghts-rough with `-var` pairs (a ;-list), checked by rough-law ARGN.
 function(contact_case name deck deck_vars)
   liggghts_case(${name}
-    "${LIGGGHTS_ROUGH};-in;${DECKS}/${deck};-log;run.log;-var;deckdir;${DECKS};${deck_vars}"
+    "${LIGGGHTS_ROUGH};-in;${DECKS}/tests/${deck};-log;run.log;-var;deckdir;${DECKS};-var;material;${PAPER_MATERIAL};${deck_vars}"
     "${ROUGH_LAW};${ARGN}")
 endfunction()
 
@@ -108,7 +108,7 @@ add_test(NAME liggghts.help_lists_rough_models COMMAND ${LIGGGHTS_ROUGH} -h)
 set_tests_properties(liggghts.help_lists_rough_models PROPERTIES LABELS liggghts
   PASS_REGULAR_EXPRESSION "normal: rough, rough/cavarretta; tangential: rough.*model rough tangential rough cohesion off")
 liggghts_case(liggghts.ld_preload_into_stock
-  "env;LD_PRELOAD=$<TARGET_FILE:liggghts_rough_models>;${LIGGGHTS_STOCK_EXECUTABLE};-in;${DECKS}/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;delta_max;1e-4;-var;out;forces.txt"
+  "env;LD_PRELOAD=$<TARGET_FILE:liggghts_rough_models>;${LIGGGHTS_STOCK_EXECUTABLE};-in;${DECKS}/tests/contact_normal_sweep.liggghts;-log;run.log;-var;deckdir;${DECKS};-var;material;${PAPER_MATERIAL};-var;delta_max;1e-4;-var;out;forces.txt"
   "${ROUGH_LAW};check-normal;--S_q;1e-6;--file;forces.txt")
 
 # --- Sample preparation: FCC at reduced length (4 x 4 x 40), S_q = 0 and 1 um at 0.1 and 1 MPa.

@@ -1,5 +1,5 @@
 # LIGGGHTS-level tests that compare against stock models and check input errors.
-set(LATTICE ${DECKS}/lattice_perturbed_fcc.liggghts)
+set(LATTICE ${DECKS}/tests/lattice_perturbed_fcc.liggghts)
 set(COMPARE $<TARGET_FILE:compare-dumps>)
 set(LAT_DIR ${WORK}/liggghts.lattice_vs_stock)
 
@@ -25,7 +25,7 @@ foreach(spec "rough;rough;1e-4;0.2;2000" "rough;history;1e-4;0.2;2000" "hertz;hi
   list(GET spec 4 steps)
   set(id ${n}_${t}_${v}_mu${mu})
   add_test(NAME liggghts.lattice_vs_stock.run.${id}
-    COMMAND ${IN_DIR} ${LAT_DIR} ${LIGGGHTS_ROUGH} -in ${LATTICE} -log ${id}.log -var normal ${n} -var tangential ${t}
+    COMMAND ${IN_DIR} ${LAT_DIR} ${LIGGGHTS_ROUGH} -in ${LATTICE} -log ${id}.log -var material ${PAPER_MATERIAL} -var normal ${n} -var tangential ${t}
             -var v_0 ${v} -var mu ${mu} -var steps ${steps} -var out ${id}.dump)
   set_tests_properties(liggghts.lattice_vs_stock.run.${id} PROPERTIES FIXTURES_SETUP lattice_vs_stock LABELS liggghts)
 endforeach()
@@ -43,10 +43,10 @@ add_test(NAME liggghts.lattice_vs_stock.difference_grows_with_amplitude
 set_tests_properties(liggghts.lattice_vs_stock.difference_grows_with_amplitude PROPERTIES FIXTURES_REQUIRED lattice_vs_stock LABELS liggghts)
 
 # --- Bad input: each stops with a LIGGGHTS error naming the problem, and a non-zero exit.
-set(VALIDATION ${CMAKE_CURRENT_SOURCE_DIR}/input_validation.liggghts)
+set(VALIDATION ${DECKS}/tests/input_validation.liggghts)
 function(bad_input name regex)
   add_test(NAME bad_input.${name}
-    COMMAND ${IN_DIR} ${WORK}/bad_input.${name} ${EXPECT_ERROR} "${regex}" ${LIGGGHTS_ROUGH} -in ${VALIDATION} -log none ${ARGN})
+    COMMAND ${IN_DIR} ${WORK}/bad_input.${name} ${EXPECT_ERROR} "${regex}" ${LIGGGHTS_ROUGH} -in ${VALIDATION} -log none -var material ${PAPER_MATERIAL} ${ARGN})
   set_tests_properties(bad_input.${name} PROPERTIES LABELS "liggghts;bad_input")
 endfunction()
 bad_input(negative_roughness "surfaceRoughness of type 2 is -5e-07 m; it must be finite and >= 0" -var roughness_values "1e-6 -5e-7")
@@ -61,5 +61,5 @@ bad_input(negative_damping "normalDampingRatio must be a finite number >= 0" -va
 bad_input(cavarretta_without_delta_2 "rough/cavarretta: missing 'fix ID all property/global cavarrettaDelta2" -var normal rough/cavarretta)
 bad_input(negative_cavarretta_delta_2 "cavarrettaDelta2 must be >= 0" -var normal rough/cavarretta -var cavarretta_fix cavarrettaDelta2 -var cavarretta_delta_2 -1e-6)
 # The deck itself is valid: the good case must run (so the bad cases fail for their own reason).
-add_test(NAME bad_input.valid_reference_runs COMMAND ${IN_DIR} ${WORK}/bad_input.valid ${LIGGGHTS_ROUGH} -in ${VALIDATION} -log none)
+add_test(NAME bad_input.valid_reference_runs COMMAND ${IN_DIR} ${WORK}/bad_input.valid ${LIGGGHTS_ROUGH} -in ${VALIDATION} -log none -var material ${PAPER_MATERIAL})
 set_tests_properties(bad_input.valid_reference_runs PROPERTIES LABELS "liggghts;bad_input" PASS_REGULAR_EXPRESSION "normal force on sphere 2: 0.1427")

@@ -5,11 +5,13 @@
 #include <vector>
 
 #include "rough_law.h"
+#include "study/material_source.h"
 
 namespace {
 
-// The paper's material: G_p = 25 GPa, nu_p = 0.2, D = 2.54 mm.
-constexpr double G_p = 25e9, nu_p = 0.2, D = 2.54e-3;
+// The paper's material (studies/paper.toml: G_p = 25 GPa, nu_p = 0.2, D = 2.54 mm).
+const rough::Material paper = study::material_of_study(study::paper_study(), 0.0);
+const double G_p = paper.G_p, nu_p = paper.nu_p, D = paper.D;
 const double E_p = 2.0 * G_p * (1.0 + nu_p);
 const double E_star = rough::effective_modulus(E_p, nu_p, E_p, nu_p);
 const double R_pair = rough::effective_radius(D / 2, D / 2);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "study/material_source.h"
 #include "wave/analytic.h"
 #include "wave/chain_dynamics.h"
 #include "wave/energy_balance.h"
@@ -15,15 +16,18 @@
 
 namespace {
 
+// The paper's material (studies/paper.toml), spheres and walls of roughness S_q.
+wave::Material paper_material(double S_q = 0.0) { return study::material_of_study(study::paper_study(), S_q); }
+
 // Ideal FCC (all contacts alike, rotations at the macroscopic rotation gamma/2): the standard result
 // G = (k_N + k_T) / (sqrt 2 d) for shear on a cube face, V_S = d sqrt((k_N + k_T) / (2 m)), derived
 // independently of the layer chain in docs/wave_analytic.md. A long sample approaches it.
 TEST(FccAnalytic, LongWaveMatchesIdealLattice) {
-  wave::Material m;
+  const wave::Material m = paper_material();
   const wave::FccChain k = wave::fcc_chain(m, 1e5, 20000);
   const wave::LongWave lw = wave::fcc_long_wave(k);
   const double d = k.geometry.d_out;
-  const wave::ContactStiffness c = wave::contact_at(m, m.D / 4, k.geometry.N_out);
+  const wave::ContactStiffness c = wave::contact_at(m, m.stages_pair(), m.R_star_pair(), k.geometry.N_out);
   const double geometric = 3.0 * c.N / d;  // pre-stress turning with the contact normals (docs)
   const double V_ideal = d * std::sqrt((c.k_N + c.k_T + geometric) / (2.0 * m.mass()));
   EXPECT_NEAR(lw.V_S / V_ideal, 1.0, 1e-4);
@@ -36,8 +40,7 @@ TEST(FccAnalytic, LongWaveMatchesIdealLattice) {
 // The layer chain without walls is a periodic lattice: its acoustic branch at small k gives the long-wave
 // velocity, and a uniform shear strain with theta = theta_per_gamma gamma is in equilibrium.
 TEST(FccChain, UniformShearIsStatic) {
-  wave::Material m;
-  m.S_q = 1e-6;
+  const wave::Material m = paper_material(1e-6);
   const wave::FccChain k = wave::fcc_chain(m, 3e5, 200);
   const wave::LongWave lw = wave::fcc_long_wave(k);
   wave::ChainState s(k.layers);
@@ -58,7 +61,7 @@ TEST(FccChain, UniformShearIsStatic) {
 TEST(RandomAnalytic, AffineIsotropicModuli) {
   // With k_T = 0 the affine isotropic packing has G / K = 3/5 (Poisson's ratio 1/4); with the paper's k_T
   // G = C_N phi (2 k_N + 3 k_T) / (10 pi D).
-  wave::Material m;
+  const wave::Material m = paper_material();
   const wave::RandomAnalytic r = wave::random_isotropic(m, 1e5, 0.6, 6.0);
   const double phi = 1 / 1.6;
   EXPECT_NEAR(r.G, 6.0 * phi * (2 * r.k_N + 3 * r.k_T) / (10 * M_PI * m.D), 1e-9 * r.G);

@@ -2,6 +2,7 @@
 // (Eq. 3) marked for the roughnesses given (paper Fig. 9), and the fraction of contacts above N_T1.
 // Reads PREFIX.forces.csv (written by packing-state). Writes OUT.csv, OUT.fractions.csv and OUT.png.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -10,6 +11,7 @@
 #include "common/cli.h"
 #include "common/plot.h"
 #include "common/csv_reader.h"
+#include "study/material_source.h"
 #include "wave/analytic.h"
 
 namespace {
@@ -17,7 +19,7 @@ namespace {
 const char *usage =
     "usage: force-distribution --states P1,P2,... [--labels L1,L2,...] [--S_q \"0.5e-6 1e-6\"] [--out OUT]\n"
     "  Cumulative distribution of N (PREFIX.forces.csv) per state, N_T1 = Eq. 3 for sphere-sphere contacts of\n"
-    "  each S_q (D = 2.54 mm, paper material), and the fraction of contacts with N > N_T1.\n";
+    "  each S_q > 0 (material of the first state's manifest), and the fraction of contacts with N > N_T1.\n";
 
 std::vector<std::string> split(const std::string &s, char sep) {
   std::vector<std::string> out;
@@ -37,15 +39,16 @@ int run(const cli::Args &a) {
   for (const auto &s : split(a.text("S_q", "0.5e-6 1e-6"), ' ')) {
     char *end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (*end != '\0' || !(v > 0)) throw cli::UsageError("--S_q: '" + s + "' is not a roughness > 0 m");
-    roughness.push_back(v);
+    if (*end != '\0' || !(v >= 0) || !std::isfinite(v)) throw cli::UsageError("--S_q: '" + s + "' is not a roughness >= 0 m");
+    if (v > 0) roughness.push_back(v);  // smooth contacts have no N_T1
   }
   const std::string out = a.text("out", "force_distribution");
-  wave::Material m;
+  // the material of the first state (its manifest); N_T1 of sphere-sphere contacts of each S_q
+  rough::Material m = study::material_of_state(states.front());
   std::vector<double> N_T1;
   for (double S_q : roughness) {
     m.S_q = S_q;
-    N_T1.push_back(rough::N_T1(m.stages(), m.E_star(), m.D / 4));
+    N_T1.push_back(rough::N_T1(m.stages_pair(), m.E_star(), m.R_star_pair()));
   }
   FILE *f = std::fopen((out + ".csv").c_str(), "w");
   FILE *g = std::fopen((out + ".fractions.csv").c_str(), "w");

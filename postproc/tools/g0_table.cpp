@@ -11,15 +11,19 @@
 #include <tuple>
 #include <vector>
 
+#include <filesystem>
+
 #include "common/cli.h"
 #include "common/csv_reader.h"
 #include "common/plot.h"
+#include "study/material_source.h"
 #include "wave/analytic.h"
 
 namespace {
 
 const char *usage =
-    "usage: g0-table --results FILE [--out OUT] [--no-plot]\n"
+    "usage: g0-table --results FILE [--study FILE.toml] [--out OUT] [--no-plot]\n"
+    "  --study: the material (default: the study.toml beside FILE, written by scripts/study.sh; else the paper's).\n"
     "  FILE: CSV with columns packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz (empty cell: no answer).\n";
 
 struct Row {
@@ -39,7 +43,10 @@ std::string cell(double v, const char *fmt = "%.6g") {
 }
 
 int run(const cli::Args &a) {
-  const csv::Table t(a.text("results"));
+  const std::string results = a.text("results");
+  const std::string beside = std::filesystem::path(results).parent_path().string() + "/study.toml";
+  const study::Study study_file = study::read_study(a.text("study", std::filesystem::exists(beside) ? beside : study::paper_study()));
+  const csv::Table t(results);
   const std::string out = a.text("out", "g0");
   std::vector<Row> rows;
   for (std::size_t i = 0; i < t.rows(); ++i) {
@@ -56,8 +63,7 @@ int run(const cli::Args &a) {
     r.V_dl = optional(t, i, "V_dl");
     r.V_xc = optional(t, i, "V_xc");
     r.cutoff = optional(t, i, "cutoff_Hz");
-    wave::Material m;
-    m.S_q = r.S_q;
+    const rough::Material m = study_file.material_for(r.S_q);
     r.G0 = wave::bulk_density(m.rho_p, r.e) * r.V_pp * r.V_pp;  // the paper's Fig. 8 uses V_S,P-P
     if (r.packing == "fcc") {
       const wave::LongWave lw = wave::fcc_long_wave(wave::fcc_chain(m, r.sigma, r.layers));
@@ -77,6 +83,9 @@ int run(const cli::Args &a) {
   FILE *fits = std::fopen((out + ".fits.csv").c_str(), "w");
   if (!fits) throw std::runtime_error("cannot write " + out + ".fits.csv");
   std::fprintf(fits, "packing,S_q,points,n_fit,a_fit,n_fit_analytic\n");
+  FILE *fits_md = std::fopen((out + ".fits.md").c_str(), "w");
+  if (!fits_md) throw std::runtime_error("cannot write " + out + ".fits.md");
+  std::fprintf(fits_md, "| packing | S_q [m] | points | n (DEM) | n (analytic) |\n|---|---|---|---|---|\n");
   std::string plots;
   int style = 1;
   for (auto &g : groups) {
@@ -102,6 +111,7 @@ int run(const cli::Args &a) {
     const int c = fit(false, n, a0);
     fit(true, na, aa);
     std::fprintf(fits, "%s,%.6g,%d,%s,%s,%s\n", g.first.first.c_str(), g.first.second, c, cell(n, "%.4f").c_str(), cell(a0).c_str(), cell(na, "%.4f").c_str());
+    std::fprintf(fits_md, "| %s | %.6g | %d | %s | %s |\n", g.first.first.c_str(), g.first.second, c, cell(n, "%.4f").c_str(), cell(na, "%.4f").c_str());
     // the figure reads this group's rows from OUT.csv (x: sigma' in kPa, y: G0 and its analytic value in MPa)
     const std::string pick = "(strcol(1) eq '" + g.first.first + "' && strcol(2) eq '" + cell(g.first.second) + "' ? $";
     plots += std::string(plots.empty() ? "plot " : ", ") + "'" + out + ".csv' using ($3/1e3):" + pick + "11 : NaN) with linespoints lw 2 pt 7 lc " +
@@ -110,6 +120,7 @@ int run(const cli::Args &a) {
     ++style;
   }
   std::fclose(fits);
+  std::fclose(fits_md);
   FILE *f = std::fopen((out + ".csv").c_str(), "w");
   FILE *md = std::fopen((out + ".md").c_str(), "w");
   if (!f || !md) throw std::runtime_error("cannot write " + out + ".csv");
@@ -146,5 +157,5 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "g0-table", usage, {"results", "out"}, {"no-plot"}, run);
+  return cli::run_tool(argc, argv, "g0-table", usage, {"results", "out", "study"}, {"no-plot"}, run);
 }

@@ -4,41 +4,63 @@
 #include <cstdio>
 #include <string>
 
-#include "common/cli.h"
+#include <CLI/CLI.hpp>
+
+#include "common/keyvalue.h"
 #include "common/dump_reader.h"
 #include "packing/state_files.h"
 #include "packing/state_measures.h"
-
-namespace {
-
-const char *usage = R"(usage: packing-state --state PREFIX [--sigma PA] [--tolerance REL] [--max-unbalanced R]
-                     [--max-ke-ratio R] [--summary FILE] [--forces FILE] [--label TEXT] [--rattler-contacts N]
-Reads PREFIX.atoms.dump, PREFIX.contacts.dump and PREFIX.walls.txt (decks/save_state.liggghts) and writes
-  --summary (default PREFIX.summary.csv): one row of state measures (docs/packing_measures.md)
-  --forces  (default PREFIX.forces.csv):  the particle-particle normal contact forces [N]
-With --sigma, checks equilibrium: sigma_xx, sigma_yy, sigma_zz (contact tensor) and both wall stresses
-within --tolerance (default 0.01) of sigma, unbalanced force ratio below --max-unbalanced (default 1e-3)
-and kinetic energy ratio below --max-ke-ratio (default 1e-4). Rattlers: fewer than --rattler-contacts
-contacts (default 2; 4 is the frictionless criterion), removed repeatedly. Exit 0 ok, 1 check failed, 2 bad input.
-)";
-
-}  // namespace
+#include "study/manifest.h"
 
 int main(int argc, char **argv) {
+  CLI::App app{"packing-state: measures of a saved state (PREFIX.atoms.dump, .contacts.dump, .walls.txt of\n"
+               "decks/include/save_state.liggghts; docs/packing_measures.md) and its equilibrium check.\n"
+               "Exit 0 ok, 1 check failed, 2 bad input."};
+  app.name("packing-state");
+  std::string prefix, summary, forces, label, acceptance;
+  double target = -1, tol = 0.01, max_unbalanced = 1e-3, max_ke = 1e-4;
+  int rattler_contacts = 2;
+  app.add_option("--state", prefix, "prefix of the saved state")->required();
+  app.add_option("--sigma", target, "check equilibrium at this isotropic stress [Pa]")->check(CLI::PositiveNumber);
+  app.add_option("--tolerance", tol, "relative error allowed of every principal and wall stress")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--max-unbalanced", max_unbalanced, "largest net force / mean contact force")->check(CLI::Range(0.0, 1e3));
+  app.add_option("--max-ke-ratio", max_ke, "largest kinetic / elastic energy")->check(CLI::Range(0.0, 1e3));
+  app.add_option("--acceptance", acceptance,
+                 "the stage's planned inputs (study-plan random-stage): sigma', limits and the undamped hold (PREFIX.undamped.txt)");
+  app.add_option("--summary", summary, "summary CSV (default PREFIX.summary.csv)");
+  app.add_option("--forces", forces, "normal contact forces CSV (default PREFIX.forces.csv)");
+  app.add_option("--label", label, "first cell of the summary (default PREFIX)");
+  app.add_option("--rattler-contacts", rattler_contacts, "rattlers: fewer contacts than this, removed repeatedly (4: frictionless)")
+      ->check(CLI::Range(0, 12));
   try {
-    const cli::Args a(argc, argv, {"state", "sigma", "tolerance", "max-unbalanced", "max-ke-ratio", "summary", "forces", "label", "rattler-contacts"});
-    if (a.help()) return std::fputs(usage, stdout), 0;
-    const std::string prefix = a.text("state");
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    bool equilibrium = target > 0;
+    if (!acceptance.empty()) {
+      const toml::table t = study::parse_toml(acceptance);
+      equilibrium = t["acceptance"]["equilibrium"].value_or(false);
+      target = t["stress"]["mean"].value_or(0.0);
+      tol = t["acceptance"]["tolerance"].value_or(tol);
+      max_unbalanced = t["acceptance"]["max_unbalanced"].value_or(max_unbalanced);
+      if (equilibrium) {  // the deck's hold: the saved state kept its stresses over undamped steps
+        const keyvalue::File held(prefix + ".undamped.txt");
+        if (held.number("held") != 1)
+          throw std::runtime_error(prefix + " does not hold sigma' = " + study::short_number(target) + " Pa without damping (" + prefix + ".undamped.txt)");
+      }
+    }
+    if (label.empty()) label = prefix;
+    if (summary.empty()) summary = prefix + ".summary.csv";
+    if (forces.empty()) forces = prefix + ".forces.csv";
     const packing::SavedState st = packing::read_saved_state(prefix);
     const packing::Box &box = st.box;
     const auto &particles = st.particles;
     const auto &pairs = st.pairs;
     const auto &walls = st.walls;
 
-    const int rattler_contacts = static_cast<int>(a.number("rattler-contacts", 2.0, 0.0, 12.0));
     const packing::StateMeasures s = packing::measure_state(particles, pairs, walls, box, rattler_contacts);
-    const std::string label = a.text("label", prefix);
-    const std::string summary = a.text("summary", prefix + ".summary.csv");
     FILE *f = std::fopen(summary.c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + summary);
     std::fprintf(f, "state,particles,pair_contacts,wall_contacts,sigma_xx,sigma_yy,sigma_zz,sigma_xy,sigma_xz,sigma_yz,"
@@ -50,7 +72,6 @@ int main(int argc, char **argv) {
                  s.C_N_without_rattlers, s.rattler_fraction, s.fraction_12, s.fraction_12_interior, s.mean_N, s.max_N, s.kinetic_energy, s.kinetic_energy_ratio,
                  s.unbalanced_force_ratio);
     std::fclose(f);
-    const std::string forces = a.text("forces", prefix + ".forces.csv");
     if (FILE *g = std::fopen(forces.c_str(), "w")) {
       std::fprintf(g, "N\n");
       for (const auto &c : pairs) std::fprintf(g, "%.10g\n", packing::normal_force(c, packing::branch(c, box)));
@@ -64,9 +85,7 @@ int main(int argc, char **argv) {
                 s.sigma[2][2], s.sigma_wall_bottom, s.sigma_wall_top);
     std::printf("  kinetic energy %.3g J (ratio %.3g), unbalanced force ratio %.3g, mean N %.4g N\n", s.kinetic_energy, s.kinetic_energy_ratio,
                 s.unbalanced_force_ratio, s.mean_N);
-    if (!a.has("sigma")) return 0;
-    const double target = a.required("sigma", 0.0, 1e12), tol = a.number("tolerance", 0.01, 0.0, 1.0);
-    const double max_unbalanced = a.number("max-unbalanced", 1e-3, 0.0, 1e3), max_ke = a.number("max-ke-ratio", 1e-4, 0.0, 1e3);
+    if (!equilibrium) return 0;
     bool ok = true;
     const std::pair<const char *, double> stresses[] = {{"sigma_xx", s.sigma[0][0]}, {"sigma_yy", s.sigma[1][1]}, {"sigma_zz", s.sigma[2][2]},
                                                        {"sigma_wall_bottom", s.sigma_wall_bottom}, {"sigma_wall_top", s.sigma_wall_top}};

@@ -8,6 +8,7 @@
 #include "common/table_reader.h"
 #include "packing/fcc_prestress.h"
 #include "rough_law.h"
+#include "study/material_source.h"
 
 namespace {
 
@@ -21,10 +22,12 @@ Commands
   overlap           the overlap that carries --N newtons (the law's inverse) and k_N there
   fcc-state         geometry of the pre-stressed FCC sample (docs/fcc_prestress.md) as LIGGGHTS variables
 
-Contact (SI units; defaults are the paper's: G_p = 25 GPa, nu_p = 0.2, D = 2.54 mm)
-  --E PA             Young's modulus of both bodies            (default 2 G_p (1 + nu_p) = 6e10)
-  --nu X             Poisson's ratio of both bodies            (default 0.2)
-  --D M              sphere diameter                           (default 2.54e-3)
+Contact (SI units; defaults are the material of --study FILE, by default studies/paper.toml)
+  --study FILE       study file whose material gives the defaults below
+  --E PA             Young's modulus of both bodies            (default 2 G_p (1 + nu_p) of the study)
+  --nu X             Poisson's ratio of both bodies            (default the study's)
+  --D M              sphere diameter                           (default the study's)
+  --density RHO      particle density (check-normal damping)   (default the study's)
   --partner P        sphere | wall (wall: R = infinity)        (default sphere)
   --S_q M            RMS roughness of each surface, >= 0       (required)
   --model M          rough | rough/cavarretta                  (default rough)
@@ -42,14 +45,17 @@ Exit status: 0 on success, 1 on a failed check, 2 on bad input.
 
 struct Contact {
   rough::Stages stages;
-  double E_star, R_star, nu, D;
+  double E_star, R_star, nu, D, density;
 };
 
 Contact contact_from(const cli::Args &a) {
   Contact c;
-  const double E = a.number("E", 2.0 * 25e9 * 1.2, 1.0, 1e15);
-  c.nu = a.number("nu", 0.2, -0.999, 0.5);
-  c.D = a.number("D", 2.54e-3, 1e-12, 1e3);
+  // defaults: the material of --study (the paper's study file unless given)
+  const rough::Material m = study::material_of_study(a.text("study", study::paper_study()), 0.0);
+  const double E = a.number("E", m.E_p(), 1.0, 1e15);
+  c.nu = a.number("nu", m.nu_p, -0.999, 0.4999);
+  c.D = a.number("D", m.D, 1e-12, 1e3);
+  c.density = a.number("density", m.rho_p, 1e-6, 1e6);
   const std::string partner = a.text("partner", "sphere");
   if (partner != "sphere" && partner != "wall") throw cli::UsageError("option --partner: '" + partner + "' is not sphere or wall");
   const double S_q = a.required("S_q", 0.0, 1.0);  // upper bound 1 m only guards typing errors
@@ -93,7 +99,7 @@ int check_normal(const cli::Args &a, const Contact &c) {
   // Optional viscous part: -2 z sqrt(m_eff k_N) v_n with v_n = -v (approach), m_eff = m/2 (two equal
   // spheres) or m (wall), m = rho pi D^3 / 6.
   const double zeta = a.number("damping-ratio", 0.0, 0.0, 1e3), v = a.number("approach-speed", 0.0, 0.0, 1e3);
-  const double mass = a.number("density", 2230.0, 1e-6, 1e6) * M_PI * c.D * c.D * c.D / 6.0;
+  const double mass = c.density * M_PI * c.D * c.D * c.D / 6.0;
   const double m_eff = a.text("partner", "sphere") == "wall" ? mass : 0.5 * mass;
   for (const auto &r : rows) {
     rough::NormalContact law = rough::normal_contact(c.stages, c.E_star, c.R_star, r[0]);
@@ -204,7 +210,7 @@ int main(int argc, char **argv) {
     const std::string command = argv[1];
     const cli::Args a(argc - 1, argv + 1,
                       {"E", "nu", "D", "partner", "S_q", "model", "k1", "k2", "cavarretta-delta-2", "delta-min", "delta-max",
-                       "points", "file", "tolerance", "mu", "stages-required", "show-every", "damping-ratio", "approach-speed", "density", "sigma", "layers-z", "layers-xy", "out", "N"});
+                       "points", "file", "tolerance", "mu", "stages-required", "show-every", "damping-ratio", "approach-speed", "density", "study", "sigma", "layers-z", "layers-xy", "out", "N"});
     if (a.help()) {
       std::fputs(usage, stdout);
       return 0;

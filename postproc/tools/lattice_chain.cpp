@@ -11,20 +11,21 @@
 #include "wave/analytic.h"
 #include "wave/chain_dynamics.h"
 #include "wave/plan.h"
+#include "study/material_source.h"
 #include "wave/pulse.h"
 
 namespace {
 
 const char *usage =
-    "usage: lattice-chain --sigma PA --layers-z N [--S_q M] [--direction x|z] [--f HZ] [--A M] [--pulse cosine|hann]\n"
+    "usage: lattice-chain --sigma PA --layers-z N [--study FILE] [--S_q M] [--direction x|z] [--f HZ] [--A M] [--pulse cosine|hann]\n"
     "                     [--cycles N] [--dt S] [--t-end S] [--record-dt S] [--line-dt S] [--out PREFIX] [--long-wave-only]\n"
-    "  FCC [001] lattice of the paper (4 x 4 spheres per layer, D = 2.54 mm, G_p = 25 GPa, nu_p = 0.2,\n"
-    "  rho_p = 2230 kg/m^3, walls of the same material), pre-stressed to sigma' (docs/fcc_prestress.md) and\n"
+    "  FCC [001] lattice (4 x 4 spheres per layer) of the material of --study (default studies/paper.toml;\n"
+    "  its pulse gives the defaults of --f and --A), pre-stressed to sigma' (docs/fcc_prestress.md) and\n"
     "  linearised; the transmitter wall moves by the deck's pulse. Writes PREFIX.wave.txt, .walls.txt, .line.dump.\n";
 
 int run(const cli::Args &a) {
-  wave::Material m;
-  m.S_q = a.number("S_q", 0.0, 0.0, 1e-3);
+  const study::Study st = study::read_study(a.text("study", study::paper_study()));
+  const wave::Material m = st.material_for(a.number("S_q", 0.0, 0.0, 1e-3));
   const double sigma = a.required("sigma", 1e-3, 1e12);
   const int layers = static_cast<int>(a.required("layers-z", 2, 1e6));
   const wave::FccChain k = wave::fcc_chain(m, sigma, layers);
@@ -36,8 +37,8 @@ int run(const cli::Args &a) {
 
   wave::Pulse p;
   p.shape = a.text("pulse", "cosine");
-  p.f = a.number("f", 2e4, 1, 1e9);
-  p.A = a.number("A", 1e-8, 1e-15, 1e-3);
+  p.f = a.number("f", st.frequency, 1, 1e9);
+  p.A = a.number("A", 0.5 * st.double_amplitude, 1e-15, 1e-3);
   p.cycles = static_cast<int>(a.number("cycles", 3, 1, 100));
   p.check();
   const std::string direction = a.text("direction", "x");
@@ -49,6 +50,11 @@ int run(const cli::Args &a) {
   const double t_end = a.number("t-end", wave::simulated_time(p.duration(), H, wave::lower_speed_bound(V, true)), 0, 10);
   const double record_dt = a.number("record-dt", 1e-7, dt, 1), line_dt = a.number("line-dt", 2e-7, dt, 1);
   const long record_every = std::max(1L, std::lround(record_dt / dt)), line_every = std::max(1L, std::lround(line_dt / dt));
+  // keep the run finite: at most 2e8 steps and 1e7 records (the estimate in the message)
+  if (t_end / dt > 2e8) throw cli::UsageError("--dt " + std::to_string(dt) + " s over " + std::to_string(t_end) + " s is " + std::to_string(t_end / dt) + " steps (more than 2e8)");
+  if (t_end / std::fmin(record_dt, line_dt) > 1e7)
+    throw cli::UsageError("--t-end " + std::to_string(t_end) + " s would write more than 1e7 records (about " +
+                          std::to_string(static_cast<long>(t_end / line_dt * layers * 60 / 1e6)) + " MB); lower --t-end or raise --record-dt/--line-dt");
   const long steps = std::lround(t_end / dt);
   const std::string out = a.text("out", "chain");
 
@@ -60,8 +66,8 @@ int run(const cli::Args &a) {
   if (!info || !walls || !line) throw std::runtime_error("cannot write " + out + ".*");
   std::fprintf(info, "# wave run: %s (lattice-chain, linearised FCC layer chain)\nstate lattice-chain\narea %.17g\nz_bottom 0\nz_top %.17g\n"
                      "direction %s\nf %.17g\nA %.17g\npulse %s\nT_pulse %.17g\ndt %.17g\nstep0 0\nt_end %.17g\nS_q %.17g\n"
-                     "mu_wave 0.2\nline 0 0 0 %d\nlong_wave_V_S %.17g\nlong_wave_V_P %.17g\n",
-               out.c_str(), area, H, direction.c_str(), p.f, p.A, p.shape.c_str(), p.duration(), dt, t_end, m.S_q, layers, lw.V_S, lw.V_P);
+                     "mu_wave %.17g\nline 0 0 0 %d\nlong_wave_V_S %.17g\nlong_wave_V_P %.17g\n",
+               out.c_str(), area, H, direction.c_str(), p.f, p.A, p.shape.c_str(), p.duration(), dt, t_end, m.S_q, st.mu_wave, layers, lw.V_S, lw.V_P);
   std::fclose(info);
   std::fprintf(walls, "# t[s] X_transmitter[m] F_bottom_x F_bottom_y F_bottom_z F_top_x F_top_y F_top_z [N] (lattice-chain)\n");
 
@@ -111,5 +117,5 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "lattice-chain", usage, {"sigma", "layers-z", "S_q", "direction", "f", "A", "pulse", "cycles", "dt", "t-end", "record-dt", "line-dt", "out"}, {"long-wave-only"}, run);
+  return cli::run_tool(argc, argv, "lattice-chain", usage, {"sigma", "layers-z", "S_q", "study", "direction", "f", "A", "pulse", "cycles", "dt", "t-end", "record-dt", "line-dt", "out"}, {"long-wave-only"}, run);
 }

@@ -9,37 +9,25 @@
 #include <string>
 
 #include "packing/fcc_prestress.h"
+#include "material.h"
 #include "rough_law.h"
 
 namespace wave {
 
-// Spheres and walls of one material (paper: walls of the spheres' material, R = infinity).
-struct Material {
-  double D = 2.54e-3, G_p = 25e9, nu_p = 0.2, rho_p = 2230.0, S_q = 0.0;
-  double E() const { return 2.0 * G_p * (1.0 + nu_p); }
-  double E_star() const { return rough::effective_modulus(E(), nu_p, E(), nu_p); }
-  double R() const { return D / 2; }
-  double mass() const { return rho_p * M_PI * D * D * D / 6.0; }
-  double inertia() const { return 0.4 * mass() * R() * R(); }
-  rough::Stages stages() const { return rough::paper_stages(rough::combined_roughness(S_q, S_q)); }
-  void check() const {
-    if (!(D > 0) || !(G_p > 0) || !(rho_p > 0) || !(nu_p > -1 && nu_p < 0.5) || !(S_q >= 0) || !std::isfinite(S_q))
-      throw std::invalid_argument("material: need D, G_p, rho_p > 0, -1 < nu_p < 0.5 and S_q >= 0");
-  }
-};
+// Spheres and walls of one material (contact_models/material.h): built from a study file or a manifest.
+using Material = rough::Material;
 
 struct ContactStiffness {
   double N = 0, delta = 0, k_N = 0, k_T = 0;
 };
 
 // Tangent k_N of the rough law at force N (Eqs. 5-7 differentiated), k_T from Eq. 15.
-inline ContactStiffness contact_at(const Material &m, double R_star, double N) {
+inline ContactStiffness contact_at(const Material &m, const rough::Stages &s, double R_star, double N) {
   ContactStiffness c;
-  const rough::Stages s = m.stages();
   c.N = N;
   c.delta = rough::overlap_at(s, m.E_star(), R_star, N);
   c.k_N = rough::normal_contact(s, m.E_star(), R_star, c.delta).k_N;
-  c.k_T = rough::tangential_stiffness_ratio(m.nu_p) * c.k_N;
+  c.k_T = m.k_T_ratio() * c.k_N;
   return c;
 }
 
@@ -62,7 +50,8 @@ inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int lay
   packing::FccInput in;
   in.D = m.D;
   in.E_star_pp = in.E_star_pw = m.E_star();
-  in.pp = in.pw = m.stages();
+  in.pp = m.stages_pair();
+  in.pw = m.stages_wall();
   in.sigma = sigma;
   in.layers_z = layers_z;
   in.layers_xy = layers_xy;
@@ -75,8 +64,9 @@ inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int lay
   k.r = m.R();
   k.a = g.d_xy / (2.0 * g.d_out);
   k.c = g.h / g.d_out;
-  const ContactStiffness out = contact_at(m, m.D / 4, g.N_out), in_layer = contact_at(m, m.D / 4, g.N_in),
-                         wall = contact_at(m, m.R(), g.N_wall);
+  const rough::Stages pair = m.stages_pair(), wall_law = m.stages_wall();
+  const ContactStiffness out = contact_at(m, pair, m.R_star_pair(), g.N_out), in_layer = contact_at(m, pair, m.R_star_pair(), g.N_in),
+                         wall = contact_at(m, wall_law, m.R_star_wall(), g.N_wall);
   k.k_T_out = out.k_T;
   k.k_T_in = in_layer.k_T;
   k.k_T_wall = wall.k_T;
@@ -124,7 +114,7 @@ inline RandomAnalytic random_isotropic(const Material &m, double sigma, double v
   RandomAnalytic r;
   const double phi = 1.0 / (1.0 + void_ratio);
   r.N = M_PI * m.D * m.D * sigma / (C_N * phi);
-  const ContactStiffness c = contact_at(m, m.D / 4, r.N);
+  const ContactStiffness c = contact_at(m, m.stages_pair(), m.R_star_pair(), r.N);
   r.k_N = c.k_N;
   r.k_T = c.k_T;
   r.G = C_N * phi * (2.0 * c.k_N + 3.0 * c.k_T) / (10.0 * M_PI * m.D);

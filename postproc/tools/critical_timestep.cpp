@@ -13,6 +13,7 @@
 #include <string>
 
 #include "common/cli.h"
+#include "study/material_source.h"
 #include "packing/state_files.h"
 #include "rough_law.h"
 #include "stability/system_matrix.h"
@@ -20,20 +21,24 @@
 namespace {
 
 const char *usage =
-    "usage: critical-timestep --state PREFIX [--S_q M] [--G_p PA] [--nu_p NU] [--rho_p KG_M3] [--csv FILE]\n"
-    "                         [--tangential-ratio R]\n"
+    "usage: critical-timestep --state PREFIX [--csv FILE] [--tangential-ratio R] [--S_q M] [--G_p PA] [--nu_p NU] [--rho_p KG_M3]\n"
     "  Highest eigenfrequency of the saved state's contact network (6 DOF per sphere, walls included) and\n"
     "  the critical time step 2/omega_max of velocity Verlet, beside sqrt(m/k_max) and the Rayleigh time.\n"
-    "  Material: the paper's (G_p 25 GPa, nu_p 0.2, rho_p 2230 kg/m^3); S_q of the spheres and walls.\n";
+    "  Material and S_q of spheres and walls: the state's manifest (--S_q, --G_p, --nu_p, --rho_p are checked\n"
+    "  against it).\n";
 
 int run(const cli::Args &a) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string prefix = a.text("state");
-  const double S_q = a.number("S_q", 0.0, 0.0, 1e-3), G = a.number("G_p", 25e9, 1, 1e13), nu = a.number("nu_p", 0.2, -0.99, 0.499),
-               rho = a.number("rho_p", 2230, 1, 1e5);
-  const double E = 2 * G * (1 + nu), E_star = rough::effective_modulus(E, nu, E, nu);
-  const rough::Stages law = rough::paper_stages(rough::combined_roughness(S_q, S_q));
-  const double ratio = a.number("tangential-ratio", rough::tangential_stiffness_ratio(nu), 0.0, 10.0);
+  const rough::Material m = study::material_of_state(prefix);
+  const std::string source = prefix + ".manifest.toml";
+  if (a.has("S_q")) study::agree("--S_q", a.required("S_q"), m.S_q, source);
+  if (a.has("G_p")) study::agree("--G_p", a.required("G_p"), m.G_p, source);
+  if (a.has("nu_p")) study::agree("--nu_p", a.required("nu_p"), m.nu_p, source);
+  if (a.has("rho_p")) study::agree("--rho_p", a.required("rho_p"), m.rho_p, source);
+  const double G = m.G_p, nu = m.nu_p, rho = m.rho_p, E_star = m.E_star();
+  const rough::Stages law = m.stages_pair(), wall_law = m.stages_wall();
+  const double ratio = a.number("tangential-ratio", m.k_T_ratio(), 0.0, 10.0);
   const packing::SavedState st = packing::read_saved_state(prefix);
 
   std::map<long, int> index;
@@ -72,7 +77,7 @@ int run(const cli::Args &a) {
     s.n = {0, 0, z - st.box.z_bottom < st.box.z_top - z ? -1.0 : 1.0};
     s.r_i = bodies[s.i].radius;
     if (!(w.delta > 0)) continue;  // a wall force with no overlap left (rounding): no spring
-    s.k_N = rough::normal_contact(law, E_star, bodies[s.i].radius, w.delta).k_N;
+    s.k_N = rough::normal_contact(wall_law, E_star, bodies[s.i].radius, w.delta).k_N;
     s.k_T = ratio * s.k_N;
     k_max = std::fmax(k_max, s.k_N);
     springs.push_back(s);

@@ -36,15 +36,15 @@ const char *usage =
 constexpr std::size_t pair_columns = 10, wall_columns = 7;
 
 struct Law {
-  rough::Stages stages;
+  rough::Stages stages, wall_stages;  // sphere-sphere and sphere-wall contacts
   double E_star = 0, tangential_ratio = 0;
 };
 
 // Checks one contact's normal force against the law; returns the tangential stiffness. `where()` names
 // the contact, built only for the message.
 template <typename Where>
-double checked_k_T(const Law &law, double R_star, double delta, double F_N, double N_scale, const Where &where) {
-  const rough::NormalContact c = rough::normal_contact(law.stages, law.E_star, R_star, delta);
+double checked_k_T(const Law &law, const rough::Stages &stages, double R_star, double delta, double F_N, double N_scale, const Where &where) {
+  const rough::NormalContact c = rough::normal_contact(stages, law.E_star, R_star, delta);
   if (std::fabs(c.N - F_N) > 1e-6 * std::max(c.N, N_scale)) {
     char text[200];
     std::snprintf(text, sizeof text, ": normal force %.6g N differs from the rough law's %.6g N at the recorded overlap %.6g m", F_N, c.N, delta);
@@ -64,7 +64,12 @@ int run(const cli::Args &a) {
   Law law;
   const double E = 2 * G_p * (1 + nu_p);
   law.E_star = rough::effective_modulus(E, nu_p, E, nu_p);
-  law.stages = rough::paper_stages(rough::combined_roughness(info.S_q, info.S_q));
+  // the wall roughness and the law's coefficients as the deck ran them (records before they were written: the spheres')
+  const double S_q_wall = kv.has("S_q_wall") ? kv.number("S_q_wall") : info.S_q;
+  const double k1 = kv.has("delta_1_coefficient") ? kv.number("delta_1_coefficient") : rough::default_delta_1_coefficient;
+  const double k2 = kv.has("delta_2_coefficient") ? kv.number("delta_2_coefficient") : rough::default_delta_2_coefficient;
+  law.stages = rough::paper_stages(rough::combined_roughness(info.S_q, info.S_q), k1, k2);
+  law.wall_stages = rough::paper_stages(rough::combined_roughness(info.S_q, S_q_wall), k1, k2);
   law.tangential_ratio = rough::tangential_stiffness_ratio(nu_p);
 
   // work of the transmitter along its motion
@@ -139,7 +144,7 @@ int run(const cli::Args &a) {
       if (!seen.insert(key).second) continue;
       const double Ri = radius_of(p[0]), Rj = radius_of(p[1]), R_star = Ri * Rj / (Ri + Rj);
       const double F_N = std::sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
-      const double k_T = checked_k_T(law, R_star, delta, F_N, N_scale, [&] { return at("pair " + std::to_string(lo) + "-" + std::to_string(hi)); });
+      const double k_T = checked_k_T(law, law.stages, R_star, delta, F_N, N_scale, [&] { return at("pair " + std::to_string(lo) + "-" + std::to_string(hi)); });
       EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
       samples.push_back({key, p[6] * p[6] + p[7] * p[7] + p[8] * p[8], k_T});
     }
@@ -149,8 +154,8 @@ int run(const cli::Args &a) {
       const std::uint64_t key = (std::uint64_t(1) << 63) | (std::uint64_t(q[0]) << 56) | (std::uint64_t(q[1]) << 40) | std::uint64_t(q[2]);
       if (!seen.insert(key).second) continue;
       const double R_star = radius_of(q[2]);
-      const double k_T = checked_k_T(law, R_star, delta, std::fabs(q[5]), N_scale, [&] { return at("wall contact of sphere " + std::to_string(long(q[2]))); });
-      EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
+      const double k_T = checked_k_T(law, law.wall_stages, R_star, delta, std::fabs(q[5]), N_scale, [&] { return at("wall contact of sphere " + std::to_string(long(q[2]))); });
+      EN += rough::elastic_energy(law.wall_stages, law.E_star, R_star, delta);
       samples.push_back({key, q[3] * q[3] + q[4] * q[4], k_T});
     }
     tangential.advance(samples);

@@ -1,0 +1,308 @@
+// The study file (studies/*.toml, read with toml++): everything a study is made from, checked before
+// anything runs. Every key is known (a typo is an error, never ignored), has a type and a range, and an
+// error names the file, the line and the key. Keys and their meaning: README.md ("The study file") and
+// studies/paper.toml, whose comments give the paper's source of every value.
+#ifndef LIGGGHTS_ROUGH_STUDY_FILE_H
+#define LIGGGHTS_ROUGH_STUDY_FILE_H
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "material.h"
+#include "study/names.h"
+
+namespace study {
+
+struct Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// "auto" or a number, for the wave's time step and snapshot interval.
+struct AutoOr {
+  bool automatic = true;
+  double value = 0.0;
+  std::string text() const { return automatic ? "auto" : short_number(value); }
+};
+
+struct Study {
+  std::string path;
+  rough::Material material;         // S_q unset: one study row per value of `roughness`
+  std::vector<double> roughness;    // particles.roughness [m]
+  bool walls_like_particles = true; // walls.roughness = "particles"
+  double wall_roughness = 0.0;      // walls.roughness as a number [m]
+  double mu_preparation = 0.0, mu_wave = 0.0;
+  std::vector<std::string> packings;
+  std::array<int, 3> fcc_layers{};  // spheres per row in x and y, (001) layers in z
+  long random_particles = 0;
+  double random_aspect = 0.0;
+  long random_seed = 0;
+  std::vector<double> stresses;     // stress.mean [Pa], rising
+  std::string wave_kind;            // "S" (transmitter moves in x) or "P" (in z)
+  double frequency = 0.0, double_amplitude = 0.0;
+  std::string pulse = "cosine";
+  int cycles = 3;
+  AutoOr time_step, vtk_interval;
+
+  bool has_packing(const std::string &p) const {
+    for (const auto &q : packings)
+      if (q == p) return true;
+    return false;
+  }
+  bool has_random() const { return has_packing("rdp") || has_packing("rlp"); }
+  std::string direction() const { return wave_kind == "S" ? "x" : "z"; }
+  // The material of one study row: particles of roughness S_q, walls as the study says.
+  rough::Material material_for(double S_q) const {
+    rough::Material m = material;
+    m.S_q = S_q;
+    m.S_q_wall = walls_like_particles ? S_q : wall_roughness;
+    m.check();
+    return m;
+  }
+};
+
+// Seeds LIGGGHTS' random insertion accepts: primes above 10000, and none the cloud deck already uses
+// (decks/random_cloud.liggghts: sphere template and size distribution).
+constexpr long deck_seeds[] = {32452843, 49979687};
+inline bool is_prime(long n) {
+  if (n < 2) return false;
+  for (long p = 2; p * p <= n; ++p)
+    if (n % p == 0) return false;
+  return true;
+}
+
+namespace detail {
+
+inline std::string where(const std::string &file, const toml::node &n) {
+  return file + ":" + std::to_string(n.source().begin.line);
+}
+
+class Reader {
+ public:
+  Reader(const std::string &file, const toml::table &root) : file_(file), root_(root) {}
+
+  const toml::node *find(const std::string &key) {
+    known_.insert(key);
+    const std::size_t dot = key.find('.');
+    const toml::table *section = root_[key.substr(0, dot)].as_table();
+    if (!section) return nullptr;
+    return section->get(key.substr(dot + 1));
+  }
+  [[noreturn]] void fail(const toml::node *n, const std::string &key, const std::string &what) const {
+    throw Error((n ? where(file_, *n) : file_) + ": key '" + key + "': " + what);
+  }
+  const toml::node &require(const std::string &key, const char *type) {
+    const toml::node *n = find(key);
+    if (!n) fail(nullptr, key, std::string("missing (") + type + ")");
+    return *n;
+  }
+  double as_number(const toml::node &n, const std::string &key) const {
+    if (const auto v = n.value_exact<double>()) return *v;
+    if (const auto v = n.value_exact<int64_t>()) return static_cast<double>(*v);
+    fail(&n, key, "must be a number, got " + type_name(n));
+  }
+  double number(const std::string &key, double lo, double hi, const std::string &range) {
+    const toml::node &n = require(key, "a number");
+    return in_range(n, key, as_number(n, key), lo, hi, range);
+  }
+  double number_or(const std::string &key, double fallback, double lo, double hi, const std::string &range) {
+    const toml::node *n = find(key);
+    return n ? in_range(*n, key, as_number(*n, key), lo, hi, range) : fallback;
+  }
+  double in_range(const toml::node &n, const std::string &key, double v, double lo, double hi, const std::string &range) const {
+    if (!std::isfinite(v) || v < lo || v > hi) fail(&n, key, short_number(v) + " is outside " + range);
+    return v;
+  }
+  long integer(const std::string &key, long lo, long hi, bool required, long fallback) {
+    const toml::node *n = required ? &require(key, "an integer") : find(key);
+    if (!n) return fallback;
+    const auto v = n->value_exact<int64_t>();
+    if (!v) fail(n, key, "must be an integer, got " + type_name(*n));
+    if (*v < lo || *v > hi) fail(n, key, std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return static_cast<long>(*v);
+  }
+  std::string text(const std::string &key, const std::set<std::string> &allowed, bool required, const std::string &fallback) {
+    const toml::node *n = required ? &require(key, "a string") : find(key);
+    if (!n) return fallback;
+    const auto v = n->value_exact<std::string>();
+    if (!v) fail(n, key, "must be a string, got " + type_name(*n));
+    if (!allowed.count(*v)) fail(n, key, "'" + *v + "' is not one of " + list(allowed));
+    return *v;
+  }
+  std::vector<const toml::node *> array(const std::string &key) {
+    const toml::node &n = require(key, "an array");
+    const toml::array *a = n.as_array();
+    if (!a) fail(&n, key, "must be an array, got " + type_name(n));
+    if (a->empty()) fail(&n, key, "must not be empty");
+    std::vector<const toml::node *> out;
+    for (const auto &e : *a) out.push_back(&e);
+    return out;
+  }
+  AutoOr auto_or(const std::string &key, double lo, double hi, const std::string &range, bool required) {
+    AutoOr out;
+    const toml::node *n = required ? &require(key, "\"auto\" or a number") : find(key);
+    if (!n) return out;
+    if (const auto s = n->value_exact<std::string>()) {
+      if (*s != "auto") fail(n, key, "'" + *s + "' is neither \"auto\" nor a number");
+      return out;
+    }
+    out.automatic = false;
+    out.value = in_range(*n, key, as_number(*n, key), lo, hi, range);
+    return out;
+  }
+  // Every key of the file must have been asked for: an unknown key is a typo or a feature we lack.
+  void refuse_unknown() const {
+    for (const auto &[section, node] : root_) {
+      const std::string s(section.str());
+      const toml::table *t = node.as_table();
+      if (!t) throw Error(where(file_, node) + ": '" + s + "' must be a table ([" + s + "])");
+      bool section_known = false;
+      for (const auto &k : known_)
+        if (k.rfind(s + ".", 0) == 0) section_known = true;
+      if (!section_known) throw Error(where(file_, node) + ": unknown table [" + s + "]");
+      for (const auto &[key, value] : *t) {
+        const std::string full = s + "." + std::string(key.str());
+        if (!known_.count(full)) throw Error(where(file_, value) + ": unknown key '" + full + "'");
+      }
+    }
+  }
+  static std::string type_name(const toml::node &n) {
+    switch (n.type()) {
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a number";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::table: return "a table";
+      default: return "a date or time";
+    }
+  }
+  static std::string list(const std::set<std::string> &s) {
+    std::string out;
+    for (const auto &x : s) out += (out.empty() ? "" : ", ") + ("'" + x + "'");
+    return out;
+  }
+
+ private:
+  std::string file_;
+  const toml::table &root_;
+  std::set<std::string> known_;
+};
+
+}  // namespace detail
+
+inline toml::table parse_toml(const std::string &path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error &e) {
+    const auto line = e.source().begin.line;
+    throw Error(path + ":" + std::to_string(line) + ": not valid TOML: " + std::string(e.description()));
+  }
+}
+
+inline Study read_study(const std::string &path) {
+  const toml::table root = parse_toml(path);
+  detail::Reader r(path, root);
+  Study s;
+  s.path = path;
+  rough::Material &m = s.material;
+  m.G_p = r.number("material.shear_modulus", 1e-300, 1e15, "(0, 1e15] Pa");
+  if (m.G_p <= 0) r.fail(r.find("material.shear_modulus"), "material.shear_modulus", "must be > 0 Pa");
+  const toml::node &nu = r.require("material.poisson_ratio", "a number");
+  m.nu_p = r.as_number(nu, "material.poisson_ratio");
+  if (!(m.nu_p > -1 && m.nu_p < 0.5)) r.fail(&nu, "material.poisson_ratio", short_number(m.nu_p) + " is outside (-1, 0.5)");
+  m.rho_p = r.number("material.density", 1e-300, 1e6, "(0, 1e6] kg/m^3");
+  m.D = r.number("particles.diameter", 1e-300, 1e3, "(0, 1e3] m");
+  m.delta_1_coefficient = r.number_or("law.delta_1_coefficient", rough::default_delta_1_coefficient, 0, 1e3, "[0, 1e3]");
+  m.delta_2_coefficient = r.number_or("law.delta_2_coefficient", rough::default_delta_2_coefficient, 0, 1e3, "[0, 1e3]");
+  const std::string S_q_range = "[0, D/10] m (an RMS roughness of the sphere's surface)";
+  for (const toml::node *n : r.array("particles.roughness")) {
+    const double v = r.in_range(*n, "particles.roughness", r.as_number(*n, "particles.roughness"), 0, 0.1 * m.D, S_q_range);
+    for (double w : s.roughness)
+      if (w == v) r.fail(n, "particles.roughness", short_number(v) + " m is listed twice");
+    s.roughness.push_back(v);
+  }
+  {
+    const toml::node &w = r.require("walls.roughness", "\"particles\" or a number in m");
+    if (const auto t = w.value_exact<std::string>()) {
+      if (*t != "particles") r.fail(&w, "walls.roughness", "'" + *t + "' is neither \"particles\" nor a number in m");
+    } else {
+      s.walls_like_particles = false;
+      s.wall_roughness = r.in_range(w, "walls.roughness", r.as_number(w, "walls.roughness"), 0, 0.1 * m.D, S_q_range);
+    }
+  }
+  s.mu_preparation = r.number("friction.preparation", 0, 10, "[0, 10]");
+  s.mu_wave = r.number("friction.wave", 0, 10, "[0, 10]");
+
+  for (const toml::node *n : r.array("samples.packings")) {
+    const auto v = n->value_exact<std::string>();
+    if (!v || (*v != "fcc" && *v != "rdp" && *v != "rlp")) r.fail(n, "samples.packings", "each entry must be \"fcc\", \"rdp\" or \"rlp\"");
+    if (s.has_packing(*v)) r.fail(n, "samples.packings", "'" + *v + "' is listed twice");
+    s.packings.push_back(*v);
+  }
+  if (s.has_packing("fcc")) {
+    const auto layers = r.array("samples.fcc_layers");
+    if (layers.size() != 3) r.fail(layers[0], "samples.fcc_layers", "must be [spheres in x, spheres in y, layers in z]");
+    for (int i = 0; i < 3; ++i) {
+      const auto v = layers[i]->value_exact<int64_t>();
+      if (!v || *v < 2 || *v > 100000) r.fail(layers[i], "samples.fcc_layers", "each entry must be an integer in [2, 100000]");
+      s.fcc_layers[i] = static_cast<int>(*v);
+    }
+    if (s.fcc_layers[0] != s.fcc_layers[1])
+      r.fail(layers[0], "samples.fcc_layers", "the lattice is square in x and y: the first two entries must be equal");
+  } else {
+    r.find("samples.fcc_layers");  // allowed, unused
+  }
+  if (s.has_random()) {
+    s.random_particles = r.integer("samples.random_particles", 10, 100000000, true, 0);
+    s.random_aspect = r.number("samples.random_aspect", 0.5, 100, "[0.5, 100] (cloud length / width)");
+    s.random_seed = r.integer("samples.random_seed", 10001, 2147483647, false, 15485863);
+    const toml::node *seed = r.find("samples.random_seed");
+    if (!is_prime(s.random_seed)) r.fail(seed, "samples.random_seed", std::to_string(s.random_seed) + " is not a prime (LIGGGHTS needs a prime above 10000)");
+    for (long t : deck_seeds)
+      if (s.random_seed == t) r.fail(seed, "samples.random_seed", std::to_string(t) + " is used by decks/random_cloud.liggghts; choose another prime");
+  } else {
+    r.find("samples.random_particles");
+    r.find("samples.random_aspect");
+    r.find("samples.random_seed");
+  }
+
+  // A stress must leave the contacts in the small-strain range of the law: sigma' below G_p / 100.
+  const std::string stress_range = "(0, G_p/100] Pa";
+  double previous = s.has_random() ? 1e3 : 0.0;  // a random path starts at 1 kPa (paper) and rises
+  for (const toml::node *n : r.array("stress.mean")) {
+    const double v = r.as_number(*n, "stress.mean");
+    if (!(v > 0) || !(v <= 0.01 * m.G_p)) r.fail(n, "stress.mean", short_number(v) + " Pa is outside " + stress_range);
+    if (!(v > previous))
+      r.fail(n, "stress.mean", "stresses must rise" + std::string(s.has_random() ? " from the random path's 1e3 Pa" : "") + ", got " +
+                                   short_number(v) + " after " + short_number(previous));
+    s.stresses.push_back(v);
+    previous = v;
+  }
+
+  s.wave_kind = r.text("wave.kind", {"S", "P"}, true, "");
+  s.frequency = r.number("wave.frequency", 1, 1e9, "[1, 1e9] Hz");
+  s.double_amplitude = r.number("wave.double_amplitude", 1e-15, 1e-3, "[1e-15, 1e-3] m");
+  if (s.double_amplitude > 1e-3 * m.D) r.fail(r.find("wave.double_amplitude"), "wave.double_amplitude", "above D/1000: not a small-strain wave");
+  s.pulse = r.text("wave.pulse", {"cosine", "hann"}, false, "cosine");
+  s.cycles = static_cast<int>(r.integer("wave.cycles", 1, 100, false, 3));
+  s.time_step = r.auto_or("wave.time_step", 1e-14, 1e-3, "[1e-14, 1e-3] s", true);
+  // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20 steps).
+  if (!s.time_step.automatic && 1.0 / (s.frequency * s.time_step.value) < 20)
+    r.fail(r.find("wave.time_step"), "wave.time_step",
+           short_number(s.time_step.value) + " s resolves the period 1/f = " + short_number(1.0 / s.frequency) +
+               " s with fewer than 20 steps: lower wave.time_step or wave.frequency");
+  s.vtk_interval = r.auto_or("wave.vtk_interval", 0, 1, "[0, 1] s (0: no snapshots)", false);
+  r.refuse_unknown();
+  return s;
+}
+
+}  // namespace study
+
+#endif
