@@ -27,4 +27,7 @@ is_number() { [[ $1 =~ ^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$ ]]; }
 csv_value() { awk -F, -v c="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i } NR == 2 && k { print $k }' "$1"; }
 
 # velocity_of RUN METHOD: the velocity of METHOD (p-p, dl-dt, xcorr) in RUN.velocity.csv, empty without an answer
-velocity_of() { awk -F, -v m="$2" '$1 == m && $5 == "ok" { print $2 }' "$1.velocity.csv"; }
+velocity_of() {
+  awk -F, -v m="$2" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $c["method"] == m && $c["status"] == "ok" { print $c["V_m_per_s"] }' "$1.velocity.csv"
+}

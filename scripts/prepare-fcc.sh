@@ -27,7 +27,6 @@ done
 "$BUILD/study-plan" check "$study" > /dev/null || exit 2
 [ -n "$roughness" ] || roughness=$("$BUILD/study-plan" get "$study" particles.roughness)
 [ -n "$stresses" ] || stresses=$("$BUILD/study-plan" get "$study" stress.mean)
-mkdir -p "$out"
 for S_q in $roughness; do
   for sigma in $stresses; do
     state=$out/fcc_Sq$("$BUILD/study-plan" name "$S_q")_sigma$("$BUILD/study-plan" name "$sigma")

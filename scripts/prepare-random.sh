@@ -39,7 +39,6 @@ case $packing in rdp|rlp) ;; *) die "--packing must be rdp or rlp, got '$packing
 [ -n "$S_q" ] || S_q=$("$BUILD/study-plan" get "$study" particles.roughness)
 [ -n "$stresses" ] || stresses=$("$BUILD/study-plan" get "$study" stress.mean)
 [ -n "$out" ] || out=${packing}_Sq${S_q}
-mkdir -p "$out"
 
 # Progress within a stage: the servo's latest progress line (every 10 updates) from LIGGGHTS' screen
 # output, shown every 30 s when it changed.

@@ -145,10 +145,10 @@ add_test(NAME bad_input.rough_law_table_malformed COMMAND ${IN_DIR} ${BAD} sh -c
   "printf '1e-9 2e-9\\n3e-9 x\\n' > bad.txt && ${EXPECT_ERROR} 'bad.txt:2: .x. is not a finite number' ${ROUGH_LAW} check-normal --S_q 1e-6 --file bad.txt")
 add_test(NAME bad_input.rough_law_negative_roughness COMMAND ${EXPECT_ERROR} "option --S_q: -1e-6 is outside the allowed range" ${ROUGH_LAW} stages --S_q -1e-6)
 add_test(NAME bad_input.fcc_impossible_stress COMMAND ${EXPECT_ERROR} "option --sigma: -5 is outside the allowed range" ${ROUGH_LAW} fcc-state --S_q 0 --sigma -5 --layers-z 40)
-add_test(NAME bad_input.prepare_fcc_bad_option COMMAND ${EXPECT_ERROR} "--layers-z must be an integer >= 2" ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --layers-z 1)
+add_test(NAME bad_input.prepare_fcc_bad_option COMMAND ${EXPECT_ERROR} "--layers-z: Value 1 not in range" ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --layers-z 1)
 add_test(NAME bad_input.prepare_random_seed_not_prime COMMAND ${EXPECT_ERROR} "--seed must be a prime above 10000" ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --seed 10001)
 add_test(NAME bad_input.prepare_random_seed_taken COMMAND ${EXPECT_ERROR} "--seed 32452843 is used by the deck" ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --seed 32452843)
-add_test(NAME bad_input.prepare_random_aspect COMMAND ${EXPECT_ERROR} "--aspect must be a number in" ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --aspect 0)
+add_test(NAME bad_input.prepare_random_aspect COMMAND ${EXPECT_ERROR} "--aspect must be a number in \\[0.5, 100\\]" ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --aspect 0)
 set_tests_properties(bad_input.prepare_random_seed_not_prime bad_input.prepare_random_seed_taken bad_input.prepare_random_aspect PROPERTIES LABELS bad_input)
 set_tests_properties(bad_input.packing_state_truncated bad_input.packing_state_malformed PROPERTIES FIXTURES_REQUIRED fcc_states)
 set_tests_properties(bad_input.packing_state_missing bad_input.packing_state_truncated bad_input.packing_state_malformed
@@ -168,7 +168,7 @@ set_tests_properties(preparation.fcc_table PROPERTIES FIXTURES_REQUIRED fcc_stat
 # --- Resume: a preparation folder with one state removed is completed by rerunning the script, and the
 # state it makes again equals the first one (kept states are not redone).
 set(RESUME_DIR ${WORK}/preparation.fcc_resume)
-add_test(NAME preparation.fcc_resume COMMAND sh -c "rm -rf ${RESUME_DIR} && mkdir -p ${RESUME_DIR} && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.* ${FCC_DIR}/fcc_Sq0_sigma1e6.* ${RESUME_DIR}/ && rm ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${RESUME_DIR} --S_q 0 --sigma '1e5 1e6' --layers-z 40 > ${RESUME_DIR}/rerun.txt && grep -q 'kept   ${RESUME_DIR}/fcc_Sq0_sigma1e5' ${RESUME_DIR}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${FCC_DIR}/fcc_Sq0_sigma1e6.summary.csv ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv 0")
+add_test(NAME preparation.fcc_resume COMMAND sh -c "rm -rf ${RESUME_DIR} && mkdir -p ${RESUME_DIR} && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.* ${FCC_DIR}/fcc_Sq0_sigma1e6.* ${RESUME_DIR}/ && mv ${RESUME_DIR}/fcc_Sq0_sigma1e6.manifest.toml ${RESUME_DIR}/fcc_Sq0_sigma1e6.inputs.toml && rm ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --out ${RESUME_DIR} --S_q 0 --sigma '1e5 1e6' --layers-z 40 > ${RESUME_DIR}/rerun.txt && grep -q 'kept   ${RESUME_DIR}/fcc_Sq0_sigma1e5' ${RESUME_DIR}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${FCC_DIR}/fcc_Sq0_sigma1e6.summary.csv ${RESUME_DIR}/fcc_Sq0_sigma1e6.summary.csv 0")
 set_tests_properties(preparation.fcc_resume PROPERTIES FIXTURES_REQUIRED fcc_states LABELS preparation)
 
 # --- Random packings at the issue's test size (2,000 spheres; about 85 s for RDP, 50 s for RLP on one
@@ -204,7 +204,7 @@ set_tests_properties(preparation.rlp_looser_than_rdp PROPERTIES FIXTURES_REQUIRE
 # A resumed path (0.1 MPa state removed, script rerun) remakes the same state: each stage starts from the
 # saved restart file, so interrupted and uninterrupted paths are the same computation.
 set(RLP_RESUME ${WORK}/preparation.rlp_resume)
-add_test(NAME preparation.rlp_small.resume_identical COMMAND sh -c "rm -rf ${RLP_RESUME} && cp -r ${RLP_DIR} ${RLP_RESUME} && rm ${RLP_RESUME}/rlp_sigma1e5.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --out ${RLP_RESUME} > ${RLP_RESUME}/rerun.txt && grep -q 'kept ${RLP_RESUME}/rlp_sigma1e3' ${RLP_RESUME}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${RLP_DIR}/rlp_sigma1e5.summary.csv ${RLP_RESUME}/rlp_sigma1e5.summary.csv 0")
+add_test(NAME preparation.rlp_small.resume_identical COMMAND sh -c "rm -rf ${RLP_RESUME} && cp -r ${RLP_DIR} ${RLP_RESUME} && mv ${RLP_RESUME}/rlp_sigma1e5.manifest.toml ${RLP_RESUME}/rlp_sigma1e5.inputs.toml && rm ${RLP_RESUME}/rlp_sigma1e5.summary.csv && LIGGGHTS_ROUGH_BUILD=${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rlp --n 500 --sigma 1e5 --out ${RLP_RESUME} > ${RLP_RESUME}/rerun.txt && grep -q 'kept ${RLP_RESUME}/rlp_sigma1e3' ${RLP_RESUME}/rerun.txt && ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.sh ${RLP_DIR}/rlp_sigma1e5.summary.csv ${RLP_RESUME}/rlp_sigma1e5.summary.csv 0")
 set_tests_properties(preparation.rlp_small.resume_identical PROPERTIES FIXTURES_REQUIRED rlp_small LABELS preparation)
 # The RLP path with 2 MPI ranks (LIGGGHTS' domain decomposition). Unlike the lattice, a jamming packing
 # is chaotic: another summation order makes another realization, so the 2-rank states must pass the same
@@ -220,6 +220,7 @@ foreach(sigma 1e3 1e5)
   set_tests_properties(preparation.rlp_small_mpi_like_serial_sigma${sigma} PROPERTIES FIXTURES_REQUIRED "rlp_small;rlp_small_mpi" LABELS preparation)
 endforeach()
 add_subdirectory(wave)
+add_subdirectory(study_file)
 
 # --- Critical time step of the paper-scale FCC sample at 10 MPa from its eigenfrequencies: the paper
 # reports 7e-7 s from its eigenmode analysis (one significant digit: held within 6.5e-7 .. 7.5e-7 s).

@@ -67,8 +67,8 @@ int run(const cli::Args &a) {
     for (double x : N) mean += x / N.size();
     for (std::size_t i = 0; i < N.size(); ++i) std::fprintf(f, "%s,%.9g,%.9g\n", labels[s].c_str(), N[i], (i + 1.0) / N.size());
     // the figure reads each state's rows from OUT.csv
-    plots += std::string(plots.empty() ? "plot " : ", ") + "'" + out + ".csv' using 2:(strcol(1) eq '" + labels[s] +
-             "' ? $3 : NaN) with steps lw 2 title '" + labels[s] + "'";
+    plots += std::string(plots.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") + " using 2:(strcol(1) eq " + plot::quoted(labels[s]) +
+             " ? $3 : NaN) with steps lw 2 title " + plot::quoted(labels[s]);
     for (std::size_t k = 0; k < roughness.size(); ++k) {
       const double above = static_cast<double>(N.end() - std::upper_bound(N.begin(), N.end(), N_T1[k])) / N.size();
       std::fprintf(g, "%s,%zu,%.9g,%.9g,%.9g,%.9g\n", labels[s].c_str(), N.size(), mean, roughness[k], N_T1[k], above);

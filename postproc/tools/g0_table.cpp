@@ -114,7 +114,7 @@ int run(const cli::Args &a) {
     std::fprintf(fits_md, "| %s | %.6g | %d | %s | %s |\n", g.first.first.c_str(), g.first.second, c, cell(n, "%.4f").c_str(), cell(na, "%.4f").c_str());
     // the figure reads this group's rows from OUT.csv (x: sigma' in kPa, y: G0 and its analytic value in MPa)
     const std::string pick = "(strcol(1) eq '" + g.first.first + "' && strcol(2) eq '" + cell(g.first.second) + "' ? $";
-    plots += std::string(plots.empty() ? "plot " : ", ") + "'" + out + ".csv' using ($3/1e3):" + pick + "11 : NaN) with linespoints lw 2 pt 7 lc " +
+    plots += std::string(plots.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") + " using ($3/1e3):" + pick + "11 : NaN) with linespoints lw 2 pt 7 lc " +
              std::to_string(style) + " title '" + g.first.first + " S_q=" + cell(1e6 * g.first.second) + " um DEM', '' using ($3/1e3):" + pick +
              "12 : NaN) with lines dt 2 lc " + std::to_string(style) + " title 'analytic'";
     ++style;

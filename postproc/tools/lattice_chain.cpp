@@ -17,7 +17,7 @@
 namespace {
 
 const char *usage =
-    "usage: lattice-chain --sigma PA --layers-z N [--study FILE] [--S_q M] [--direction x|z] [--f HZ] [--A M] [--pulse cosine|hann]\n"
+    "usage: lattice-chain --sigma PA [--layers-z N (default: the study's)] [--study FILE] [--S_q M] [--direction x|z] [--f HZ] [--A M] [--pulse cosine|hann]\n"
     "                     [--cycles N] [--dt S] [--t-end S] [--record-dt S] [--line-dt S] [--out PREFIX] [--long-wave-only]\n"
     "  FCC [001] lattice (4 x 4 spheres per layer) of the material of --study (default studies/paper.toml;\n"
     "  its pulse gives the defaults of --f and --A), pre-stressed to sigma' (docs/fcc_prestress.md) and\n"
@@ -27,7 +27,7 @@ int run(const cli::Args &a) {
   const study::Study st = study::read_study(a.text("study", study::paper_study()));
   const wave::Material m = st.material_for(a.number("S_q", 0.0, 0.0, 1e-3));
   const double sigma = a.required("sigma", 1e-3, 1e12);
-  const int layers = static_cast<int>(a.required("layers-z", 2, 1e6));
+  const int layers = static_cast<int>(st.fcc_layers[2] > 0 ? a.number("layers-z", st.fcc_layers[2], 2, 1e6) : a.required("layers-z", 2, 1e6));
   const wave::FccChain k = wave::fcc_chain(m, sigma, layers);
   const wave::LongWave lw = wave::fcc_long_wave(k);
   std::printf("lattice-chain: S_q %.3g m, sigma' %.6g Pa, %d layers: long-wave V_S %.6g m/s, V_P %.6g m/s, G %.6g Pa, "

@@ -24,6 +24,7 @@
 
 namespace fs = std::filesystem;
 using study::exact_number;
+using study::readable;
 using study::short_number;
 
 namespace {
@@ -105,6 +106,11 @@ toml::table state_inputs(const std::string &made_by, const std::string &study_pa
   t.insert("sample", sample);
   t.insert("stress", toml::table{{"mean", sigma}});
   return t;
+}
+
+void make_parent(const std::string &prefix) {
+  const fs::path p(prefix);
+  if (p.has_parent_path()) fs::create_directories(p.parent_path());
 }
 
 int print_decision(study::Decision d) {
@@ -245,8 +251,8 @@ struct StateOptions {
   std::string S_q_text, previous, path;
   double sigma = 0;
   int layers_z = 0, layers_xy = 0;
-  long n = 0, seed = 0;
-  double aspect = 0;
+  long n = -1, seed = -1;  // -1: the study's
+  double aspect = -1;
   bool replace = false;
 };
 
@@ -270,11 +276,12 @@ int fcc_state(const StateOptions &o) {
   in.sigma = o.sigma;
   in.layers_z = o.layers_z > 0 ? o.layers_z : s.fcc_layers[2];
   in.layers_xy = o.layers_xy > 0 ? o.layers_xy : s.fcc_layers[0];
-  if (!(o.sigma > 0 && o.sigma <= 0.01 * m.G_p)) throw study::Error("--sigma " + short_number(o.sigma) + " Pa is outside (0, G_p/100]");
+  if (!(o.sigma > 0 && o.sigma <= 0.01 * m.G_p)) throw study::Error("--sigma " + readable(o.sigma) + " Pa is outside (0, G_p/100]");
   const toml::table inputs = state_inputs("scripts/prepare-fcc.sh", o.study, m, s.mu_preparation,
                                           toml::table{{"packing", "fcc"}, {"layers", toml::array{in.layers_xy, in.layers_xy, in.layers_z}}}, o.sigma);
   const study::Decision d = study::decide(o.out, inputs, o.replace, "FCC state");
   if (d == study::Decision::make) {
+    make_parent(o.out);
     const packing::FccState g = packing::fcc_prestress(in);
     Include inc("FCC state " + o.out + ": pre-stressed to sigma' = " + short_number(o.sigma) + " Pa (docs/fcc_prestress.md)");
     inc.material(m);
@@ -309,11 +316,11 @@ int random_stage(const StateOptions &o) {
   const bool frictionless = o.stage.size() > 13 && o.stage.compare(o.stage.size() - 13, 13, "_frictionless") == 0;
   const double sigma = numbers_of(frictionless ? o.stage.substr(0, o.stage.size() - 13) : o.stage, "--stage").at(0);
   const bool first = o.previous.empty();
-  const long n = o.n > 0 ? o.n : s.random_particles;
-  const double aspect = o.aspect > 0 ? o.aspect : s.random_aspect;
-  const long seed = o.seed > 0 ? o.seed : s.random_seed;
-  if (n < 10) throw study::Error("--n must be at least 10 spheres");
-  if (!(aspect >= 0.5 && aspect <= 100)) throw study::Error("--aspect must be in [0.5, 100], got " + short_number(aspect));
+  const long n = o.n != -1 ? o.n : s.random_particles;
+  const double aspect = o.aspect != -1 ? o.aspect : s.random_aspect;
+  const long seed = o.seed != -1 ? o.seed : s.random_seed;
+  if (n < 10 || n > 100000000) throw study::Error("--n must be an integer in [10, 1e8], got " + std::to_string(n));
+  if (!(aspect >= 0.5 && aspect <= 100)) throw study::Error("--aspect must be a number in [0.5, 100], got " + readable(aspect));
   if (!study::is_prime(seed) || seed <= 10000) throw study::Error("--seed must be a prime above 10000 (LIGGGHTS' requirement), got " + std::to_string(seed));
   for (long t : study::deck_seeds)
     if (seed == t) throw study::Error("--seed " + std::to_string(seed) + " is used by the deck's sphere template or size distribution; choose another prime");
@@ -332,6 +339,7 @@ int random_stage(const StateOptions &o) {
   toml::table inputs = state_inputs("scripts/prepare-random.sh", o.study, m, mu, sample, sigma);
   const study::Decision d = study::decide(o.out, inputs, o.replace, "random state");
   if (d == study::Decision::make) {
+    make_parent(o.out);
     // Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample. Length at
     // aspect ratio a and solid fraction 0.62: L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the step below
     // (dt = 0.15 sqrt(m / k_N(10 N))) and V_S about 0.5 D sqrt(k_N(N) / m) (measured on the random
@@ -409,7 +417,7 @@ int wave(const WaveOptions &o) {
     if (given.empty()) return;
     const double v = numbers_of(given, flag).at(0);
     if (v != known)
-      throw study::Error(flag + " " + given + " differs from the state's " + short_number(known) + " (" + state_manifest + "); omit " + flag);
+      throw study::Error(flag + " " + given + " differs from the state's " + readable(known) + " (" + state_manifest + "); omit " + flag);
   };
   agree("--S_q", o.S_q, m.S_q);
   agree("--sigma", o.sigma, sigma);
@@ -425,7 +433,7 @@ int wave(const WaveOptions &o) {
   const auto number = [&](const std::string &text, double fallback, const char *flag, double lo, double hi) {
     if (text.empty()) return fallback;
     const double v = numbers_of(text, flag).at(0);
-    if (!(v >= lo && v <= hi)) throw study::Error(std::string(flag) + " " + text + " is outside [" + short_number(lo) + ", " + short_number(hi) + "]");
+    if (!(v >= lo && v <= hi)) throw study::Error(std::string(flag) + " " + text + " is outside [" + readable(lo) + ", " + readable(hi) + "]");
     return v;
   };
   const std::string direction = o.direction.empty() ? s.direction() : o.direction;
@@ -447,7 +455,7 @@ int wave(const WaveOptions &o) {
   const std::string dt = auto_or(o.dt, s.time_step, "--dt", 1e-14, 1e-3);
   const std::string vtk = auto_or(o.vtk_dt, s.vtk_interval, "--vtk-dt", 0, 1);
   if (dt != "auto" && 1.0 / (f * std::strtod(dt.c_str(), nullptr)) < 20)
-    throw study::Error("--dt " + dt + " s resolves the period 1/f = " + short_number(1 / f) + " s with fewer than 20 steps");
+    throw study::Error("--dt " + dt + " s resolves the period 1/f = " + readable(1 / f) + " s with fewer than 20 steps");
 
   toml::table t;
   toml::table head = study::header("wave", "scripts/wave.sh");
@@ -607,7 +615,7 @@ int main(int argc, char **argv) {
   rnd->add_option("--stage", so.stage, "stage name: the stress in Pa, or 1e3_frictionless")->required();
   rnd->add_option("--path", so.path, "the stages of the path up to this one (space-separated)");
   rnd->add_option("--previous", so.previous, "prefix of the previous stage's state (none for the first)");
-  rnd->add_option("--n", so.n, "spheres (default: the study's)")->check(CLI::Range(10L, 100000000L));
+  rnd->add_option("--n", so.n, "spheres (default: the study's)");
   rnd->add_option("--aspect", so.aspect, "cloud length / width (default: the study's)");
   rnd->add_option("--seed", so.seed, "insertion seed (default: the study's)");
 

@@ -42,6 +42,13 @@ int run(const cli::Args &a) {
   }
   if (files.empty()) throw std::runtime_error("no snapshots " + prefix + "_<step>.vtu (was the run made with vtk_dt = 0?)");
   std::sort(files.begin(), files.end());
+  // Snapshots of this run only: a file whose time lies outside [0, t_end] was left by another run.
+  for (const auto &f : files) {
+    const double t = (f.first - r.step0) * r.dt;
+    if (t < -0.5 * r.dt || t > r.t_end + 0.5 * r.dt)
+      throw std::runtime_error((dir / f.second).string() + ": snapshot at t = " + std::to_string(t) + " s, outside this run's [0, " +
+                               std::to_string(r.t_end) + "] s (" + prefix + ".wave.txt): left by another run; remove it or rerun with --replace");
+  }
   long points = -1;
   for (const auto &f : files) {
     auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();

@@ -187,7 +187,7 @@ int run(const cli::Args &a) {
     plot::png(stem + ".png",
               "set xlabel 't [ms]'\nset ylabel 'energy / W_{in}'\nset y2label 'balance / W_{in}'\nset y2tics\nset ytics nomirror\n"
               "set title 'Energy balance of the wave (W_{in} = " + w + " J, docs/energy\\_balance.md)'\nset key outside bottom center horizontal\n"
-              "plot '" + csv + "' using ($1*1e3):($2/" + w + ") with lines lw 2 title 'kinetic', "
+              "plot " + plot::quoted(csv) + " using ($1*1e3):($2/" + w + ") with lines lw 2 title 'kinetic', "
               "'' using ($1*1e3):($3/" + w + ") with lines lw 2 title 'normal (change)', "
               "'' using ($1*1e3):($4/" + w + ") with lines lw 2 title 'tangential (change)', "
               "'' using ($1*1e3):($5/" + w + ") with lines lw 2 title 'work of the transmitter', "

@@ -63,9 +63,9 @@ int run(const cli::Args &a) {
                                    : "";
     plot::png(out + ".spectrum.png",
               "set multiplot layout 2,1\nset xlabel 'f [kHz]'\nset ylabel '|FFT| [Pa s]'\nset title 'Wall stress spectra'\n"
-              "plot '" + out + ".spectrum.csv' using 1:2 with lines lw 2 title 'transmitter', '' using 1:3 with lines lw 2 title 'receiver'\n" +
-                  mark + "set ylabel 'gain factor |R|/|T|'\nset title 'Gain factor (paper Fig. 7)'\nplot '" + out +
-                  ".spectrum.csv' using 1:4 with lines lw 2 title 'gain'\nunset multiplot",
+              "plot " + plot::quoted(out + ".spectrum.csv") + " using 1:2 with lines lw 2 title 'transmitter', '' using 1:3 with lines lw 2 title 'receiver'\n" +
+                  mark + "set ylabel 'gain factor |R|/|T|'\nset title 'Gain factor (paper Fig. 7)'\nplot " + plot::quoted(out + ".spectrum.csv") +
+                  " using 1:4 with lines lw 2 title 'gain'\nunset multiplot",
               900, 900);
   }
   if (g.resolved) {

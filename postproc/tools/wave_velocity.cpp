@@ -16,6 +16,13 @@
 
 namespace {
 
+// A free-text cell: the CSV has no quoting, so a comma becomes a semicolon (one cell per column).
+std::string csv_cell(std::string text) {
+  for (char &c : text)
+    if (c == ',' || c == '\n') c = ';';
+  return text;
+}
+
 const char *usage =
     "usage: wave-velocity --run PREFIX [--out PREFIX] [--no-plot]\n"
     "  PREFIX: a wave run (PREFIX.wave.txt, .walls.txt, .line.dump from decks/wave.liggghts or lattice-chain).\n"
@@ -31,7 +38,7 @@ void write_signals(const std::string &out, const wave::WallSignals &w, bool plot
   if (plots)
     plot::png(out + ".signals.png",
               "set xlabel 't [ms]'\nset ylabel 'stress change at the wall [Pa]'\nset title 'Wall stresses (paper Fig. 6)'\n"
-              "plot '" + out + ".signals.csv' using 1:3 with lines lw 2 title 'transmitter', '' using 1:4 with lines lw 2 title 'receiver'");
+              "plot " + plot::quoted(out + ".signals.csv") + " using 1:3 with lines lw 2 title 'transmitter', '' using 1:4 with lines lw 2 title 'receiver'");
 }
 
 void write_line(const std::string &out, const wave::LineTraces &L, const std::vector<wave::Arrival> &arrivals, const wave::Velocity &v,
@@ -68,8 +75,8 @@ void write_line(const std::string &out, const wave::LineTraces &L, const std::ve
   plot::png(out + ".line.png",
             "set xlabel 't [ms]'\nset ylabel 'distance from the transmitter z [mm] (traces: displacement)'\n"
             "set title 'Displacements along the line (paper Fig. 5)'\nset key top left\nset yrange [-5:" + std::to_string(1e3 * r.length() + 10) + "]\n"
-            "plot for [i=2:" + std::to_string(L.id.size() + 1) + "] '" + out + ".line_traces.csv' using 1:i with lines lc rgb '#606060' notitle, '" +
-                out + ".arrivals.csv' using 3:2 with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima'" + fit,
+            "plot for [i=2:" + std::to_string(L.id.size() + 1) + "] " + plot::quoted(out + ".line_traces.csv") + " using 1:i with lines lc rgb '#606060' notitle, " +
+                plot::quoted(out + ".arrivals.csv") + " using 3:2 with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima'" + fit,
             900, 800);
 }
 
@@ -96,11 +103,11 @@ int run(const cli::Args &a) {
     const wave::Velocity &v = m.second;
     if (v.ok) {
       ok.push_back(v.V);
-      std::fprintf(f, "%s,%.9g,%.9g,%.9g,ok,%s\n", m.first, v.V, v.time, v.distance, v.detail.c_str());
+      std::fprintf(f, "%s,%.9g,%.9g,%.9g,ok,%s\n", m.first, v.V, v.time, v.distance, csv_cell(v.detail).c_str());
       std::printf("%s %-6s %10.4f m/s  (%s)\n", wave_name, m.first, v.V, v.detail.c_str());
     } else {
       all = false;
-      std::fprintf(f, "%s,,,%.9g,no answer,%s\n", m.first, v.distance, v.why.c_str());
+      std::fprintf(f, "%s,,,%.9g,no answer,%s\n", m.first, v.distance, csv_cell(v.why).c_str());
       std::printf("%s %-6s no answer: %s\n", wave_name, m.first, v.why.c_str());
     }
   }

@@ -24,8 +24,8 @@ expect "unknown packing" "$build/g0-table" --results <(printf 'packing,S_q,sigma
 expect "truncated" "$build/g0-table" --results <(printf 'packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz\nfcc,0,1e5\n')
 expect "no saved state" bash "$root/scripts/wave.sh" --state "$work/none" --packing fcc --S_q 0 --sigma 1e5 --out "$work/x"
 state=$(dirname "$good")/fcc_Sq0_sigma1e5
-expect "differs from the S_q" bash "$root/scripts/wave.sh" --state "$state" --packing fcc --S_q 1e-6 --sigma 1e5 --out "$work/x"
-expect "must be fcc or random" "$build/wave-plan" --state "$good" --packing hex --sigma 1e5
+expect "S_q 1e-6 differs from the state.s 0" bash "$root/scripts/wave.sh" --state "$state" --packing fcc --S_q 1e-6 --sigma 1e5 --out "$work/x"
+expect "packing: hex not in" "$build/wave-plan" --state "$good" --packing hex --sigma 1e5
 expect "unknown shape" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --pulse square --out "$work/c"
 expect "must be x \\(S-wave\\) or z" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --direction y --out "$work/c"
 expect "option --sigma" "$build/lattice-chain" --sigma 0 --layers-z 10 --out "$work/c"

@@ -1,31 +1,58 @@
 // PNG figures through gnuplot (Debian gnuplot-nox, pngcairo terminal): a tool writes its data as CSV and
-// hands gnuplot a script that reads that CSV, so every figure can be redrawn from its table.
+// hands gnuplot a script that reads that CSV, so every figure can be redrawn from its table. gnuplot is
+// started directly (posix_spawnp, the script path as its one argument): no shell ever sees a file name.
 #ifndef LIGGGHTS_ROUGH_PLOT_H
 #define LIGGGHTS_ROUGH_PLOT_H
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+extern char **environ;
+
 namespace plot {
 
-// Runs `gnuplot` on `commands` after a PNG terminal header; throws with gnuplot's status on failure.
+// gnuplot's single-quoted string: a quote is doubled, so any path is written literally.
+inline std::string quoted(const std::string &text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs `gnuplot` on `commands` after a PNG terminal header; throws with gnuplot's messages on failure.
 inline void png(const std::string &png_path, const std::string &commands, int width = 900, int height = 600) {
-  const std::string script = png_path + ".gp";
-  FILE *f = std::fopen(script.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + script);
-  std::fprintf(f, "set terminal pngcairo size %d,%d enhanced font 'sans,11'\nset output '%s'\nset datafile separator ','\n"
-                  "set key autotitle columnhead\nset grid\n%s\n",
-               width, height, png_path.c_str(), commands.c_str());
-  std::fclose(f);
-  const std::string command = "gnuplot '" + script + "' 2>&1";
-  FILE *p = popen(command.c_str(), "r");
-  if (!p) throw std::runtime_error("cannot run gnuplot (install gnuplot-nox: scripts/install-deps.sh)");
-  std::string messages;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, p)) messages += buffer;
-  const int status = pclose(p);
-  if (status != 0) throw std::runtime_error("gnuplot failed on " + script + " (status " + std::to_string(status) + "): " + messages);
+  const std::string script = png_path + ".gp", messages_path = png_path + ".gp.log";
+  {
+    std::ofstream f(script);
+    f << "set terminal pngcairo size " << width << "," << height << " enhanced font 'sans,11'\nset output " << quoted(png_path)
+      << "\nset datafile separator ','\nset key autotitle columnhead\nset grid\n"
+      << commands << "\n";
+    if (!f) throw std::runtime_error("cannot write " + script);
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, messages_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  char program[] = "gnuplot";
+  char *argv[] = {program, const_cast<char *>(script.c_str()), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) throw std::runtime_error("cannot run gnuplot (install gnuplot-nox: scripts/install-deps.sh)");
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::ifstream log(messages_path);
+  std::stringstream messages;
+  messages << log.rdbuf();
+  std::remove(messages_path.c_str());
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("gnuplot failed on " + script + " (status " + std::to_string(status) + "): " + messages.str());
   std::remove(script.c_str());
 }
 

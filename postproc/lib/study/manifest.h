@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ namespace study {
 // Keys that describe a result but are no input of it: never compared.
 inline bool informational(const std::string &key) {
   return key == "manifest.created" || key == "manifest.made_by" || key == "manifest.study_file" || key.rfind("products.", 0) == 0 ||
+         key.rfind("acceptance.", 0) == 0 ||  // derived from the inputs when the result is planned
          key == "state.prefix";
 }
 
@@ -155,8 +157,20 @@ inline toml::table read_manifest(const std::string &prefix) {
   return parse_toml(path);
 }
 
-// The files of a result: PREFIX.<suffix> with a suffix that starts with a letter (so that "x_sigma1"
-// never takes "x_sigma1.5e5.restart"), and VTK snapshots PREFIX_<step>.vtu.
+// The files of a result: PREFIX.<suffix> for the suffixes the decks and tools write, and VTK snapshots
+// PREFIX_<step>.vtu. Nothing else of the folder is touched (a user's PREFIX.txt is not ours).
+inline const std::set<std::string> &result_suffixes() {
+  static const std::set<std::string> s = {
+      // states (decks/include/save_state.liggghts, packing-state, the planner)
+      "restart", "atoms.dump", "contacts.dump", "walls.txt", "summary.csv", "summary.tmp", "forces.csv", "undamped.txt", "strict.csv",
+      "geometry.liggghts", "log", "log.screen", "inputs.liggghts", "inputs.toml", "inputs.toml.part", "manifest.toml", "manifest.toml.part",
+      // waves (decks/wave.liggghts, wave-plan, the postprocessors)
+      "wave.txt", "line.dump", "plan.liggghts", "critical.csv", "unstable.txt", "wall_bottom.stl", "wall_top.stl", "pvd", "velocity.csv",
+      "arrivals.csv", "signals.csv", "signals.png", "line.png", "line_traces.csv", "cutoff.csv", "spectrum.csv", "spectrum.png",
+      "energy.csv", "energy.png", "energy.txt", "energy_atoms.dump", "energy_pairs.dump", "energy_walls.dump"};
+  return s;
+}
+
 inline std::vector<std::filesystem::path> result_files(const std::string &prefix) {
   namespace fs = std::filesystem;
   const fs::path p(prefix);
@@ -169,7 +183,7 @@ inline std::vector<std::filesystem::path> result_files(const std::string &prefix
     const std::string name = e.path().filename().string();
     if (name.size() <= base.size() + 1 || name.compare(0, base.size(), base) != 0) continue;
     const std::string rest = name.substr(base.size());
-    if ((rest[0] == '.' && rest[1] >= 'a' && rest[1] <= 'z') || std::regex_match(rest, snapshot)) out.push_back(e.path());
+    if ((rest[0] == '.' && result_suffixes().count(rest.substr(1))) || std::regex_match(rest, snapshot)) out.push_back(e.path());
   }
   return out;
 }

@@ -23,7 +23,7 @@ inline rough::Material material_of_study(const std::string &path, double S_q) { 
 // A flag that repeats what the state knows must agree with it.
 inline void agree(const std::string &flag, double given, double known, const std::string &source) {
   if (given != known)
-    throw Error(flag + " " + short_number(given) + " differs from " + short_number(known) + " recorded in " + source + "; omit " + flag);
+    throw Error(flag + " " + readable(given) + " differs from " + readable(known) + " recorded in " + source + "; omit " + flag);
 }
 
 }  // namespace study

@@ -30,6 +30,13 @@ inline std::string short_number(double v) {
   return mantissa + "e" + (negative ? "-" : "") + exponent;
 }
 
+// A number in a message: six significant digits, as a person writes it ("0.5", "2.5e+10").
+inline std::string readable(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
 // Full precision for include files and manifests (reads back exactly).
 inline std::string exact_number(double v) {
   char buffer[48];

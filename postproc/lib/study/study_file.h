@@ -83,19 +83,36 @@ inline std::string where(const std::string &file, const toml::node &n) {
   return file + ":" + std::to_string(n.source().begin.line);
 }
 
+// Every key a study file may hold (README, "The study file"); anything else is refused before any value
+// is read, so that a typo is reported as what it is.
+inline const std::map<std::string, std::set<std::string>> &schema() {
+  static const std::map<std::string, std::set<std::string>> keys = {
+      {"material", {"shear_modulus", "poisson_ratio", "density"}},
+      {"particles", {"diameter", "roughness"}},
+      {"walls", {"roughness"}},
+      {"law", {"delta_1_coefficient", "delta_2_coefficient"}},
+      {"friction", {"preparation", "wave"}},
+      {"samples", {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed"}},
+      {"stress", {"mean"}},
+      {"wave", {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval"}},
+  };
+  return keys;
+}
+
 class Reader {
  public:
   Reader(const std::string &file, const toml::table &root) : file_(file), root_(root) {}
 
   const toml::node *find(const std::string &key) {
-    known_.insert(key);
     const std::size_t dot = key.find('.');
     const toml::table *section = root_[key.substr(0, dot)].as_table();
     if (!section) return nullptr;
     return section->get(key.substr(dot + 1));
   }
+  // The error of one key: the file and the line of the value (of its table when the key is missing).
   [[noreturn]] void fail(const toml::node *n, const std::string &key, const std::string &what) const {
-    throw Error((n ? where(file_, *n) : file_) + ": key '" + key + "': " + what);
+    const toml::node *table = root_.get(key.substr(0, key.find('.')));
+    throw Error((n ? where(file_, *n) : table ? where(file_, *table) : file_) + ": key '" + key + "': " + what);
   }
   const toml::node &require(const std::string &key, const char *type) {
     const toml::node *n = find(key);
@@ -116,7 +133,7 @@ class Reader {
     return n ? in_range(*n, key, as_number(*n, key), lo, hi, range) : fallback;
   }
   double in_range(const toml::node &n, const std::string &key, double v, double lo, double hi, const std::string &range) const {
-    if (!std::isfinite(v) || v < lo || v > hi) fail(&n, key, short_number(v) + " is outside " + range);
+    if (!std::isfinite(v) || v < lo || v > hi) fail(&n, key, readable(v) + " is outside " + range);
     return v;
   }
   long integer(const std::string &key, long lo, long hi, bool required, long fallback) {
@@ -136,7 +153,7 @@ class Reader {
     return *v;
   }
   std::vector<const toml::node *> array(const std::string &key) {
-    const toml::node &n = require(key, "an array");
+    const toml::node &n = require(key, "an array, e.g. [1, 2]");
     const toml::array *a = n.as_array();
     if (!a) fail(&n, key, "must be an array, got " + type_name(n));
     if (a->empty()) fail(&n, key, "must not be empty");
@@ -156,19 +173,20 @@ class Reader {
     out.value = in_range(*n, key, as_number(*n, key), lo, hi, range);
     return out;
   }
-  // Every key of the file must have been asked for: an unknown key is a typo or a feature we lack.
   void refuse_unknown() const {
     for (const auto &[section, node] : root_) {
       const std::string s(section.str());
       const toml::table *t = node.as_table();
+      const auto known = schema().find(s);
+      if (known == schema().end()) {
+        std::string tables;
+        for (const auto &k : schema()) tables += (tables.empty() ? "" : ", ") + ("[" + k.first + "]");
+        throw Error(where(file_, node) + ": unknown " + (t ? "table [" + s + "]" : "key '" + s + "' outside any table") + " (tables: " + tables + ")");
+      }
       if (!t) throw Error(where(file_, node) + ": '" + s + "' must be a table ([" + s + "])");
-      bool section_known = false;
-      for (const auto &k : known_)
-        if (k.rfind(s + ".", 0) == 0) section_known = true;
-      if (!section_known) throw Error(where(file_, node) + ": unknown table [" + s + "]");
       for (const auto &[key, value] : *t) {
-        const std::string full = s + "." + std::string(key.str());
-        if (!known_.count(full)) throw Error(where(file_, value) + ": unknown key '" + full + "'");
+        if (!known->second.count(std::string(key.str())))
+          throw Error(where(file_, value) + ": unknown key '" + s + "." + std::string(key.str()) + "' (keys of [" + s + "]: " + list(known->second) + ")");
       }
     }
   }
@@ -192,7 +210,6 @@ class Reader {
  private:
   std::string file_;
   const toml::table &root_;
-  std::set<std::string> known_;
 };
 
 }  // namespace detail
@@ -209,6 +226,7 @@ inline toml::table parse_toml(const std::string &path) {
 inline Study read_study(const std::string &path) {
   const toml::table root = parse_toml(path);
   detail::Reader r(path, root);
+  r.refuse_unknown();
   Study s;
   s.path = path;
   rough::Material &m = s.material;
@@ -216,7 +234,7 @@ inline Study read_study(const std::string &path) {
   if (m.G_p <= 0) r.fail(r.find("material.shear_modulus"), "material.shear_modulus", "must be > 0 Pa");
   const toml::node &nu = r.require("material.poisson_ratio", "a number");
   m.nu_p = r.as_number(nu, "material.poisson_ratio");
-  if (!(m.nu_p > -1 && m.nu_p < 0.5)) r.fail(&nu, "material.poisson_ratio", short_number(m.nu_p) + " is outside (-1, 0.5)");
+  if (!(m.nu_p > -1 && m.nu_p < 0.5)) r.fail(&nu, "material.poisson_ratio", readable(m.nu_p) + " is outside (-1, 0.5)");
   m.rho_p = r.number("material.density", 1e-300, 1e6, "(0, 1e6] kg/m^3");
   m.D = r.number("particles.diameter", 1e-300, 1e3, "(0, 1e3] m");
   m.delta_1_coefficient = r.number_or("law.delta_1_coefficient", rough::default_delta_1_coefficient, 0, 1e3, "[0, 1e3]");
@@ -225,7 +243,7 @@ inline Study read_study(const std::string &path) {
   for (const toml::node *n : r.array("particles.roughness")) {
     const double v = r.in_range(*n, "particles.roughness", r.as_number(*n, "particles.roughness"), 0, 0.1 * m.D, S_q_range);
     for (double w : s.roughness)
-      if (w == v) r.fail(n, "particles.roughness", short_number(v) + " m is listed twice");
+      if (w == v) r.fail(n, "particles.roughness", readable(v) + " m is listed twice");
     s.roughness.push_back(v);
   }
   {
@@ -256,8 +274,6 @@ inline Study read_study(const std::string &path) {
     }
     if (s.fcc_layers[0] != s.fcc_layers[1])
       r.fail(layers[0], "samples.fcc_layers", "the lattice is square in x and y: the first two entries must be equal");
-  } else {
-    r.find("samples.fcc_layers");  // allowed, unused
   }
   if (s.has_random()) {
     s.random_particles = r.integer("samples.random_particles", 10, 100000000, true, 0);
@@ -267,10 +283,6 @@ inline Study read_study(const std::string &path) {
     if (!is_prime(s.random_seed)) r.fail(seed, "samples.random_seed", std::to_string(s.random_seed) + " is not a prime (LIGGGHTS needs a prime above 10000)");
     for (long t : deck_seeds)
       if (s.random_seed == t) r.fail(seed, "samples.random_seed", std::to_string(t) + " is used by decks/random_cloud.liggghts; choose another prime");
-  } else {
-    r.find("samples.random_particles");
-    r.find("samples.random_aspect");
-    r.find("samples.random_seed");
   }
 
   // A stress must leave the contacts in the small-strain range of the law: sigma' below G_p / 100.
@@ -278,10 +290,10 @@ inline Study read_study(const std::string &path) {
   double previous = s.has_random() ? 1e3 : 0.0;  // a random path starts at 1 kPa (paper) and rises
   for (const toml::node *n : r.array("stress.mean")) {
     const double v = r.as_number(*n, "stress.mean");
-    if (!(v > 0) || !(v <= 0.01 * m.G_p)) r.fail(n, "stress.mean", short_number(v) + " Pa is outside " + stress_range);
+    if (!(v > 0) || !(v <= 0.01 * m.G_p)) r.fail(n, "stress.mean", readable(v) + " Pa is outside " + stress_range);
     if (!(v > previous))
       r.fail(n, "stress.mean", "stresses must rise" + std::string(s.has_random() ? " from the random path's 1e3 Pa" : "") + ", got " +
-                                   short_number(v) + " after " + short_number(previous));
+                                   readable(v) + " after " + readable(previous));
     s.stresses.push_back(v);
     previous = v;
   }
@@ -296,10 +308,9 @@ inline Study read_study(const std::string &path) {
   // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20 steps).
   if (!s.time_step.automatic && 1.0 / (s.frequency * s.time_step.value) < 20)
     r.fail(r.find("wave.time_step"), "wave.time_step",
-           short_number(s.time_step.value) + " s resolves the period 1/f = " + short_number(1.0 / s.frequency) +
+           readable(s.time_step.value) + " s resolves the period 1/f = " + readable(1.0 / s.frequency) +
                " s with fewer than 20 steps: lower wave.time_step or wave.frequency");
   s.vtk_interval = r.auto_or("wave.vtk_interval", 0, 1, "[0, 1] s (0: no snapshots)", false);
-  r.refuse_unknown();
   return s;
 }
 

@@ -1,0 +1,17 @@
+# Studies as data (label study_file): bad study files refused with file, line and key; resume that never
+# reuses a stale answer; a second material end to end; the material read from the study file moves V_S.
+set(STUDY_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
+set(STUDY_WORK ${WORK}/study_file)
+
+add_test(NAME bad_input.study_files COMMAND ${STUDY_TESTS}/bad_study_files.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/bad)
+set_tests_properties(bad_input.study_files PROPERTIES LABELS "bad_input;study_file")
+
+# The FCC states of preparation.fcc (40 layers) and the 500-sphere RLP path of preparation.rlp_small.
+add_test(NAME study_file.stale_resume COMMAND ${STUDY_TESTS}/stale_resume.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/resume ${FCC_DIR} ${RLP_DIR})
+set_tests_properties(study_file.stale_resume PROPERTIES FIXTURES_REQUIRED "fcc_states;rlp_small" LABELS study_file)
+
+add_test(NAME study_file.glass_ballotini COMMAND ${STUDY_TESTS}/glass_ballotini.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/glass)
+set_tests_properties(study_file.glass_ballotini PROPERTIES LABELS "study_file;wave" TIMEOUT 3600)
+
+add_test(NAME study_file.doubled_shear_modulus COMMAND ${STUDY_TESTS}/doubled_modulus.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/doubled)
+set_tests_properties(study_file.doubled_shear_modulus PROPERTIES LABELS "study_file;wave")

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# bad_study_files.sh BUILD WORK: every kind of bad study file is refused by the planner before anything
+# runs, with the file, the line and the key in the message; the study driver refuses it before it makes
+# any folder. Each case edits one line of studies/main-job.toml.
+set -euo pipefail
+build=$1; work=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+expect=$root/tests/expect_error.sh
+good=$root/studies/main-job.toml
+rm -rf "$work"; mkdir -p "$work"
+n=0
+# case NAME SED_SCRIPT REGEX: the study made by SED_SCRIPT from the good one must fail with REGEX
+case_of() {
+  local name=$1 script=$2 regex=$3 file=$work/$1.toml
+  sed -E "$script" "$good" > "$file"
+  cmp -s "$file" "$good" && { echo "case $name: the edit changed nothing"; exit 1; }
+  echo "-- $name"
+  "$expect" "$regex" "$build/study-plan" check "$file"
+  n=$((n + 1))
+}
+f='.*/'  # the file's path in the message ends with its name
+case_of typo_key 's/^shear_modulus/shear_modulous/' "${f}typo_key.toml:[0-9]+: unknown key 'material.shear_modulous'"
+case_of unknown_table 's/^\[walls\]/[wall]/' "${f}unknown_table.toml:[0-9]+: unknown table \[wall\]"
+case_of wrong_type 's/^density = .*/density = "heavy"/' "${f}wrong_type.toml:[0-9]+: key 'material.density': must be a number, got a string"
+case_of missing_key '/^density/d' "${f}missing_key.toml:[0-9]+: key 'material.density': missing"
+case_of zero_modulus 's/^shear_modulus = .*/shear_modulus = 0.0/' "key 'material.shear_modulus'"
+case_of negative_modulus 's/^shear_modulus = .*/shear_modulus = -25e9/' "key 'material.shear_modulus'.*outside"
+case_of poisson_half 's/^poisson_ratio = .*/poisson_ratio = 0.5/' "${f}poisson_half.toml:[0-9]+: key 'material.poisson_ratio': 0.5 is outside \(-1, 0.5\)"
+case_of poisson_below 's/^poisson_ratio = .*/poisson_ratio = -1.0/' "key 'material.poisson_ratio': -1 is outside"
+case_of negative_roughness 's/^roughness = \[0, 1e-6\]/roughness = [0, -1e-6]/' "${f}negative_roughness.toml:[0-9]+: key 'particles.roughness': -1e-06 is outside \[0, D/10\]"
+case_of huge_roughness 's/^roughness = \[0, 1e-6\]/roughness = [0, 1.3e154]/' "key 'particles.roughness': 1.3e\+154 is outside"
+case_of zero_stress 's/^mean = .*/mean = [0, 1e6]/' "key 'stress.mean': 0 Pa is outside"
+case_of impossible_stress 's/^mean = .*/mean = [1e5, 1e12]/' "key 'stress.mean': 1e\+12 Pa is outside \(0, G_p/100\]"
+case_of falling_stress 's/^mean = .*/mean = [1e6, 1e5]/' "key 'stress.mean': stresses must rise"
+case_of unresolved_frequency 's/^time_step = .*/time_step = 5e-6/' "key 'wave.time_step': 5e-06 s resolves the period 1/f = 5e-05 s with fewer than 20 steps"
+case_of unknown_packing 's/^packings = .*/packings = ["fcc", "hex"]/' "key 'samples.packings': each entry must be"
+case_of unknown_kind 's/^kind = .*/kind = "Love"/' "key 'wave.kind': 'Love' is not one of 'P', 'S'"
+case_of bad_walls 's/^roughness = "particles"/roughness = "rough"/' "key 'walls.roughness': 'rough' is neither"
+case_of not_square 's/^fcc_layers = .*/fcc_layers = [4, 5, 40]/' "key 'samples.fcc_layers': the lattice is square"
+case_of integer_layers 's/^fcc_layers = .*/fcc_layers = [4, 4, 40.5]/' "key 'samples.fcc_layers': each entry must be an integer"
+case_of not_toml 's/^\[particles\]/[particles/' "${f}not_toml.toml:[0-9]+: not valid TOML"
+case_of time_step_word 's/^time_step = .*/time_step = "fast"/' "key 'wave.time_step': 'fast' is neither \"auto\" nor a number"
+case_of empty_list 's/^roughness = \[0, 1e-6\]/roughness = []/' "key 'particles.roughness': must not be empty"
+case_of duplicate_roughness 's/^roughness = \[0, 1e-6\]/roughness = [1e-6, 1e-6]/' "key 'particles.roughness': 1e-06 m is listed twice"
+echo "-- the driver refuses a bad study before it makes anything"
+"$expect" "unknown key 'material.shear_modulous'" env LIGGGHTS_ROUGH_BUILD="$build" bash "$root/scripts/study.sh" "$work/typo_key.toml" --out "$work/never"
+[ ! -e "$work/never" ] || { echo "study.sh made $work/never for a bad study"; exit 1; }
+"$expect" "no such file|cannot open|not valid TOML" "$build/study-plan" check "$work/none.toml"
+echo "-- the good file passes"
+"$build/study-plan" check "$good"
+echo "$n bad study files refused"
