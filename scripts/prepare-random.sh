@@ -57,7 +57,7 @@ trap '[ -n "$watcher" ] && kill "$watcher" 2>/dev/null' EXIT
 stages=("1e3" $stresses)
 [ "$packing" = rdp ] && stages=("1e3_frictionless" "1e3" $stresses)
 total=${#stages[@]}
-started=$SECONDS; done_here=0
+started=$SECONDS
 previous=(); path=""
 for i in "${!stages[@]}"; do
   name=${stages[$i]}
@@ -80,8 +80,7 @@ for i in "${!stages[@]}"; do
       --summary "$state.summary.tmp" || { echo "state $state is not in equilibrium at sigma' = $name Pa" >&2; exit 1; }
     mv "$state.summary.tmp" "$state.summary.csv"
     "$BUILD/study-plan" finish --result "$state"
-    done_here=$((done_here + 1))
-    echo "    stage took $((SECONDS - t0)) s; elapsed $((SECONDS - started)) s; ETA $(( (SECONDS - started) / done_here * (total - i - 1) )) s for $((total - i - 1)) more"
+    echo "    stage took $((SECONDS - t0)) s; elapsed $((SECONDS - started)) s; $((total - i - 1)) stage(s) to go"
   fi
   previous=(--previous "$state")
 done

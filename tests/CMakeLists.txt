@@ -143,8 +143,8 @@ add_test(NAME bad_input.packing_state_malformed COMMAND ${IN_DIR} ${BAD} sh -c
   "cp ${FCC_DIR}/fcc_Sq0_sigma1e5.walls.txt m.walls.txt && cp ${FCC_DIR}/fcc_Sq0_sigma1e5.atoms.dump m.atoms.dump && sed '12s/^[^ ]*/abc/' ${FCC_DIR}/fcc_Sq0_sigma1e5.contacts.dump > m.contacts.dump && ${EXPECT_ERROR} 'finite numbers' $<TARGET_FILE:packing-state> --state m")
 add_test(NAME bad_input.rough_law_table_malformed COMMAND ${IN_DIR} ${BAD} sh -c
   "printf '1e-9 2e-9\\n3e-9 x\\n' > bad.txt && ${EXPECT_ERROR} 'bad.txt:2: .x. is not a finite number' ${ROUGH_LAW} check-normal --S_q 1e-6 --file bad.txt")
-add_test(NAME bad_input.rough_law_negative_roughness COMMAND ${EXPECT_ERROR} "option --S_q: -1e-6 is outside the allowed range" ${ROUGH_LAW} stages --S_q -1e-6)
-add_test(NAME bad_input.fcc_impossible_stress COMMAND ${EXPECT_ERROR} "option --sigma: -5 is outside the allowed range" ${ROUGH_LAW} fcc-state --S_q 0 --sigma -5 --layers-z 40)
+add_test(NAME bad_input.rough_law_negative_roughness COMMAND ${EXPECT_ERROR} "--S_q: Value -1e-6 not in range" ${ROUGH_LAW} stages --S_q -1e-6)
+add_test(NAME bad_input.fcc_impossible_stress COMMAND ${EXPECT_ERROR} "--sigma: Value -5 not in range" ${ROUGH_LAW} fcc-state --S_q 0 --sigma -5 --layers-z 40)
 add_test(NAME bad_input.prepare_fcc_bad_option COMMAND ${EXPECT_ERROR} "--layers-z: Value 1 not in range" ${CMAKE_SOURCE_DIR}/scripts/prepare-fcc.sh --layers-z 1)
 add_test(NAME bad_input.prepare_random_seed_not_prime COMMAND ${EXPECT_ERROR} "--seed must be a prime above 10000" ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --seed 10001)
 add_test(NAME bad_input.prepare_random_seed_taken COMMAND ${EXPECT_ERROR} "--seed 32452843 is used by the deck" ${CMAKE_SOURCE_DIR}/scripts/prepare-random.sh --packing rdp --seed 32452843)

@@ -4,25 +4,29 @@
 #include <map>
 #include <string>
 
-#include "common/cli.h"
+#include <cmath>
+
+#include <CLI/CLI.hpp>
+
+#include "common/tool.h"
 #include "common/dump_reader.h"
 
-static const char *usage = R"(usage: compare-dumps --a FILE --b FILE --columns x,y,z [--scale S] [--tolerance T]
-Compares the last frame of two dumps atom by atom (matched on `id`) and prints the largest absolute
-difference of the named columns, divided by --scale (default 1). Exit 1 if it exceeds --tolerance
-(default: never fails, only reports), 2 on bad input.
-)";
-
 int main(int argc, char **argv) {
+  CLI::App app{"compare-dumps: the largest absolute difference of the named columns between the last frames of two\n"
+               "dumps, atom by atom (matched on id), divided by --scale. Exit 1 above --tolerance, 2 on bad input."};
+  app.name("compare-dumps");
+  std::string file_a, file_b, list;
+  double scale = 1.0, tol = HUGE_VAL;
+  app.add_option("--a", file_a, "first dump")->required();
+  app.add_option("--b", file_b, "second dump")->required();
+  app.add_option("--columns", list, "columns to compare, e.g. vx,vy,vz")->required();
+  app.add_option("--scale", scale, "divide the differences by this (e.g. the velocity amplitude)")->check(CLI::PositiveNumber);
+  app.add_option("--tolerance", tol, "fail above this (default: only report)")->check(CLI::NonNegativeNumber);
+  if (const int status = tool::parse(app, argc, argv); status >= 0) return status;
   try {
-    const cli::Args a(argc, argv, {"a", "b", "columns", "scale", "tolerance"});
-    if (a.help()) return std::fputs(usage, stdout), 0;
-    const double scale = a.number("scale", 1.0, 1e-300);
-    const double tol = a.number("tolerance", HUGE_VAL, 0.0, HUGE_VAL, true);
-    const dump::Frame A = dump::read(a.text("a")).back(), B = dump::read(a.text("b")).back();
+    const dump::Frame A = dump::read(file_a).back(), B = dump::read(file_b).back();
     if (A.atoms.size() != B.atoms.size()) throw dump::FormatError("the dumps hold different numbers of atoms");
     std::vector<std::string> names;
-    std::string list = a.text("columns");
     for (std::size_t p = 0; p != std::string::npos;) {
       const std::size_t q = list.find(',', p);
       names.push_back(list.substr(p, q == std::string::npos ? q : q - p));

@@ -11,8 +11,10 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "study/material_source.h"
 #include "packing/state_files.h"
 #include "rough_law.h"
@@ -20,25 +22,24 @@
 
 namespace {
 
-const char *usage =
-    "usage: critical-timestep --state PREFIX [--csv FILE] [--tangential-ratio R] [--S_q M] [--G_p PA] [--nu_p NU] [--rho_p KG_M3]\n"
-    "  Highest eigenfrequency of the saved state's contact network (6 DOF per sphere, walls included) and\n"
-    "  the critical time step 2/omega_max of velocity Verlet, beside sqrt(m/k_max) and the Rayleigh time.\n"
-    "  Material and S_q of spheres and walls: the state's manifest (--S_q, --G_p, --nu_p, --rho_p are checked\n"
-    "  against it).\n";
+struct Options {
+  std::string state, csv;
+  double tangential_ratio = -1;
+  std::vector<std::pair<std::string, double>> checks;  // flags that repeat the state's manifest
+};
 
-int run(const cli::Args &a) {
+int run(const Options &o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string prefix = a.text("state");
+  const std::string prefix = o.state;
   const rough::Material m = study::material_of_state(prefix);
   const std::string source = prefix + ".manifest.toml";
-  if (a.has("S_q")) study::agree("--S_q", a.required("S_q"), m.S_q, source);
-  if (a.has("G_p")) study::agree("--G_p", a.required("G_p"), m.G_p, source);
-  if (a.has("nu_p")) study::agree("--nu_p", a.required("nu_p"), m.nu_p, source);
-  if (a.has("rho_p")) study::agree("--rho_p", a.required("rho_p"), m.rho_p, source);
+  for (const auto &[flag, value] : o.checks) {
+    const double known = flag == "--S_q" ? m.S_q : flag == "--G_p" ? m.G_p : flag == "--nu_p" ? m.nu_p : m.rho_p;
+    study::agree(flag, value, known, source);
+  }
   const double G = m.G_p, nu = m.nu_p, rho = m.rho_p, E_star = m.E_star();
   const rough::Stages law = m.stages_pair(), wall_law = m.stages_wall();
-  const double ratio = a.number("tangential-ratio", m.k_T_ratio(), 0.0, 10.0);
+  const double ratio = o.tangential_ratio >= 0 ? o.tangential_ratio : m.k_T_ratio();
   const packing::SavedState st = packing::read_saved_state(prefix);
 
   std::map<long, int> index;
@@ -102,9 +103,9 @@ int run(const cli::Args &a) {
               omega_max / (2 * M_PI), dt_crit);
   std::printf("  sqrt(m/k_max) = %.6g s (%.3f x critical), Rayleigh time = %.6g s (%.3f x critical); %.2f s\n", dt_simple, dt_simple / dt_crit,
               dt_rayleigh, dt_rayleigh / dt_crit, seconds);
-  if (a.has("csv")) {
-    FILE *f = std::fopen(a.text("csv").c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + a.text("csv"));
+  if (!o.csv.empty()) {
+    FILE *f = std::fopen(o.csv.c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + o.csv);
     std::fprintf(f, "state,spheres,contacts,dof,omega_max,dt_critical,dt_sqrt_m_over_k,dt_rayleigh,seconds\n%s,%zu,%zu,%d,%.9g,%.9g,%.9g,%.9g,%.3f\n",
                  prefix.c_str(), bodies.size(), springs.size(), n, omega_max, dt_crit, dt_simple, dt_rayleigh, seconds);
     std::fclose(f);
@@ -115,5 +116,15 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "critical-timestep", usage, {"state", "S_q", "G_p", "nu_p", "rho_p", "csv", "tangential-ratio"}, {}, run);
+  CLI::App app{"critical-timestep: highest eigenfrequency of a saved state's contact network (6 DOF per sphere, walls\n"
+               "included) and the critical time step 2/omega_max of velocity Verlet, beside sqrt(m/k_max) and the\n"
+               "Rayleigh time. Material and S_q of spheres and walls: the state's manifest."};
+  app.name("critical-timestep");
+  Options o;
+  app.add_option("--state", o.state, "prefix of the saved state")->required();
+  app.add_option("--csv", o.csv, "write the figures as one CSV row");
+  app.add_option("--tangential-ratio", o.tangential_ratio, "k_T / k_N (default: Eq. 15 of the material)")->check(CLI::Range(0.0, 10.0));
+  for (const char *flag : {"--S_q", "--G_p", "--nu_p", "--rho_p"})
+    app.add_option_function<double>(flag, [&o, flag](double v) { o.checks.emplace_back(flag, v); }, "checked against the state's manifest");
+  return tool::run(app, argc, argv, [&] { return run(o); });
 }

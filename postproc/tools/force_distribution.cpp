@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "common/plot.h"
 #include "common/csv_reader.h"
 #include "study/material_source.h"
@@ -16,10 +16,10 @@
 
 namespace {
 
-const char *usage =
-    "usage: force-distribution --states P1,P2,... [--labels L1,L2,...] [--S_q \"0.5e-6 1e-6\"] [--out OUT]\n"
-    "  Cumulative distribution of N (PREFIX.forces.csv) per state, N_T1 = Eq. 3 for sphere-sphere contacts of\n"
-    "  each S_q > 0 (material of the first state's manifest), and the fraction of contacts with N > N_T1.\n";
+struct Options {
+  std::string states, labels, S_q = "0.5e-6 1e-6", out = "force_distribution";
+  bool no_plot = false;
+};
 
 std::vector<std::string> split(const std::string &s, char sep) {
   std::vector<std::string> out;
@@ -30,19 +30,19 @@ std::vector<std::string> split(const std::string &s, char sep) {
   return out;
 }
 
-int run(const cli::Args &a) {
-  const auto states = split(a.text("states"), ',');
-  auto labels = split(a.text("labels", ""), ',');
+int run(const Options &o) {
+  const auto states = split(o.states, ',');
+  auto labels = split(o.labels, ',');
   if (labels.empty()) labels = states;
-  if (labels.size() != states.size()) throw cli::UsageError("--labels needs one label per state");
+  if (labels.size() != states.size()) throw tool::UsageError("--labels needs one label per state");
   std::vector<double> roughness;
-  for (const auto &s : split(a.text("S_q", "0.5e-6 1e-6"), ' ')) {
+  for (const auto &s : split(o.S_q, ' ')) {
     char *end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (*end != '\0' || !(v >= 0) || !std::isfinite(v)) throw cli::UsageError("--S_q: '" + s + "' is not a roughness >= 0 m");
+    if (*end != '\0' || !(v >= 0) || !std::isfinite(v)) throw tool::UsageError("--S_q: '" + s + "' is not a roughness >= 0 m");
     if (v > 0) roughness.push_back(v);  // smooth contacts have no N_T1
   }
-  const std::string out = a.text("out", "force_distribution");
+  const std::string out = o.out;
   // the material of the first state (its manifest); N_T1 of sphere-sphere contacts of each S_q
   rough::Material m = study::material_of_state(states.front());
   std::vector<double> N_T1;
@@ -85,7 +85,7 @@ int run(const cli::Args &a) {
                   N_T1[k], N_T1[k], 1e6 * roughness[k], N_T1[k], 0.15 + 0.1 * k);
     marks += b;
   }
-  if (!a.has("no-plot"))
+  if (!o.no_plot)
     plot::png(out + ".png", "set logscale x\nset xlabel 'contact normal force N [N]'\nset ylabel 'cumulative fraction'\n"
                             "set title 'Contact normal forces (paper Fig. 9)'\nset key bottom right\n" + marks + plots);
   return 0;
@@ -94,5 +94,15 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "force-distribution", usage, {"states", "labels", "S_q", "out"}, {"no-plot"}, run);
+  CLI::App app{"force-distribution: cumulative distribution of N (PREFIX.forces.csv) per state, N_T1 (Eq. 3) of\n"
+               "sphere-sphere contacts for each S_q > 0 (material of the first state's manifest), and the fraction of\n"
+               "contacts with N > N_T1 (paper Fig. 9)"};
+  app.name("force-distribution");
+  Options o;
+  app.add_option("--states", o.states, "state prefixes, comma-separated")->required();
+  app.add_option("--labels", o.labels, "one label per state, comma-separated (default: the prefixes)");
+  app.add_option("--S_q", o.S_q, "roughness values whose N_T1 is marked [m], space-separated (0 is skipped)");
+  app.add_option("--out", o.out, "output prefix");
+  app.add_flag("--no-plot", o.no_plot, "no PNG figure");
+  return tool::run(app, argc, argv, [&] { return run(o); });
 }

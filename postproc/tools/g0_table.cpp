@@ -13,7 +13,7 @@
 
 #include <filesystem>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "common/csv_reader.h"
 #include "common/plot.h"
 #include "study/material_source.h"
@@ -21,10 +21,10 @@
 
 namespace {
 
-const char *usage =
-    "usage: g0-table --results FILE [--study FILE.toml] [--out OUT] [--no-plot]\n"
-    "  --study: the material (default: the study.toml beside FILE, written by scripts/study.sh; else the paper's).\n"
-    "  FILE: CSV with columns packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz (empty cell: no answer).\n";
+struct Options {
+  std::string results, study, out = "g0";
+  bool no_plot = false;
+};
 
 struct Row {
   std::string packing;
@@ -42,12 +42,12 @@ std::string cell(double v, const char *fmt = "%.6g") {
   return b;
 }
 
-int run(const cli::Args &a) {
-  const std::string results = a.text("results");
+int run(const Options &o) {
+  const std::string results = o.results;
   const std::string beside = std::filesystem::path(results).parent_path().string() + "/study.toml";
-  const study::Study study_file = study::read_study(a.text("study", std::filesystem::exists(beside) ? beside : study::paper_study()));
+  const study::Study study_file = study::read_study(!o.study.empty() ? o.study : std::filesystem::exists(beside) ? beside : study::paper_study());
   const csv::Table t(results);
-  const std::string out = a.text("out", "g0");
+  const std::string out = o.out;
   std::vector<Row> rows;
   for (std::size_t i = 0; i < t.rows(); ++i) {
     Row r;
@@ -146,7 +146,7 @@ int run(const cli::Args &a) {
   }
   std::fclose(f);
   std::fclose(md);
-  if (!a.has("no-plot"))
+  if (!o.no_plot)
     plot::png(out + ".png", "set logscale xy\nset xlabel \"mean confining stress sigma' [kPa]\"\nset ylabel 'G_0 [MPa]'\n"
                             "set title 'G_0 against confining stress (paper Fig. 8; DEM: V_{S,P-P}; dashed: analytical model)'\nset key top left\n" + plots,
               900, 700);
@@ -157,5 +157,14 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "g0-table", usage, {"results", "out", "study"}, {"no-plot"}, run);
+  CLI::App app{"g0-table: G0 = rho_d V_S^2 against sigma' per packing and S_q, the local exponent n, power-law fits and\n"
+               "the analytical model (paper Fig. 8, Tables 1-2). FILE: CSV with columns packing,S_q,sigma,layers,\n"
+               "void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz (empty cell: no answer)."};
+  app.name("g0-table");
+  Options o;
+  app.add_option("--results", o.results, "the study's results.csv")->required();
+  app.add_option("--study", o.study, "the material (default: the study.toml beside FILE, else the paper's)");
+  app.add_option("--out", o.out, "output prefix");
+  app.add_flag("--no-plot", o.no_plot, "no PNG figure");
+  return tool::run(app, argc, argv, [&] { return run(o); });
 }

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <string>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "wave/analytic.h"
 #include "wave/chain_dynamics.h"
 #include "wave/plan.h"
@@ -16,47 +16,47 @@
 
 namespace {
 
-const char *usage =
-    "usage: lattice-chain --sigma PA [--layers-z N (default: the study's)] [--study FILE] [--S_q M] [--direction x|z] [--f HZ] [--A M] [--pulse cosine|hann]\n"
-    "                     [--cycles N] [--dt S] [--t-end S] [--record-dt S] [--line-dt S] [--out PREFIX] [--long-wave-only]\n"
-    "  FCC [001] lattice (4 x 4 spheres per layer) of the material of --study (default studies/paper.toml;\n"
-    "  its pulse gives the defaults of --f and --A), pre-stressed to sigma' (docs/fcc_prestress.md) and\n"
-    "  linearised; the transmitter wall moves by the deck's pulse. Writes PREFIX.wave.txt, .walls.txt, .line.dump.\n";
+struct Options {
+  std::string study = study::paper_study(), direction = "x", pulse = "cosine", out = "chain";
+  double S_q = 0, sigma = 0, f = -1, A = -1, dt = 1e-9, t_end = -1, record_dt = 1e-7, line_dt = 2e-7;
+  int layers = -1, cycles = 3;
+  bool long_wave_only = false;
+};
 
-int run(const cli::Args &a) {
-  const study::Study st = study::read_study(a.text("study", study::paper_study()));
-  const wave::Material m = st.material_for(a.number("S_q", 0.0, 0.0, 1e-3));
-  const double sigma = a.required("sigma", 1e-3, 1e12);
-  const int layers = static_cast<int>(st.fcc_layers[2] > 0 ? a.number("layers-z", st.fcc_layers[2], 2, 1e6) : a.required("layers-z", 2, 1e6));
+int run(const Options &o) {
+  const study::Study st = study::read_study(o.study);
+  const wave::Material m = st.material_for(o.S_q);
+  const double sigma = o.sigma;
+  if (o.layers < 0 && st.fcc_layers[2] == 0) throw tool::UsageError("--layers-z is required: " + o.study + " has no FCC lattice");
+  const int layers = o.layers > 0 ? o.layers : st.fcc_layers[2];
   const wave::FccChain k = wave::fcc_chain(m, sigma, layers);
   const wave::LongWave lw = wave::fcc_long_wave(k);
   std::printf("lattice-chain: S_q %.3g m, sigma' %.6g Pa, %d layers: long-wave V_S %.6g m/s, V_P %.6g m/s, G %.6g Pa, "
               "rho %.6g kg/m^3 (theta/gamma %.4f)\n",
               m.S_q, sigma, layers, lw.V_S, lw.V_P, lw.G, lw.rho, lw.theta_per_gamma);
-  if (a.has("long-wave-only")) return 0;
+  if (o.long_wave_only) return 0;
 
   wave::Pulse p;
-  p.shape = a.text("pulse", "cosine");
-  p.f = a.number("f", st.frequency, 1, 1e9);
-  p.A = a.number("A", 0.5 * st.double_amplitude, 1e-15, 1e-3);
-  p.cycles = static_cast<int>(a.number("cycles", 3, 1, 100));
+  p.shape = o.pulse;
+  p.f = o.f > 0 ? o.f : st.frequency;
+  p.A = o.A > 0 ? o.A : 0.5 * st.double_amplitude;
+  p.cycles = o.cycles;
   p.check();
-  const std::string direction = a.text("direction", "x");
-  if (direction != "x" && direction != "z") throw cli::UsageError("--direction must be x (S-wave) or z (P-wave), got '" + direction + "'");
+  const std::string direction = o.direction;
   const bool shear = direction == "x";
   const double H = k.geometry.H;
   const double V = shear ? lw.V_S : lw.V_P;
-  const double dt = a.number("dt", 1e-9, 1e-14, 1e-5);
-  const double t_end = a.number("t-end", wave::simulated_time(p.duration(), H, wave::lower_speed_bound(V, true)), 0, 10);
-  const double record_dt = a.number("record-dt", 1e-7, dt, 1), line_dt = a.number("line-dt", 2e-7, dt, 1);
+  const double dt = o.dt;
+  const double t_end = o.t_end > 0 ? o.t_end : wave::simulated_time(p.duration(), H, wave::lower_speed_bound(V, true));
+  const double record_dt = std::fmax(o.record_dt, dt), line_dt = std::fmax(o.line_dt, dt);
   const long record_every = std::max(1L, std::lround(record_dt / dt)), line_every = std::max(1L, std::lround(line_dt / dt));
   // keep the run finite: at most 2e8 steps and 1e7 records (the estimate in the message)
-  if (t_end / dt > 2e8) throw cli::UsageError("--dt " + std::to_string(dt) + " s over " + std::to_string(t_end) + " s is " + std::to_string(t_end / dt) + " steps (more than 2e8)");
+  if (t_end / dt > 2e8) throw tool::UsageError("--dt " + std::to_string(dt) + " s over " + std::to_string(t_end) + " s is " + std::to_string(t_end / dt) + " steps (more than 2e8)");
   if (t_end / std::fmin(record_dt, line_dt) > 1e7)
-    throw cli::UsageError("--t-end " + std::to_string(t_end) + " s would write more than 1e7 records (about " +
+    throw tool::UsageError("--t-end " + std::to_string(t_end) + " s would write more than 1e7 records (about " +
                           std::to_string(static_cast<long>(t_end / line_dt * layers * 60 / 1e6)) + " MB); lower --t-end or raise --record-dt/--line-dt");
   const long steps = std::lround(t_end / dt);
-  const std::string out = a.text("out", "chain");
+  const std::string out = o.out;
 
   const int n_xy = 4, spheres = n_xy * n_xy;
   const double area = spheres * k.area;
@@ -117,5 +117,25 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "lattice-chain", usage, {"sigma", "layers-z", "S_q", "study", "direction", "f", "A", "pulse", "cycles", "dt", "t-end", "record-dt", "line-dt", "out"}, {"long-wave-only"}, run);
+  CLI::App app{"lattice-chain: the FCC [001] lattice (4 x 4 spheres per layer) of the material of --study, pre-stressed\n"
+               "to sigma' (docs/fcc_prestress.md) and linearised; the transmitter wall moves by the deck's pulse (defaults:\n"
+               "the study's). Writes PREFIX.wave.txt, .walls.txt, .line.dump (a second code for the decks' waves)."};
+  app.name("lattice-chain");
+  Options o;
+  app.add_option("--study", o.study, "study file: material, pulse, layers (default studies/paper.toml)");
+  app.add_option("--sigma", o.sigma, "isotropic stress [Pa]")->required()->check(CLI::Range(1e-3, 1e12));
+  app.add_option("--layers-z", o.layers, "(001) layers (default: the study's)")->check(CLI::Range(2, 1000000));
+  app.add_option("--S_q", o.S_q, "RMS roughness of each surface [m]")->check(CLI::Range(0.0, 1e-3));
+  app.add_option("--direction", o.direction, "x: S-wave, z: P-wave")->check(CLI::IsMember({"x", "z"}));
+  app.add_option("--f", o.f, "pulse frequency [Hz] (default: the study's)")->check(CLI::Range(1.0, 1e9));
+  app.add_option("--A", o.A, "half the double amplitude [m] (default: the study's)")->check(CLI::Range(1e-15, 1e-3));
+  app.add_option("--pulse", o.pulse, "cosine or hann")->check(CLI::IsMember({"cosine", "hann"}));
+  app.add_option("--cycles", o.cycles, "periods under the Hann window")->check(CLI::Range(1, 100));
+  app.add_option("--dt", o.dt, "time step [s]")->check(CLI::Range(1e-14, 1e-5));
+  app.add_option("--t-end", o.t_end, "simulated time [s] (default: pulse + arrival + passage)")->check(CLI::Range(1e-9, 10.0));
+  app.add_option("--record-dt", o.record_dt, "wall records every [s]")->check(CLI::Range(1e-14, 1.0));
+  app.add_option("--line-dt", o.line_dt, "line records every [s]")->check(CLI::Range(1e-14, 1.0));
+  app.add_option("--out", o.out, "output prefix");
+  app.add_flag("--long-wave-only", o.long_wave_only, "print the long-wave values only");
+  return tool::run(app, argc, argv, [&] { return run(o); });
 }

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/tool.h"
+
 #include "common/keyvalue.h"
 #include "common/dump_reader.h"
 #include "packing/state_files.h"
@@ -32,11 +34,7 @@ int main(int argc, char **argv) {
   app.add_option("--label", label, "first cell of the summary (default PREFIX)");
   app.add_option("--rattler-contacts", rattler_contacts, "rattlers: fewer contacts than this, removed repeatedly (4: frictionless)")
       ->check(CLI::Range(0, 12));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError &e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const int status = tool::parse(app, argc, argv); status >= 0) return status;
   try {
     bool equilibrium = target > 0;
     if (!acceptance.empty()) {

@@ -4,7 +4,7 @@
 #include <iostream>
 #include <string>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "common/table_reader.h"
 #include "packing/fcc_prestress.h"
 #include "rough_law.h"
@@ -12,62 +12,36 @@
 
 namespace {
 
-const char *usage = R"(usage: rough-law COMMAND [options]
-
-Commands
-  stages            print the stage constants of one contact (thresholds, exponents b and c)
-  table             print delta, N, k_N and stage for overlaps from --delta-min to --delta-max
-  check-normal      compare a (delta [m], N [N]) table written by decks/contact_normal_sweep.liggghts
-  check-tangential  compare a (x, z, F_x, F_z) table written by decks/contact_tangential_shear.liggghts
-  overlap           the overlap that carries --N newtons (the law's inverse) and k_N there
-  fcc-state         geometry of the pre-stressed FCC sample (docs/fcc_prestress.md) as LIGGGHTS variables
-
-Contact (SI units; defaults are the material of --study FILE, by default studies/paper.toml)
-  --study FILE       study file whose material gives the defaults below
-  --E PA             Young's modulus of both bodies            (default 2 G_p (1 + nu_p) of the study)
-  --nu X             Poisson's ratio of both bodies            (default the study's)
-  --D M              sphere diameter                           (default the study's)
-  --density RHO      particle density (check-normal damping)   (default the study's)
-  --partner P        sphere | wall (wall: R = infinity)        (default sphere)
-  --S_q M            RMS roughness of each surface, >= 0       (required)
-  --model M          rough | rough/cavarretta                  (default rough)
-  --k1 X --k2 X      delta_1 = k1 S_q*, delta_2 = k2 S_q*      (default 0.82, 1.24)
-  --cavarretta-delta-2 M   delta_2 of rough/cavarretta (Eq. 8)
-
-table:            --delta-min M --delta-max M --points N
-check-normal:     --file F --tolerance REL (default 1e-12, plus the coordinate resolution) ; fails unless all three stages are covered
-                  (use --stages-required 1 for S_q = 0); --show-every K prints every K-th row
-                  --damping-ratio Z --approach-speed V [--density RHO]: expect N + 2 Z sqrt(m_eff k_N) V
-check-tangential: --file F --mu X --tolerance REL (default 1e-5)
-fcc-state:        --sigma PA --layers-z N [--layers-xy 4] [--out FILE] (walls: same material and S_q)
-Exit status: 0 on success, 1 on a failed check, 2 on bad input.
-)";
+// Every option of every command, declared once in main().
+struct Options {
+  std::string study = study::paper_study(), partner = "sphere", model = "rough", file, out;
+  double E = -1, nu = -2, D = -1, density = -1, S_q = 0, k1 = rough::default_delta_1_coefficient, k2 = rough::default_delta_2_coefficient;
+  double cavarretta_delta_2 = -1, delta_min = 0, delta_max = 0, tolerance = -1, mu = 0, damping_ratio = 0, approach_speed = 0;
+  double sigma = 0, N = 0;
+  int points = 50, stages_required = 3, layers_z = 0, layers_xy = 4;
+  long show_every = 0;
+};
 
 struct Contact {
   rough::Stages stages;
   double E_star, R_star, nu, D, density;
 };
 
-Contact contact_from(const cli::Args &a) {
+Contact contact_from(const Options &o) {
   Contact c;
   // defaults: the material of --study (the paper's study file unless given)
-  const rough::Material m = study::material_of_study(a.text("study", study::paper_study()), 0.0);
-  const double E = a.number("E", m.E_p(), 1.0, 1e15);
-  c.nu = a.number("nu", m.nu_p, -0.999, 0.4999);
-  c.D = a.number("D", m.D, 1e-12, 1e3);
-  c.density = a.number("density", m.rho_p, 1e-6, 1e6);
-  const std::string partner = a.text("partner", "sphere");
-  if (partner != "sphere" && partner != "wall") throw cli::UsageError("option --partner: '" + partner + "' is not sphere or wall");
-  const double S_q = a.required("S_q", 0.0, 1.0);  // upper bound 1 m only guards typing errors
-  const double S_q_star = rough::combined_roughness(S_q, S_q);  // two surfaces of the same roughness
-  const std::string model = a.text("model", "rough");
-  if (model == "rough") {
-    c.stages = rough::paper_stages(S_q_star, a.number("k1", rough::default_delta_1_coefficient, 0.0, 1e3),
-                                   a.number("k2", rough::default_delta_2_coefficient, 0.0, 1e3));
-  } else if (model == "rough/cavarretta") {
-    c.stages = rough::cavarretta_stages(S_q_star, a.required("cavarretta-delta-2", 0.0, 1.0));
+  const rough::Material m = study::material_of_study(o.study, 0.0);
+  const double E = o.E > 0 ? o.E : m.E_p();
+  c.nu = o.nu > -2 ? o.nu : m.nu_p;
+  c.D = o.D > 0 ? o.D : m.D;
+  c.density = o.density > 0 ? o.density : m.rho_p;
+  const std::string &partner = o.partner;
+  const double S_q_star = rough::combined_roughness(o.S_q, o.S_q);  // two surfaces of the same roughness
+  if (o.model == "rough") {
+    c.stages = rough::paper_stages(S_q_star, o.k1, o.k2);
   } else {
-    throw cli::UsageError("option --model: unknown model '" + model + "' (rough, rough/cavarretta)");
+    if (o.cavarretta_delta_2 < 0) throw tool::UsageError("--model rough/cavarretta needs --cavarretta-delta-2 M (delta_2 of Eq. 8)");
+    c.stages = rough::cavarretta_stages(S_q_star, o.cavarretta_delta_2);
   }
   c.E_star = rough::effective_modulus(E, c.nu, E, c.nu);
   c.R_star = partner == "wall" ? rough::effective_radius(c.D / 2) : rough::effective_radius(c.D / 2, c.D / 2);
@@ -83,11 +57,11 @@ void print_stages(const Contact &c) {
     std::printf("k_N ~ N^p: p = %.4f (asperity), %.4f (transitional), 1/3 (hertzian)\n", 1.0 - 1.0 / s.c, 1.0 - 1.0 / s.b);
 }
 
-int check_normal(const cli::Args &a, const Contact &c) {
-  const std::string file = a.text("file");
-  const double tol = a.number("tolerance", 1e-12, 0.0, 1.0);
-  const int stages_required = static_cast<int>(a.number("stages-required", 3.0, 0.0, 3.0));
-  const long show = static_cast<long>(a.number("show-every", 0.0, 0.0, 1e9));
+int check_normal(const Options &o, const Contact &c) {
+  const std::string &file = o.file;
+  const double tol = o.tolerance >= 0 ? o.tolerance : 1e-12;
+  const int stages_required = o.stages_required;
+  const long show = o.show_every;
   const auto rows = table::read(file, 2, 2);
   double worst = 0.0, worst_delta = 0.0;
   int count[4] = {0, 0, 0, 0};
@@ -98,9 +72,9 @@ int check_normal(const cli::Args &a, const Contact &c) {
   int failures = 0;
   // Optional viscous part: -2 z sqrt(m_eff k_N) v_n with v_n = -v (approach), m_eff = m/2 (two equal
   // spheres) or m (wall), m = rho pi D^3 / 6.
-  const double zeta = a.number("damping-ratio", 0.0, 0.0, 1e3), v = a.number("approach-speed", 0.0, 0.0, 1e3);
+  const double zeta = o.damping_ratio, v = o.approach_speed;
   const double mass = c.density * M_PI * c.D * c.D * c.D / 6.0;
-  const double m_eff = a.text("partner", "sphere") == "wall" ? mass : 0.5 * mass;
+  const double m_eff = o.partner == "wall" ? mass : 0.5 * mass;
   for (const auto &r : rows) {
     rough::NormalContact law = rough::normal_contact(c.stages, c.E_star, c.R_star, r[0]);
     // Sensitivity to delta: the elastic exponent bounds that of the damped force too (the viscous
@@ -129,11 +103,11 @@ int check_normal(const cli::Args &a, const Contact &c) {
 // the partner to the probe), the tangential force must be k_T s with k_T = Eq. 15 times the tangent
 // k_N at the current overlap while it is below mu N, and mu N (sliding) after. The normal force must
 // follow the law. Table columns: dx, dz of the probe relative to the partner, F_x, F_z on the probe.
-int check_tangential(const cli::Args &a, const Contact &c) {
-  const std::string file = a.text("file");
-  const double mu = a.required("mu", 0.0, 10.0);
-  const double tol = a.number("tolerance", 1e-5, 0.0, 1.0);
-  const bool wall = a.text("partner", "sphere") == "wall";
+int check_tangential(const Options &o, const Contact &c) {
+  const std::string &file = o.file;
+  const double mu = o.mu;
+  const double tol = o.tolerance >= 0 ? o.tolerance : 1e-5;
+  const bool wall = o.partner == "wall";
   const auto rows = table::read(file, 4, 3);
   const double ratio = rough::tangential_stiffness_ratio(c.nu);
   double worst_stick = 0.0, worst_slide = 0.0, worst_normal = 0.0, kt_over_kn = 0.0;
@@ -168,16 +142,16 @@ int check_tangential(const cli::Args &a, const Contact &c) {
 }
 
 // The pre-stressed FCC sample as an include file for decks/prepare_fcc.liggghts.
-int fcc_state(const cli::Args &a, const Contact &c) {
+int fcc_state(const Options &o, const Contact &c) {
   packing::FccInput in;
   in.D = c.D;
   in.E_star_pp = in.E_star_pw = c.E_star;  // walls are of the spheres' material (paper)
   in.pp = in.pw = c.stages;                // and roughness: S_q* = sqrt(2) S_q for both contact kinds
-  in.sigma = a.required("sigma", 1e-3, 1e12);
-  in.layers_z = static_cast<int>(a.required("layers-z", 2, 1e6));
-  in.layers_xy = static_cast<int>(a.number("layers-xy", 4, 2, 1e4));
+  in.sigma = o.sigma;
+  in.layers_z = o.layers_z;
+  in.layers_xy = o.layers_xy;
   const packing::FccState s = packing::fcc_prestress(in);
-  const std::string out = a.text("out", "");
+  const std::string &out = o.out;
   FILE *f = out.empty() ? stdout : std::fopen(out.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + out);
   std::fprintf(f, "# FCC sample pre-stressed to sigma' = %.6g Pa (rough-law fcc-state; docs/fcc_prestress.md)\n", in.sigma);
@@ -202,53 +176,70 @@ int fcc_state(const cli::Args &a, const Contact &c) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  try {
-    if (argc < 2 || std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help") {
-      std::fputs(usage, argc < 2 ? stderr : stdout);
-      return argc < 2 ? 2 : 0;
-    }
-    const std::string command = argv[1];
-    const cli::Args a(argc - 1, argv + 1,
-                      {"E", "nu", "D", "partner", "S_q", "model", "k1", "k2", "cavarretta-delta-2", "delta-min", "delta-max",
-                       "points", "file", "tolerance", "mu", "stages-required", "show-every", "damping-ratio", "approach-speed", "density", "study", "sigma", "layers-z", "layers-xy", "out", "N"});
-    if (a.help()) {
-      std::fputs(usage, stdout);
-      return 0;
-    }
-    if (!a.has("S_q")) throw cli::UsageError("missing required option --S_q (RMS roughness of each surface, m)");
-    const Contact c = contact_from(a);
-    if (command == "stages") {
-      print_stages(c);
-      return 0;
-    }
-    if (command == "table") {
-      const double lo = a.required("delta-min", 1e-15, 1.0);
-      const double hi = a.required("delta-max", lo, 1.0);
-      const int n = static_cast<int>(a.number("points", 50.0, 2.0, 1e7));
+  CLI::App app{"rough-law: the rough-surface force law (contact_models/rough_law.h) on the command line, and the checks of\n"
+               "LIGGGHTS output against it. SI units; the material defaults to that of --study (studies/paper.toml).\n"
+               "Exit status: 0 on success, 1 on a failed check, 2 on bad input."};
+  app.name("rough-law");
+  app.require_subcommand(1);
+  Options o;
+  const auto contact = [&](CLI::App *c) {
+    c->add_option("--study", o.study, "study file whose material gives the defaults");
+    c->add_option("--E", o.E, "Young's modulus of both bodies [Pa] (default: 2 G_p (1 + nu_p) of the study)")->check(CLI::Range(1.0, 1e15));
+    c->add_option("--nu", o.nu, "Poisson's ratio of both bodies (default: the study's)")->check(CLI::Range(-0.999, 0.4999));
+    c->add_option("--D", o.D, "sphere diameter [m] (default: the study's)")->check(CLI::Range(1e-12, 1e3));
+    c->add_option("--density", o.density, "particle density [kg/m^3] (check-normal with damping; default: the study's)")->check(CLI::Range(1e-6, 1e6));
+    c->add_option("--partner", o.partner, "sphere or wall (R = infinity)")->check(CLI::IsMember({"sphere", "wall"}));
+    c->add_option("--S_q", o.S_q, "RMS roughness of each surface [m]")->required()->check(CLI::Range(0.0, 1.0));
+    c->add_option("--model", o.model, "rough or rough/cavarretta")->check(CLI::IsMember({"rough", "rough/cavarretta"}));
+    c->add_option("--k1", o.k1, "delta_1 = k1 S_q*")->check(CLI::Range(0.0, 1e3));
+    c->add_option("--k2", o.k2, "delta_2 = k2 S_q*")->check(CLI::Range(0.0, 1e3));
+    c->add_option("--cavarretta-delta-2", o.cavarretta_delta_2, "delta_2 of rough/cavarretta (Eq. 8) [m]")->check(CLI::Range(0.0, 1.0));
+    return c;
+  };
+  CLI::App *stages = contact(app.add_subcommand("stages", "the stage constants of one contact (thresholds, exponents b and c)"));
+  CLI::App *table = contact(app.add_subcommand("table", "delta, N, k_N and stage for overlaps from --delta-min to --delta-max"));
+  table->add_option("--delta-min", o.delta_min, "[m]")->required()->check(CLI::Range(1e-15, 1.0));
+  table->add_option("--delta-max", o.delta_max, "[m]")->required()->check(CLI::Range(1e-15, 1.0));
+  table->add_option("--points", o.points, "overlaps, spread geometrically")->check(CLI::Range(2, 10000000));
+  CLI::App *normal = contact(app.add_subcommand("check-normal", "compare a (delta [m], N [N]) table of decks/tests/contact_normal_sweep.liggghts"));
+  normal->add_option("--file", o.file, "the table")->required();
+  normal->add_option("--tolerance", o.tolerance, "relative (default 1e-12, plus the coordinate resolution)")->check(CLI::Range(0.0, 1.0));
+  normal->add_option("--stages-required", o.stages_required, "stages the table must cover (1 for S_q = 0)")->check(CLI::Range(0, 3));
+  normal->add_option("--show-every", o.show_every, "print every K-th row")->check(CLI::Range(0L, 1000000000L));
+  normal->add_option("--damping-ratio", o.damping_ratio, "expect N + 2 Z sqrt(m_eff k_N) V")->check(CLI::Range(0.0, 1e3));
+  normal->add_option("--approach-speed", o.approach_speed, "V [m/s]")->check(CLI::Range(0.0, 1e3));
+  CLI::App *tangential = contact(app.add_subcommand("check-tangential", "compare a (x, z, F_x, F_z) table of decks/tests/contact_tangential_shear.liggghts"));
+  tangential->add_option("--file", o.file, "the table")->required();
+  tangential->add_option("--mu", o.mu, "friction coefficient")->required()->check(CLI::Range(0.0, 10.0));
+  tangential->add_option("--tolerance", o.tolerance, "relative (default 1e-5)")->check(CLI::Range(0.0, 1.0));
+  CLI::App *overlap = contact(app.add_subcommand("overlap", "the overlap that carries --N newtons (the law's inverse) and k_N there"));
+  overlap->add_option("--N", o.N, "normal force [N]")->required()->check(CLI::Range(0.0, 1e12));
+  CLI::App *fcc = contact(app.add_subcommand("fcc-state", "geometry of the pre-stressed FCC sample (docs/fcc_prestress.md) as LIGGGHTS variables"));
+  fcc->add_option("--sigma", o.sigma, "isotropic stress [Pa]")->required()->check(CLI::Range(1e-3, 1e12));
+  fcc->add_option("--layers-z", o.layers_z, "(001) layers")->required()->check(CLI::Range(2, 1000000));
+  fcc->add_option("--layers-xy", o.layers_xy, "spheres per row")->check(CLI::Range(2, 10000));
+  fcc->add_option("--out", o.out, "include file (default: stdout)");
+  return tool::run(app, argc, argv, [&] {
+    const Contact c = contact_from(o);
+    if (*stages) return print_stages(c), 0;
+    if (*table) {
+      if (o.delta_max < o.delta_min) throw tool::UsageError("--delta-max must not be below --delta-min");
       std::printf("# delta[m] N[N] k_N[N/m] stage\n");
-      for (int i = 0; i < n; ++i) {
-        const double d = lo * std::pow(hi / lo, double(i) / (n - 1));
+      for (int i = 0; i < o.points; ++i) {
+        const double d = o.delta_min * std::pow(o.delta_max / o.delta_min, double(i) / (o.points - 1));
         const rough::NormalContact r = rough::normal_contact(c.stages, c.E_star, c.R_star, d);
         std::printf("%.15g %.15g %.15g %s\n", d, r.N, r.k_N, rough::stage_name(r.stage));
       }
       return 0;
     }
-    if (command == "check-normal") return check_normal(a, c);
-    if (command == "overlap") {
-      const double N = a.required("N", 0.0, 1e12);
-      const double delta = rough::overlap_at(c.stages, c.E_star, c.R_star, N);
+    if (*normal) return check_normal(o, c);
+    if (*tangential) return check_tangential(o, c);
+    if (*overlap) {
+      const double delta = rough::overlap_at(c.stages, c.E_star, c.R_star, o.N);
       const rough::NormalContact k = rough::normal_contact(c.stages, c.E_star, c.R_star, delta);
       std::printf("%.10g %.10g %s\n", delta, k.k_N, rough::stage_name(k.stage));
       return 0;
     }
-    if (command == "fcc-state") return fcc_state(a, c);
-    if (command == "check-tangential") return check_tangential(a, c);
-    throw cli::UsageError("unknown command '" + command + "' (stages, table, check-normal, check-tangential)");
-  } catch (const cli::UsageError &e) {
-    std::fprintf(stderr, "rough-law: %s\n(rough-law --help for usage)\n", e.what());
-    return 2;
-  } catch (const std::exception &e) {
-    std::fprintf(stderr, "rough-law: %s\n", e.what());
-    return 2;
-  }
+    return fcc_state(o, c);
+  });
 }

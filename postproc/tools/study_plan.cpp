@@ -13,6 +13,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/tool.h"
+
 #include "common/csv_reader.h"
 #include "common/keyvalue.h"
 #include "material.h"
@@ -231,7 +233,14 @@ int get(const std::string &path, const std::string &key) {
   else if (key == "wave.time_step") v = s.time_step.text();
   else if (key == "wave.vtk_interval") v = s.vtk_interval.text();
   else if (key == "wave.pulse") v = s.pulse;
-  else throw study::Error("get: unknown key '" + key + "'");
+  else {  // any other key as the file writes it (numbers in their short form)
+    const toml::table root = study::parse_toml(path);
+    const toml::node *n = root.at_path(key).node();
+    if (!n || n->is_table() || n->is_array()) throw study::Error("get: " + path + " has no value '" + key + "'");
+    if (const auto t = n->value_exact<std::string>()) v = *t;
+    else if (const auto d = n->value<double>()) v = short_number(*d);
+    else throw study::Error("get: " + path + ": '" + key + "' is not a number or a string");
+  }
   std::puts(v.c_str());
   return 0;
 }
@@ -392,8 +401,8 @@ int random_stage(const StateOptions &o) {
     inc.write(o.out + ".inputs.liggghts");
     inputs.insert("acceptance", toml::table{{"equilibrium", !frictionless}, {"tolerance", check_tolerance}, {"max_unbalanced", 1e-3}});
     study::write_toml(o.out + ".inputs.toml", inputs, "inputs of an unfinished state (study-plan finish makes it the manifest)");
-    std::fprintf(stderr, "stage %s: mu = %s, dt = %s s, %ld steps per servo update, %ld spheres\n", o.stage.c_str(), short_number(mu).c_str(),
-                 short_number(dt).c_str(), chunk, n);
+    std::fprintf(stderr, "stage %s: mu = %s, dt = %s s, %ld steps per servo update, %ld spheres\n", o.stage.c_str(), readable(mu).c_str(),
+                 readable(dt).c_str(), chunk, n);
   }
   return print_decision(d);
 }
@@ -577,6 +586,7 @@ int compare(const std::string &a, const std::string &b) {
 
 int main(int argc, char **argv) {
   CLI::App app{"study-plan: checks study files, plans states and waves (include files, manifests) and decides what a rerun keeps"};
+  app.name("study-plan");
   app.require_subcommand(1);
 
   CheckOptions co;
@@ -661,11 +671,7 @@ int main(int argc, char **argv) {
   cmp->add_option("old", compare_a)->required();
   cmp->add_option("new", compare_b)->required();
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError &e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const int status = tool::parse(app, argc, argv); status >= 0) return status;
   try {
     if (*c) return check(co);
     if (*g) return get(get_study, get_key);

@@ -14,19 +14,18 @@
 #include <string>
 #include <vector>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "wave/run_files.h"
 
 namespace {
 
-const char *usage =
-    "usage: vtk-series --run PREFIX [--out FILE.pvd]\n"
-    "  Indexes PREFIX_<step>.vtu (all spheres, written by decks/wave.liggghts) as FILE.pvd (default PREFIX.pvd)\n"
-    "  with the wave time of each snapshot; fails on a missing, truncated or unreadable snapshot.\n";
+struct Options {
+  std::string run, out;
+};
 
-int run(const cli::Args &a) {
+int run(const Options &o) {
   namespace fs = std::filesystem;
-  const std::string prefix = a.text("run"), out = a.text("out", prefix + ".pvd");
+  const std::string prefix = o.run, out = o.out.empty() ? o.run + ".pvd" : o.out;
   const wave::RunInfo r = wave::read_info(prefix);
   vtkObject::GlobalWarningDisplayOff();  // a bad file is reported below, by name, instead of VTK's trace
   const fs::path base(prefix);
@@ -45,9 +44,9 @@ int run(const cli::Args &a) {
   // Snapshots of this run only: a file whose time lies outside [0, t_end] was left by another run.
   for (const auto &f : files) {
     const double t = (f.first - r.step0) * r.dt;
-    if (t < -0.5 * r.dt || t > r.t_end + 0.5 * r.dt)
+    if (t < -0.5 * r.dt || t > r.t_run + 0.5 * r.dt)
       throw std::runtime_error((dir / f.second).string() + ": snapshot at t = " + std::to_string(t) + " s, outside this run's [0, " +
-                               std::to_string(r.t_end) + "] s (" + prefix + ".wave.txt): left by another run; remove it or rerun with --replace");
+                               std::to_string(r.t_run) + "] s (" + prefix + ".wave.txt): left by another run; remove it or rerun with --replace");
   }
   long points = -1;
   for (const auto &f : files) {
@@ -84,5 +83,11 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "vtk-series", usage, {"run", "out"}, {}, run);
+  CLI::App app{"vtk-series: indexes PREFIX_<step>.vtu (all spheres, written by decks/wave.liggghts) as FILE.pvd with\n"
+               "the wave time of each snapshot; fails on a missing, truncated or unreadable snapshot, or one of another run"};
+  app.name("vtk-series");
+  Options o;
+  app.add_option("--run", o.run, "prefix of the wave run")->required();
+  app.add_option("--out", o.out, "the .pvd index (default PREFIX.pvd)");
+  return tool::run(app, argc, argv, [&] { return run(o); });
 }

@@ -11,25 +11,22 @@
 #include <unordered_set>
 #include <vector>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "common/dump_reader.h"
 #include "common/keyvalue.h"
 #include "common/plot.h"
 #include "common/table_reader.h"
+#include "material.h"
 #include "rough_law.h"
 #include "wave/energy_balance.h"
 #include "wave/run_files.h"
 
 namespace {
 
-const char *usage =
-    "usage: wave-energy --run PREFIX [--csv FILE] [--no-plot]\n"
-    "  Reads PREFIX.wave.txt, PREFIX.walls.txt and the energy record PREFIX.energy_{atoms,pairs,walls}.dump\n"
-    "  (wave.sh --energy-dt S) and writes FILE (default PREFIX.energy.csv): per record t, kinetic energy,\n"
-    "  changes of the normal and tangential contact energies, work W of the transmitter and the balance,\n"
-    "  all in J. Last line printed: largest |balance| / W_in and the final balance / W_in, where W_in is\n"
-    "  the largest work of the transmitter (the wave's energy). The figure FILE.png (FILE without .csv)\n"
-    "  shows the energies over W_in and the balance, unless --no-plot.\n";
+struct Options {
+  std::string run, csv;
+  bool no_plot = false;
+};
 
 // Columns of the local dumps, in LIGGGHTS' fixed order (docs/notes.md): pair/gran/local id force_normal
 // force_tangential delta; wall/gran/local id force delta.
@@ -53,24 +50,33 @@ double checked_k_T(const Law &law, const rough::Stages &stages, double R_star, d
   return law.tangential_ratio * c.k_N;
 }
 
-int run(const cli::Args &a) {
-  const std::string prefix = a.text("run");
+int run(const Options &o) {
+  const std::string prefix = o.run;
   const wave::RunInfo info = wave::read_info(prefix);
   const keyvalue::File kv(prefix + ".wave.txt");
   if (!kv.has("energy_dt") || !(kv.number("energy_dt") > 0))
     throw std::runtime_error(prefix + ".wave.txt: the run has no energy record (run it with wave.sh --energy-dt S)");
-  const double G_p = kv.number("G_p"), nu_p = kv.number("nu_p");
-  if (!(G_p > 0) || !(nu_p > -1 && nu_p < 0.5)) throw std::runtime_error(prefix + ".wave.txt: needs G_p > 0 and -1 < nu_p < 0.5");
+  // the material as the deck ran it (PREFIX.wave.txt; records written before the wall roughness and the
+  // law's coefficients were recorded: the spheres' roughness and the paper's coefficients)
+  rough::Material m;
+  m.G_p = kv.number("G_p");
+  m.nu_p = kv.number("nu_p");
+  m.rho_p = kv.has("rho_p") ? kv.number("rho_p") : 1.0;  // not used by the balance
+  m.D = kv.has("D") ? kv.number("D") : 1e-3;             // not used by the balance
+  m.S_q = info.S_q;
+  m.S_q_wall = kv.has("S_q_wall") ? kv.number("S_q_wall") : info.S_q;
+  if (kv.has("delta_1_coefficient")) m.delta_1_coefficient = kv.number("delta_1_coefficient");
+  if (kv.has("delta_2_coefficient")) m.delta_2_coefficient = kv.number("delta_2_coefficient");
+  try {
+    m.check();
+  } catch (const std::invalid_argument &e) {
+    throw std::runtime_error(prefix + ".wave.txt: " + e.what());
+  }
   Law law;
-  const double E = 2 * G_p * (1 + nu_p);
-  law.E_star = rough::effective_modulus(E, nu_p, E, nu_p);
-  // the wall roughness and the law's coefficients as the deck ran them (records before they were written: the spheres')
-  const double S_q_wall = kv.has("S_q_wall") ? kv.number("S_q_wall") : info.S_q;
-  const double k1 = kv.has("delta_1_coefficient") ? kv.number("delta_1_coefficient") : rough::default_delta_1_coefficient;
-  const double k2 = kv.has("delta_2_coefficient") ? kv.number("delta_2_coefficient") : rough::default_delta_2_coefficient;
-  law.stages = rough::paper_stages(rough::combined_roughness(info.S_q, info.S_q), k1, k2);
-  law.wall_stages = rough::paper_stages(rough::combined_roughness(info.S_q, S_q_wall), k1, k2);
-  law.tangential_ratio = rough::tangential_stiffness_ratio(nu_p);
+  law.E_star = m.E_star();
+  law.stages = m.stages_pair();
+  law.wall_stages = m.stages_wall();
+  law.tangential_ratio = m.k_T_ratio();
 
   // work of the transmitter along its motion
   const auto rows = table::read(prefix + ".walls.txt", 8, 2);
@@ -88,7 +94,7 @@ int run(const cli::Args &a) {
   for (const auto &f : pairs) pair_at.emplace(f.step, &f);
   for (const auto &f : walls) wall_at.emplace(f.step, &f);
 
-  const std::string csv = a.text("csv", prefix + ".energy.csv");
+  const std::string csv = o.csv.empty() ? prefix + ".energy.csv" : o.csv;
   std::FILE *out = std::fopen(csv.c_str(), "w");
   if (!out) throw std::runtime_error(csv + ": cannot write");
   std::fprintf(out, "t_s,kinetic_J,normal_change_J,tangential_change_J,work_J,balance_J\n");
@@ -179,7 +185,7 @@ int run(const cli::Args &a) {
   std::fclose(out);
   if (used < 2) throw std::runtime_error(prefix + ": the energy record holds " + std::to_string(used) + " record(s) from the pulse on, at least 2 needed");
   if (!(W_in > 0)) throw std::runtime_error(prefix + ": the transmitter did no work on the spheres (no pulse in the record?)");
-  if (!a.has("no-plot")) {
+  if (!o.no_plot) {
     const std::string stem = csv.size() > 4 && csv.compare(csv.size() - 4, 4, ".csv") == 0 ? csv.substr(0, csv.size() - 4) : csv;
     char scale[64];
     std::snprintf(scale, sizeof scale, "%.9g", W_in);
@@ -205,4 +211,13 @@ int run(const cli::Args &a) {
 
 }  // namespace
 
-int main(int argc, char **argv) { return cli::run_tool(argc, argv, "wave-energy", usage, {"run", "csv"}, {"no-plot"}, run); }
+int main(int argc, char **argv) {
+  CLI::App app{"wave-energy: the energy balance of a wave run with an energy record (wave.sh --energy-dt S):\n"
+               "kinetic + elastic energy - work of the transmitter, per record (docs/energy_balance.md)"};
+  app.name("wave-energy");
+  Options o;
+  app.add_option("--run", o.run, "prefix of the wave run")->required();
+  app.add_option("--csv", o.csv, "the balance per record (default PREFIX.energy.csv)");
+  app.add_flag("--no-plot", o.no_plot, "no PNG figure");
+  return tool::run(app, argc, argv, [&] { return run(o); });
+}

@@ -3,20 +3,18 @@
 #include <cstdio>
 #include <string>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "wave/run_files.h"
 #include "wave/signal_difference.h"
 
 namespace {
 
-const char *usage =
-    "usage: wave-signal-difference --reference PREFIX --run PREFIX\n"
-    "  Reads PREFIX.wave.txt and PREFIX.walls.txt of both runs and prints, for the receiver and the\n"
-    "  transmitter stress, the RMS and the largest difference relative to the reference's peak, over the\n"
-    "  time both records cover. Last line: receiver_rms receiver_max (fractions).\n";
+struct Options {
+  std::string reference, run;
+};
 
-int run(const cli::Args &a) {
-  const wave::RunInfo ref_info = wave::read_info(a.text("reference")), run_info = wave::read_info(a.text("run"));
+int run(const Options &o) {
+  const wave::RunInfo ref_info = wave::read_info(o.reference), run_info = wave::read_info(o.run);
   if (ref_info.direction != run_info.direction)
     throw std::runtime_error("the runs move their transmitters along different axes (" + ref_info.direction + ", " + run_info.direction + ")");
   const wave::WallSignals ref = wave::read_walls(ref_info), other = wave::read_walls(run_info);
@@ -32,5 +30,12 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "wave-signal-difference", usage, {"reference", "run"}, {}, run);
+  CLI::App app{"wave-signal-difference: for the receiver and the transmitter stress of two runs (PREFIX.wave.txt,\n"
+               ".walls.txt), the RMS and the largest difference relative to the reference's peak, over the time both\n"
+               "records cover. Last line: receiver_rms receiver_max (fractions)."};
+  app.name("wave-signal-difference");
+  Options o;
+  app.add_option("--reference", o.reference, "prefix of the reference run")->required();
+  app.add_option("--run", o.run, "prefix of the run")->required();
+  return tool::run(app, argc, argv, [&] { return run(o); });
 }

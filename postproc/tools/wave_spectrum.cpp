@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "common/plot.h"
 #include "wave/picking.h"
 #include "wave/run_files.h"
@@ -13,15 +13,15 @@
 
 namespace {
 
-const char *usage =
-    "usage: wave-spectrum --run PREFIX [--out PREFIX] [--threshold 0.1] [--band 0.01] [--no-plot]\n"
-    "  Gain factor of a wave run and its cut-off frequency: the lowest frequency above f0/2 where the gain\n"
-    "  falls below THRESHOLD x its median over [0.25 f0, 0.75 f0], searched where the transmitted amplitude\n"
-    "  is at least BAND x its maximum. Exit 3 when the cut-off lies beyond that band (not resolved).\n";
+struct Options {
+  std::string run, out;
+  double threshold = 0.1, band = 0.01;
+  bool no_plot = false;
+};
 
-int run(const cli::Args &a) {
-  const std::string prefix = a.text("run"), out = a.text("out", prefix);
-  const double threshold = a.number("threshold", 0.1, 1e-6, 1.0), band = a.number("band", 0.01, 1e-9, 1.0);
+int run(const Options &o) {
+  const std::string prefix = o.run, out = o.out.empty() ? o.run : o.out;
+  const double threshold = o.threshold, band = o.band;
   const wave::RunInfo r = wave::read_info(prefix);
   const wave::WallSignals w = wave::read_walls(r);
   // Each signal is cut before the wall sees the next reflection: the transmitter at its first peak plus one
@@ -56,7 +56,7 @@ int run(const cli::Args &a) {
   else
     std::fprintf(s, ",%.9g,%.9g,%.9g,not resolved: %s\n", g.pass_band, g.f_band_end, threshold, g.why.c_str());
   std::fclose(s);
-  if (!a.has("no-plot")) {
+  if (!o.no_plot) {
     std::string mark = g.resolved ? "set arrow from " + std::to_string(1e-3 * g.cutoff) + ", graph 0 to " + std::to_string(1e-3 * g.cutoff) +
                                          ", graph 1 nohead lw 2 dt 2 lc rgb 'red'\nset label 'cut-off' at " +
                                          std::to_string(1e-3 * g.cutoff) + ", graph 0.9 offset 0.5,0 tc rgb 'red'\n"
@@ -79,5 +79,15 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "wave-spectrum", usage, {"run", "out", "threshold", "band"}, {"no-plot"}, run);
+  CLI::App app{"wave-spectrum: gain factor of a wave run and its cut-off frequency: the lowest frequency above f0/2\n"
+               "where the gain falls below THRESHOLD x its median over [0.25 f0, 0.75 f0], searched where the\n"
+               "transmitted amplitude is at least BAND x its maximum. Exit 3 when the cut-off lies beyond that band."};
+  app.name("wave-spectrum");
+  Options o;
+  app.add_option("--run", o.run, "prefix of the wave run")->required();
+  app.add_option("--out", o.out, "output prefix (default: the run's)");
+  app.add_option("--threshold", o.threshold, "gain level of the cut-off, relative to the pass band")->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--band", o.band, "relative transmitted amplitude where the gain is computed")->check(CLI::Range(1e-9, 1.0));
+  app.add_flag("--no-plot", o.no_plot, "no PNG figure");
+  return tool::run(app, argc, argv, [&] { return run(o); });
 }

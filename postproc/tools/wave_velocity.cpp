@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "common/cli.h"
+#include "common/tool.h"
 #include "common/plot.h"
 #include "wave/picking.h"
 #include "wave/run_files.h"
@@ -23,10 +23,10 @@ std::string csv_cell(std::string text) {
   return text;
 }
 
-const char *usage =
-    "usage: wave-velocity --run PREFIX [--out PREFIX] [--no-plot]\n"
-    "  PREFIX: a wave run (PREFIX.wave.txt, .walls.txt, .line.dump from decks/wave.liggghts or lattice-chain).\n"
-    "  Prints V by P-P, dL/dt and cross-correlation and their spread; exit 3 if a method has no answer.\n";
+struct Options {
+  std::string run, out;
+  bool no_plot = false;
+};
 
 void write_signals(const std::string &out, const wave::WallSignals &w, bool plots) {
   FILE *f = std::fopen((out + ".signals.csv").c_str(), "w");
@@ -80,10 +80,10 @@ void write_line(const std::string &out, const wave::LineTraces &L, const std::ve
             900, 800);
 }
 
-int run(const cli::Args &a) {
-  const std::string prefix = a.text("run");
-  const std::string out = a.text("out", prefix);
-  const bool plots = !a.has("no-plot");
+int run(const Options &o) {
+  const std::string prefix = o.run;
+  const std::string out = o.out.empty() ? o.run : o.out;
+  const bool plots = !o.no_plot;
   const wave::RunInfo r = wave::read_info(prefix);
   const wave::WallSignals w = wave::read_walls(r);
   const wave::LineTraces L = wave::read_line(r);
@@ -125,5 +125,12 @@ int run(const cli::Args &a) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return cli::run_tool(argc, argv, "wave-velocity", usage, {"run", "out"}, {"no-plot"}, run);
+  CLI::App app{"wave-velocity: V by P-P, dL/dt and cross-correlation of a wave run (PREFIX.wave.txt, .walls.txt,\n"
+               ".line.dump from decks/wave.liggghts or lattice-chain) and their spread; exit 3 if a method has no answer"};
+  app.name("wave-velocity");
+  Options o;
+  app.add_option("--run", o.run, "prefix of the wave run")->required();
+  app.add_option("--out", o.out, "output prefix (default: the run's)");
+  app.add_flag("--no-plot", o.no_plot, "no PNG figures");
+  return tool::run(app, argc, argv, [&] { return run(o); });
 }

@@ -26,7 +26,7 @@ expect "no saved state" bash "$root/scripts/wave.sh" --state "$work/none" --pack
 state=$(dirname "$good")/fcc_Sq0_sigma1e5
 expect "S_q 1e-6 differs from the state.s 0" bash "$root/scripts/wave.sh" --state "$state" --packing fcc --S_q 1e-6 --sigma 1e5 --out "$work/x"
 expect "packing: hex not in" "$build/wave-plan" --state "$good" --packing hex --sigma 1e5
-expect "unknown shape" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --pulse square --out "$work/c"
-expect "must be x \\(S-wave\\) or z" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --direction y --out "$work/c"
-expect "option --sigma" "$build/lattice-chain" --sigma 0 --layers-z 10 --out "$work/c"
+expect "pulse: square not in" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --pulse square --out "$work/c"
+expect "direction: y not in" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --direction y --out "$work/c"
+expect "sigma: Value 0 not in range" "$build/lattice-chain" --sigma 0 --layers-z 10 --out "$work/c"
 exit $fails

@@ -16,13 +16,23 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline int run(CLI::App &app, int argc, char **argv, const std::function<int()> &body) {
+// Parses the command line; returns -1 to go on, or the exit status (0 after --help, 2 on a usage error,
+// with the tool's name and CLI11's message naming the option).
+inline int parse(CLI::App &app, int argc, char **argv) {
+  for (CLI::Option *o : app.get_options()) o->capture_default_str();  // defaults in --help
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success &e) {
+    return app.exit(e);
   } catch (const CLI::ParseError &e) {
-    const int status = app.exit(e);
-    return status == 0 ? 0 : 2;
+    std::fprintf(stderr, "%s: %s\n(%s --help for usage)\n", app.get_name().c_str(), e.what(), app.get_name().c_str());
+    return 2;
   }
+  return -1;
+}
+
+inline int run(CLI::App &app, int argc, char **argv, const std::function<int()> &body) {
+  if (const int status = parse(app, argc, argv); status >= 0) return status;
   try {
     return body();
   } catch (const UsageError &e) {

@@ -23,7 +23,7 @@ namespace wave {
 
 struct RunInfo {
   std::string prefix, direction, pulse;
-  double area = 0, z_bottom = 0, z_top = 0, f = 0, A = 0, T_pulse = 0, dt = 0, t_end = 0, S_q = 0;
+  double area = 0, z_bottom = 0, z_top = 0, f = 0, A = 0, T_pulse = 0, dt = 0, t_end = 0, t_run = 0, S_q = 0;  // t_run: the true end
   long step0 = 0;
   double length() const { return z_top - z_bottom; }  // transmitter-to-receiver wall distance
   bool shear() const { return direction == "x"; }
@@ -44,6 +44,7 @@ inline RunInfo read_info(const std::string &prefix) {
   r.T_pulse = f.number("T_pulse");
   r.dt = f.number("dt");
   r.t_end = f.number("t_end");
+  r.t_run = f.has("t_run") ? f.number("t_run") : r.t_end;
   r.S_q = f.number("S_q");
   r.step0 = static_cast<long>(f.number("step0"));
   if (!(r.area > 0) || !(r.z_top > r.z_bottom) || !(r.f > 0) || !(r.dt > 0))
