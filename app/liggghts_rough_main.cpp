@@ -16,10 +16,12 @@ int main(int argc, char **argv) {
       int rank = 0;
       MPI_Comm_rank(MPI_COMM_WORLD, &rank);
       if (rank == 0)
-        std::printf("\nliggghts-rough: LIGGGHTS with the rough-surface contact models\n"
-                    "* Rough contact models for pair gran and fix wall/gran:\n  %s\n"
-                    "* Registered combinations:\n  %s\n\n",
-                    liggghts_rough::model_names_text().c_str(), liggghts_rough::supported_combinations_text("\n  ").c_str());
+        std::printf(
+            "\nliggghts-rough: LIGGGHTS with the rough-surface contact models\n"
+            "* Rough contact models for pair gran and fix wall/gran:\n  %s\n"
+            "* Registered combinations:\n  %s\n\n",
+            liggghts_rough::model_names_text().c_str(),
+            liggghts_rough::supported_combinations_text("\n  ").c_str());
     }
   LAMMPS_NS::LAMMPS *lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   lmp->input->file();

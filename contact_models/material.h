@@ -1,7 +1,7 @@
-// The one material type of liggghts-rough: uniform spheres of one elastic material and their flat walls
-// (the paper's "same material properties and contact models ... for wall boundaries with R = infinity").
-// Every tool builds it from a study file or a manifest (postproc/lib/study/); no value of any material
-// is written in code. Pure, no LIGGGHTS dependency; SI units.
+// The one material type of liggghts-rough: uniform spheres of one elastic material and their flat
+// walls (the paper's "same material properties and contact models ... for wall boundaries with R =
+// infinity"). Every tool builds it from a study file or a manifest (postproc/lib/study/); no value
+// of any material is written in code. Pure, no LIGGGHTS dependency; SI units.
 #ifndef LIGGGHTS_ROUGH_MATERIAL_H
 #define LIGGGHTS_ROUGH_MATERIAL_H
 
@@ -17,45 +17,54 @@ namespace rough {
 
 struct Material {
   static constexpr double unset = std::numeric_limits<double>::quiet_NaN();
-  double G_p = unset;       // particle shear modulus [Pa]            (study key material.shear_modulus)
-  double nu_p = unset;      // particle Poisson's ratio [-]            (material.poisson_ratio)
-  double rho_p = unset;     // particle density [kg/m^3]               (material.density)
-  double D = unset;         // sphere diameter [m]                     (particles.diameter)
-  double S_q = unset;       // RMS roughness of each sphere surface [m] (one value of particles.roughness)
+  double G_p = unset;   // particle shear modulus [Pa]            (study key material.shear_modulus)
+  double nu_p = unset;  // particle Poisson's ratio [-]            (material.poisson_ratio)
+  double rho_p = unset;  // particle density [kg/m^3]               (material.density)
+  double D = unset;      // sphere diameter [m]                     (particles.diameter)
+  double S_q =
+      unset;  // RMS roughness of each sphere surface [m] (one value of particles.roughness)
   double S_q_wall = unset;  // RMS roughness of the walls [m]          (walls.roughness)
-  double delta_1_coefficient = default_delta_1_coefficient;  // delta_1 / S_q* (paper: 0.82, fit to Eq. 14)
+  double delta_1_coefficient =
+      default_delta_1_coefficient;  // delta_1 / S_q* (paper: 0.82, fit to Eq. 14)
   double delta_2_coefficient = default_delta_2_coefficient;  // delta_2 / S_q* (paper: 1.24)
 
   // Every value with its allowed range; the message names the study key.
   void check() const {
     const auto need = [](bool ok, const std::string &key, double v, const char *range) {
-      if (!ok) throw std::invalid_argument(key + " = " + number(v) + " is outside its range " + range);
+      if (!ok)
+        throw std::invalid_argument(key + " = " + number(v) + " is outside its range " + range);
     };
     need(G_p > 0 && G_p < 1e15, "material.shear_modulus", G_p, "(0, 1e15) Pa");
     need(nu_p > -1 && nu_p < 0.5, "material.poisson_ratio", nu_p, "(-1, 0.5)");
     need(rho_p > 0 && rho_p < 1e6, "material.density", rho_p, "(0, 1e6) kg/m^3");
     need(D > 0 && D < 1e3, "particles.diameter", D, "(0, 1e3) m");
-    // S_q above D/10 is no longer a surface roughness of that sphere (and 1e154 would overflow S_q*).
+    // S_q above D/10 is no longer a surface roughness of that sphere (and 1e154 would overflow
+    // S_q*).
     need(S_q >= 0 && S_q <= 0.1 * D, "particles.roughness", S_q, "[0, D/10] m");
     need(S_q_wall >= 0 && S_q_wall <= 0.1 * D, "walls.roughness", S_q_wall, "[0, D/10] m");
-    need(delta_1_coefficient >= 0 && delta_1_coefficient < 1e3, "law.delta_1_coefficient", delta_1_coefficient, "[0, 1e3)");
-    need(delta_2_coefficient >= 0 && delta_2_coefficient < 1e3, "law.delta_2_coefficient", delta_2_coefficient, "[0, 1e3)");
+    need(delta_1_coefficient >= 0 && delta_1_coefficient < 1e3, "law.delta_1_coefficient",
+         delta_1_coefficient, "[0, 1e3)");
+    need(delta_2_coefficient >= 0 && delta_2_coefficient < 1e3, "law.delta_2_coefficient",
+         delta_2_coefficient, "[0, 1e3)");
   }
 
-  double E_p() const { return 2.0 * G_p * (1.0 + nu_p); }                   // Young's modulus [Pa]
-  double E_star() const { return effective_modulus(E_p(), nu_p, E_p(), nu_p); }  // Eq. 1, spheres and walls alike
+  double E_p() const { return 2.0 * G_p * (1.0 + nu_p); }  // Young's modulus [Pa]
+  double E_star() const {
+    return effective_modulus(E_p(), nu_p, E_p(), nu_p);
+  }  // Eq. 1, spheres and walls alike
   double R() const { return 0.5 * D; }
-  double R_star_pair() const { return effective_radius(R(), R()); }         // Eq. 1: D/4
-  double R_star_wall() const { return effective_radius(R()); }              // Eq. 1 with R_wall = infinity
+  double R_star_pair() const { return effective_radius(R(), R()); }  // Eq. 1: D/4
+  double R_star_wall() const { return effective_radius(R()); }       // Eq. 1 with R_wall = infinity
   double mass() const { return rho_p * M_PI * D * D * D / 6.0; }
   double inertia() const { return 0.4 * mass() * R() * R(); }
-  double k_T_ratio() const { return tangential_stiffness_ratio(nu_p); }     // Eq. 15
+  double k_T_ratio() const { return tangential_stiffness_ratio(nu_p); }  // Eq. 15
   // The law of sphere-sphere and sphere-wall contacts (Eqs. 3-12 with S_q* below Eq. 4).
   Stages stages_pair() const {
     return paper_stages(combined_roughness(S_q, S_q), delta_1_coefficient, delta_2_coefficient);
   }
   Stages stages_wall() const {
-    return paper_stages(combined_roughness(S_q, S_q_wall), delta_1_coefficient, delta_2_coefficient);
+    return paper_stages(combined_roughness(S_q, S_q_wall), delta_1_coefficient,
+                        delta_2_coefficient);
   }
 
   static std::string number(double v) {

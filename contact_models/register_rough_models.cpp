@@ -2,9 +2,11 @@
 // (linked into liggghts-rough, or LD_PRELOADed into the stock liggghts).
 //
 // 1. Names: `model rough`, `model rough/cavarretta`, `tangential rough` -> ids (docs/model_ids.md).
-// 2. Compiled combinations for `pair_style gran` and `fix wall/gran` (the list in supported_combinations.h).
+// 2. Compiled combinations for `pair_style gran` and `fix wall/gran` (the list in
+// supported_combinations.h).
 // 3. Every other combination that involves a rough model gets a creator that stops with an error
-//    naming the combination, instead of LIGGGHTS' generic fallback (which does not know these models).
+//    naming the combination, instead of LIGGGHTS' generic fallback (which does not know these
+//    models).
 #include "granular_styles.h"
 #include "rough_models_registry.h"
 
@@ -72,14 +74,17 @@ std::string name_of(const std::vector<Named> &table, int id) {
   return "id " + std::to_string(id);
 }
 
-bool is_rough_normal(int id) { return id == ROUGH || id == ROUGH_CAVARRETTA; }
+bool is_rough_normal(int id) {
+  return id == ROUGH || id == ROUGH_CAVARRETTA;
+}
 
 std::string describe(int64_t hash) {
-  const int m = hash & 63, t = (hash >> 6) & 63, c = (hash >> 12) & 63, r = (hash >> 18) & 63, s = (hash >> 24) & 63;
+  const int m = hash & 63, t = (hash >> 6) & 63, c = (hash >> 12) & 63, r = (hash >> 18) & 63,
+            s = (hash >> 24) & 63;
   std::ostringstream out;
-  out << "model " << name_of(normal_ids(), m) << " tangential " << name_of(tangential_ids(), t) << " cohesion "
-      << name_of(cohesion_ids(), c) << " rolling_friction " << name_of(rolling_ids(), r) << " surface "
-      << name_of(surface_ids(), s);
+  out << "model " << name_of(normal_ids(), m) << " tangential " << name_of(tangential_ids(), t)
+      << " cohesion " << name_of(cohesion_ids(), c) << " rolling_friction "
+      << name_of(rolling_ids(), r) << " surface " << name_of(surface_ids(), s);
   return out.str();
 }
 
@@ -88,7 +93,8 @@ std::string refusal_message(int64_t hash) {
   std::ostringstream msg;
   msg << "liggghts-rough: contact model combination '" << describe(hash) << "' is not available. ";
   if (t == TANGENTIAL_ROUGH && !is_rough_normal(m))
-    msg << "Tangential model 'rough' needs the tangent normal stiffness k_N = dN/d(delta), which only normal models "
+    msg << "Tangential model 'rough' needs the tangent normal stiffness k_N = dN/d(delta), which "
+           "only normal models "
            "'rough' and 'rough/cavarretta' provide (stock normal models pass a secant stiffness). ";
   msg << "Registered rough combinations: " << liggghts_rough::supported_combinations_text("; ");
   return msg.str();
@@ -104,12 +110,15 @@ template <int M, int T>
 void register_combination(PairStyles::Factory &pairs, Walls::Factory &walls) {
   typedef GranStyle<M, T, COHESION_OFF, ROLLING_OFF, SURFACE_DEFAULT> Style;
   typedef ContactModel<Style> Model;
-  pairs.addStyle("gran", Style::HASHCODE, [](LAMMPS *lmp, PairGran *parent, int64_t hash) -> PairStyles::IGranularPairStyle * {
-    return new PairStyles::Granular<Model>(lmp, parent, hash);
-  });
-  walls.addStyle("gran", Style::HASHCODE, [](LAMMPS *lmp, FixWallGran *parent, int64_t hash) -> Walls::IGranularWall * {
-    return new Walls::Granular<Model>(lmp, parent, hash);
-  });
+  pairs.addStyle(
+      "gran", Style::HASHCODE,
+      [](LAMMPS *lmp, PairGran *parent, int64_t hash) -> PairStyles::IGranularPairStyle * {
+        return new PairStyles::Granular<Model>(lmp, parent, hash);
+      });
+  walls.addStyle("gran", Style::HASHCODE,
+                 [](LAMMPS *lmp, FixWallGran *parent, int64_t hash) -> Walls::IGranularWall * {
+                   return new Walls::Granular<Model>(lmp, parent, hash);
+                 });
 }
 
 struct RegisterRoughModels {
@@ -122,7 +131,7 @@ struct RegisterRoughModels {
     PairStyles::Factory &pairs = PairStyles::Factory::instance();
     Walls::Factory &walls = Walls::Factory::instance();
     std::set<int64_t> supported;
-#define ROUGH_COMBINATION(M, T)         \
+#define ROUGH_COMBINATION(M, T)             \
   register_combination<M, T>(pairs, walls); \
   supported.insert(int64_t(GranStyle<M, T>::HASHCODE));
 #include "supported_combinations.h"
@@ -152,7 +161,7 @@ namespace liggghts_rough {
 std::string supported_combinations_text(const std::string &separator) {
   std::ostringstream out;
   bool first = true;
-#define ROUGH_COMBINATION(M, T)                                          \
+#define ROUGH_COMBINATION(M, T)                                           \
   out << (first ? "" : separator) << describe(GranStyle<M, T>::HASHCODE); \
   first = false;
 #include "supported_combinations.h"
@@ -160,6 +169,8 @@ std::string supported_combinations_text(const std::string &separator) {
   return out.str();
 }
 
-std::string model_names_text() { return "normal: rough, rough/cavarretta; tangential: rough"; }
+std::string model_names_text() {
+  return "normal: rough, rough/cavarretta; tangential: rough";
+}
 
 }  // namespace liggghts_rough

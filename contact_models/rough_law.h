@@ -1,15 +1,17 @@
-// Rough-surface normal contact law of the study in ../shared/paper ("The influence of particle surface
-// roughness on elastic stiffness and dynamic response"), in pure functions with no LIGGGHTS dependency.
+// Rough-surface normal contact law of the study in ../shared/paper ("The influence of particle
+// surface roughness on elastic stiffness and dynamic response"), in pure functions with no LIGGGHTS
+// dependency.
 //
 // Units: SI throughout (m, N, Pa, N/m, J).
 //
 // The law, Eqs. 3-12 of the paper, has three stages:
 //   asperity-dominated   N = N_T1 (delta/delta_T1)^c                    delta <  delta_T1  (Eq. 5)
-//   transitional         N = N_T2 ((delta-delta_1)/(delta_T2-delta_1))^b delta_T1 <= delta < delta_T2 (Eq. 6)
-//   hertzian (offset)    N = 4/3 E* R*^0.5 (delta-delta_1-delta_2)^1.5  delta_T2 <= delta  (Eq. 7)
+//   transitional         N = N_T2 ((delta-delta_1)/(delta_T2-delta_1))^b delta_T1 <= delta <
+//   delta_T2 (Eq. 6) hertzian (offset)    N = 4/3 E* R*^0.5 (delta-delta_1-delta_2)^1.5  delta_T2
+//   <= delta  (Eq. 7)
 //
-// Every threshold force carries the factor E* sqrt(R*) (Eqs. 3-4), and Eq. 9 divides it out again, so
-// delta_T1, delta_T2, b and c depend on the roughness and the offsets only (docs/rough_law.md).
+// Every threshold force carries the factor E* sqrt(R*) (Eqs. 3-4), and Eq. 9 divides it out again,
+// so delta_T1, delta_T2, b and c depend on the roughness and the offsets only (docs/rough_law.md).
 // `Stages` therefore holds the reduced law n = N / (E* sqrt(R*)) [m^1.5] and is built once per
 // material pair; a contact multiplies by E* sqrt(R*), which costs one sqrt as in Hertz.
 #ifndef LIGGGHTS_ROUGH_ROUGH_LAW_H
@@ -26,10 +28,14 @@ enum class Stage { none, asperity, transitional, hertzian };
 
 inline const char *stage_name(Stage s) {
   switch (s) {
-    case Stage::asperity: return "asperity";
-    case Stage::transitional: return "transitional";
-    case Stage::hertzian: return "hertzian";
-    default: return "none";
+    case Stage::asperity:
+      return "asperity";
+    case Stage::transitional:
+      return "transitional";
+    case Stage::hertzian:
+      return "hertzian";
+    default:
+      return "none";
   }
 }
 
@@ -50,19 +56,27 @@ struct Stages {
   double n_T1 = 0.0;      // N_T1 / (E* sqrt(R*)) [m^1.5] (Eq. 3)
   double n_T2 = 0.0;      // N_T2 / (E* sqrt(R*)) [m^1.5] (Eq. 4)
   bool has_asperity_stage = false;
-  bool smooth = true;     // S_q* = 0: pure Hertz (Eqs. 1-2)
+  bool smooth = true;  // S_q* = 0: pure Hertz (Eqs. 1-2)
   // Derived once so that a contact needs no division and one exp/log pair (normal_contact_scaled):
-  double log_delta_T1 = 0.0;            // ln(delta_T1)
-  double log_span = 0.0;                // ln(delta_T2 - delta_1)
-  double asperity_slope = 0.0;          // n_T1 / delta_T1 [m^0.5]
-  double transitional_slope = 0.0;      // n_T2 / (delta_T2 - delta_1) [m^0.5]
-  double asperity_series[4] = {0, 0, 0, 0};      // binomial coefficients of (1+e)^(c-1), orders 1..4
-  double transitional_series[4] = {0, 0, 0, 0};  // binomial coefficients of (1+e)^(b-1), orders 1..4
+  double log_delta_T1 = 0.0;                 // ln(delta_T1)
+  double log_span = 0.0;                     // ln(delta_T2 - delta_1)
+  double asperity_slope = 0.0;               // n_T1 / delta_T1 [m^0.5]
+  double transitional_slope = 0.0;           // n_T2 / (delta_T2 - delta_1) [m^0.5]
+  double asperity_series[4] = {0, 0, 0, 0};  // binomial coefficients of (1+e)^(c-1), orders 1..4
+  double transitional_series[4] = {0, 0, 0,
+                                   0};  // binomial coefficients of (1+e)^(b-1), orders 1..4
 };
 
 // Memo of one contact's last exact power evaluation (normal_contact_memo): four doubles, so that it
-// lives in LIGGGHTS' per-contact history as a plain array. Zero-initialised means "no reference yet".
-enum PowerMemoSlot { memo_stage = 0, memo_x_ref = 1, memo_inv_x_ref = 2, memo_p_ref = 3, memo_size = 4 };
+// lives in LIGGGHTS' per-contact history as a plain array. Zero-initialised means "no reference
+// yet".
+enum PowerMemoSlot {
+  memo_stage = 0,
+  memo_x_ref = 1,
+  memo_inv_x_ref = 2,
+  memo_p_ref = 3,
+  memo_size = 4
+};
 
 // Largest relative change of the stage variable for which the memo's series is used: the first
 // omitted term of (1+e)^m, |binom(m,5)| e^5 < 0.02 e^5 for the paper's exponents, is below 1e-16
@@ -87,7 +101,9 @@ inline double effective_radius(double R1, double R2 = std::numeric_limits<double
 }
 
 // S_q* below Eq. 4 [m].
-inline double combined_roughness(double S_q1, double S_q2) { return std::sqrt(S_q1 * S_q1 + S_q2 * S_q2); }
+inline double combined_roughness(double S_q1, double S_q2) {
+  return std::sqrt(S_q1 * S_q1 + S_q2 * S_q2);
+}
 
 // Eq. 8: Cavarretta's delta_2 from surface hardness H [Pa] and the shape length r [m].
 inline double cavarretta_delta_2(double r, double H, double E_star) {
@@ -96,10 +112,12 @@ inline double cavarretta_delta_2(double r, double H, double E_star) {
 }
 
 // Eq. 15 for one material: k_T / k_N = 2(1 - nu)/(2 - nu).
-inline double tangential_stiffness_ratio(double nu) { return 2.0 * (1.0 - nu) / (2.0 - nu); }
+inline double tangential_stiffness_ratio(double nu) {
+  return 2.0 * (1.0 - nu) / (2.0 - nu);
+}
 
-// Eq. 15 generalised to two materials as Mindlin's tangent over Hertz's tangent, 8G*/(2E*) = 4G*/E*,
-// with G* = [(2 - nu1)/G1 + (2 - nu2)/G2]^-1; for equal materials it is exactly Eq. 15
+// Eq. 15 generalised to two materials as Mindlin's tangent over Hertz's tangent, 8G*/(2E*) =
+// 4G*/E*, with G* = [(2 - nu1)/G1 + (2 - nu2)/G2]^-1; for equal materials it is exactly Eq. 15
 // (derivation in docs/rough_law.md).
 inline double tangential_stiffness_ratio(double E1, double nu1, double E2, double nu2) {
   const double G1 = E1 / (2.0 * (1.0 + nu1)), G2 = E2 / (2.0 * (1.0 + nu2));
@@ -108,13 +126,17 @@ inline double tangential_stiffness_ratio(double E1, double nu1, double E2, doubl
 }
 
 // Eq. 14: Yimsiri & Soga's a_rough / a_smooth against the roughness index alpha (Eq. 13).
-inline double yimsiri_soga_radius_ratio(double alpha) { return -2.8 / (alpha + 2.0) + 2.4; }
+inline double yimsiri_soga_radius_ratio(double alpha) {
+  return -2.8 / (alpha + 2.0) + 2.4;
+}
 
 // Builds the stages from S_q* and explicit offsets delta_1, delta_2 [m] (Eqs. 3, 4, 9-12).
 // asperity_stage = false gives the Cavarretta model (N_T1 = delta_T1 = 0, delta_1 = 0 required).
-inline Stages make_stages(double S_q_star, double delta_1, double delta_2, bool asperity_stage = true) {
+inline Stages make_stages(double S_q_star, double delta_1, double delta_2,
+                          bool asperity_stage = true) {
   if (!(S_q_star >= 0.0) || !std::isfinite(S_q_star))
-    throw std::invalid_argument("rough law: S_q* must be finite and >= 0 m, got " + std::to_string(S_q_star));
+    throw std::invalid_argument("rough law: S_q* must be finite and >= 0 m, got " +
+                                std::to_string(S_q_star));
   if (!(delta_1 >= 0.0) || !(delta_2 >= 0.0) || !std::isfinite(delta_1) || !std::isfinite(delta_2))
     throw std::invalid_argument("rough law: delta_1 and delta_2 must be finite and >= 0 m");
   if (!asperity_stage && delta_1 != 0.0)
@@ -125,8 +147,8 @@ inline Stages make_stages(double S_q_star, double delta_1, double delta_2, bool 
   s.delta_1 = delta_1;
   s.delta_2 = delta_2;
   if (S_q_star == 0.0) {
-    // Eqs. 3-4 give N_T1 = N_T2 = 0: the hertzian stage holds from first touch, offset by delta_1 + delta_2
-    // (zero for the paper's offsets, which scale with S_q*), so S_q = 0 is exactly Eq. 1.
+    // Eqs. 3-4 give N_T1 = N_T2 = 0: the hertzian stage holds from first touch, offset by delta_1 +
+    // delta_2 (zero for the paper's offsets, which scale with S_q*), so S_q = 0 is exactly Eq. 1.
     s.delta_T2 = delta_1 + delta_2;
     s.delta_T1 = s.delta_T2;
     s.smooth = (delta_1 + delta_2 == 0.0);
@@ -142,7 +164,7 @@ inline Stages make_stages(double S_q_star, double delta_1, double delta_2, bool 
     s.has_asperity_stage = true;
     s.delta_T1 = std::pow(s.n_T1 / s.n_T2, 1.0 / s.b) * (s.delta_T2 - delta_1) + delta_1;  // Eq. 10
     s.c = 100.0 * s.b * s.delta_T1 * std::pow(s.delta_T1 - delta_1, s.b - 1.0) /
-          std::pow(s.delta_T2 - delta_1, s.b);                                          // Eq. 12
+          std::pow(s.delta_T2 - delta_1, s.b);  // Eq. 12
   } else {
     s.n_T1 = 0.0;  // Cavarretta: no asperity stage, N_T1 = delta_T1 = 0
     s.delta_T1 = 0.0;
@@ -165,15 +187,19 @@ inline Stages make_stages(double S_q_star, double delta_1, double delta_2, bool 
 }
 
 // The paper's model: delta_1 = k1 S_q*, delta_2 = k2 S_q* (defaults 0.82 and 1.24).
-inline Stages paper_stages(double S_q_star, double delta_1_coefficient = default_delta_1_coefficient,
+inline Stages paper_stages(double S_q_star,
+                           double delta_1_coefficient = default_delta_1_coefficient,
                            double delta_2_coefficient = default_delta_2_coefficient) {
   if (!(delta_1_coefficient >= 0.0) || !(delta_2_coefficient >= 0.0))
     throw std::invalid_argument("rough law: offset coefficients must be >= 0");
-  return make_stages(S_q_star, delta_1_coefficient * S_q_star, delta_2_coefficient * S_q_star, true);
+  return make_stages(S_q_star, delta_1_coefficient * S_q_star, delta_2_coefficient * S_q_star,
+                     true);
 }
 
 // The Cavarretta model: delta_1 = 0, no asperity stage, delta_2 from Eq. 8 (or measured).
-inline Stages cavarretta_stages(double S_q_star, double delta_2) { return make_stages(S_q_star, 0.0, delta_2, false); }
+inline Stages cavarretta_stages(double S_q_star, double delta_2) {
+  return make_stages(S_q_star, 0.0, delta_2, false);
+}
 
 inline Stage stage_at(const Stages &s, double delta) {
   if (!(delta > 0.0)) return Stage::none;
@@ -181,9 +207,9 @@ inline Stage stage_at(const Stages &s, double delta) {
   return delta >= s.delta_T1 ? Stage::transitional : Stage::asperity;
 }
 
-// The power-law stages (Eqs. 5 and 6) written as N = scale n_T r^m with r = x / x_T: asperity x = delta,
-// transitional x = delta - delta_1. r^(m-1) = exp((m-1)(ln x - ln x_T)) needs no division and is
-// cheaper than pow; the slopes n_T / x_T are derived once in make_stages.
+// The power-law stages (Eqs. 5 and 6) written as N = scale n_T r^m with r = x / x_T: asperity x =
+// delta, transitional x = delta - delta_1. r^(m-1) = exp((m-1)(ln x - ln x_T)) needs no division
+// and is cheaper than pow; the slopes n_T / x_T are derived once in make_stages.
 inline double power_stage_variable(const Stages &s, Stage stage, double delta) {
   return stage == Stage::asperity ? delta : delta - s.delta_1;
 }
@@ -191,7 +217,8 @@ inline double power_stage_power(const Stages &s, Stage stage, double x) {  // r^
   return stage == Stage::asperity ? std::exp((s.c - 1.0) * (std::log(x) - s.log_delta_T1))
                                   : std::exp((s.b - 1.0) * (std::log(x) - s.log_span));
 }
-inline NormalContact power_stage_contact(const Stages &s, Stage stage, double scale, double x, double p) {
+inline NormalContact power_stage_contact(const Stages &s, Stage stage, double scale, double x,
+                                         double p) {
   const bool asperity = stage == Stage::asperity;
   NormalContact out;
   const double k = scale * (asperity ? s.asperity_slope : s.transitional_slope) * p;  // N / x
@@ -201,8 +228,9 @@ inline NormalContact power_stage_contact(const Stages &s, Stage stage, double sc
   return out;
 }
 
-// N(delta) and k_N = dN/d(delta) (the tangent stiffness), Eqs. 5-7, given scale = E* sqrt(R*) [N/m^1.5]
-// (so that a caller with many contacts of one R* takes the square root once) and delta [m].
+// N(delta) and k_N = dN/d(delta) (the tangent stiffness), Eqs. 5-7, given scale = E* sqrt(R*)
+// [N/m^1.5] (so that a caller with many contacts of one R* takes the square root once) and delta
+// [m].
 inline NormalContact normal_contact_scaled(const Stages &s, double scale, double delta) {
   const Stage stage = stage_at(s, delta);
   NormalContact out;
@@ -220,13 +248,16 @@ inline NormalContact normal_contact_scaled(const Stages &s, double scale, double
   return power_stage_contact(s, stage, scale, x, power_stage_power(s, stage, x));
 }
 
-// As normal_contact_scaled, but the power r^(m-1) of the asperity or transitional stage is carried from
-// the contact's previous exact evaluation by the binomial series of (1 + e)^(m-1), e = x/x_ref - 1, while
-// |e| <= memo_reach (exact to rounding, see memo_reach); otherwise it is evaluated exactly and the memo
-// re-referenced. In a wave the overlaps move by ~1e-6 of themselves, so exp/log is rarely needed.
-inline NormalContact normal_contact_memo(const Stages &s, double scale, double delta, double *memo) {
+// As normal_contact_scaled, but the power r^(m-1) of the asperity or transitional stage is carried
+// from the contact's previous exact evaluation by the binomial series of (1 + e)^(m-1), e = x/x_ref
+// - 1, while |e| <= memo_reach (exact to rounding, see memo_reach); otherwise it is evaluated
+// exactly and the memo re-referenced. In a wave the overlaps move by ~1e-6 of themselves, so
+// exp/log is rarely needed.
+inline NormalContact normal_contact_memo(const Stages &s, double scale, double delta,
+                                         double *memo) {
   const Stage stage = stage_at(s, delta);
-  if (stage != Stage::asperity && stage != Stage::transitional) return normal_contact_scaled(s, scale, delta);
+  if (stage != Stage::asperity && stage != Stage::transitional)
+    return normal_contact_scaled(s, scale, delta);
   const double x = power_stage_variable(s, stage, delta);
   const double stage_code = static_cast<double>(stage);
   const double e = x * memo[memo_inv_x_ref] - 1.0;
@@ -249,20 +280,25 @@ inline NormalContact normal_contact(const Stages &s, double E_star, double R_sta
   return normal_contact_scaled(s, E_star * std::sqrt(R_star), delta);
 }
 
-
 // Threshold forces N_T1, N_T2 [N] (Eqs. 3-4).
-inline double N_T1(const Stages &s, double E_star, double R_star) { return s.n_T1 * E_star * std::sqrt(R_star); }
-inline double N_T2(const Stages &s, double E_star, double R_star) { return s.n_T2 * E_star * std::sqrt(R_star); }
+inline double N_T1(const Stages &s, double E_star, double R_star) {
+  return s.n_T1 * E_star * std::sqrt(R_star);
+}
+inline double N_T2(const Stages &s, double E_star, double R_star) {
+  return s.n_T2 * E_star * std::sqrt(R_star);
+}
 
 // Inverse of Eqs. 5-7: the overlap delta [m] that carries normal force N [N].
 inline double overlap_at(const Stages &s, double E_star, double R_star, double N) {
   if (!(N >= 0.0) || !std::isfinite(N))
-    throw std::invalid_argument("rough law: normal force must be finite and >= 0 N, got " + std::to_string(N));
+    throw std::invalid_argument("rough law: normal force must be finite and >= 0 N, got " +
+                                std::to_string(N));
   if (N == 0.0) return 0.0;
   const double n = N / (E_star * std::sqrt(R_star));
-  if (n >= s.n_T2) return std::pow(0.75 * n, 2.0 / 3.0) + s.delta_1 + s.delta_2;          // Eq. 7
-  if (n >= s.n_T1) return s.delta_1 + (s.delta_T2 - s.delta_1) * std::pow(n / s.n_T2, 1.0 / s.b);  // Eq. 6
-  return s.delta_T1 * std::pow(n / s.n_T1, 1.0 / s.c);                                  // Eq. 5
+  if (n >= s.n_T2) return std::pow(0.75 * n, 2.0 / 3.0) + s.delta_1 + s.delta_2;  // Eq. 7
+  if (n >= s.n_T1)
+    return s.delta_1 + (s.delta_T2 - s.delta_1) * std::pow(n / s.n_T2, 1.0 / s.b);  // Eq. 6
+  return s.delta_T1 * std::pow(n / s.n_T1, 1.0 / s.c);                              // Eq. 5
 }
 
 // Elastic energy W = integral of N d(delta) from 0 [J], stage by stage (docs/rough_law.md).
@@ -277,7 +313,8 @@ inline double elastic_energy(const Stages &s, double E_star, double R_star, doub
     if (s.n_T2 == 0.0) return 0.0;
     const double span = s.delta_T2 - s.delta_1;
     return s.n_T2 * span / (s.b + 1.0) *
-           (std::pow((d - s.delta_1) / span, s.b + 1.0) - std::pow((s.delta_T1 - s.delta_1) / span, s.b + 1.0));
+           (std::pow((d - s.delta_1) / span, s.b + 1.0) -
+            std::pow((s.delta_T1 - s.delta_1) / span, s.b + 1.0));
   };
   double w;
   if (delta < s.delta_T1) {

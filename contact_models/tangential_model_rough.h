@@ -3,10 +3,10 @@
 //
 //   F_T(t+dt) = R[F_T(t)] - k_T v_t dt,   |F_T| <= mu N
 //
-// R rotates the stored force into the current contact plane (projection, magnitude kept). Storing the
-// force rather than the total displacement means a change of N (and so of k_T) changes only the
-// increments, not the force already carried; stock `history` multiplies the whole stored displacement
-// by the current stiffness, which makes F_T jump when N changes.
+// R rotates the stored force into the current contact plane (projection, magnitude kept). Storing
+// the force rather than the total displacement means a change of N (and so of k_T) changes only the
+// increments, not the force already carried; stock `history` multiplies the whole stored
+// displacement by the current stiffness, which makes F_T jump when N changes.
 //
 // k_T comes in sidata.kt from the normal model; only `rough` and `rough/cavarretta` put the tangent
 // k_T there, so other normal models are refused at registration (register_rough_models.cpp).
@@ -30,7 +30,8 @@ namespace ContactModels {
 template <>
 class TangentialModel<TANGENTIAL_ROUGH> : public TangentialModelBase {
  public:
-  TangentialModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *c) : TangentialModelBase(lmp, hsetup, c) {
+  TangentialModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *c)
+      : TangentialModelBase(lmp, hsetup, c) {
     // The stored force flips sign when i and j swap roles, hence newton flag "1".
     history_offset_ = hsetup->add_history_value("rough_tangential_force_x", "1");
     hsetup->add_history_value("rough_tangential_force_y", "1");
@@ -45,7 +46,8 @@ class TangentialModel<TANGENTIAL_ROUGH> : public TangentialModelBase {
     registry.connect("coeffFrict", coeffFrict_, "tangential_model rough");
   }
 
-  inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
+  inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces,
+                                ForceData &j_forces) {
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
     double *const F = &sidata.contact_history[history_offset_];
     const double *en = sidata.en;
@@ -57,8 +59,8 @@ class TangentialModel<TANGENTIAL_ROUGH> : public TangentialModelBase {
         for (int d = 0; d < 3; ++d) F[d] -= Fn_part * en[d];
         const double new_mag2 = F[0] * F[0] + F[1] * F[1] + F[2] * F[2];
         if (new_mag2 > 0.0) {
-          // |F_old|/|F_new| = sqrt(1 + q), q = Fn_part^2/|F_new|^2 (the squared rotation angle, ~1e-12
-          // per step in the decks); 1 + q/2 is exact to O(q^2), below rounding for q < 1e-8.
+          // |F_old|/|F_new| = sqrt(1 + q), q = Fn_part^2/|F_new|^2 (the squared rotation angle,
+          // ~1e-12 per step in the decks); 1 + q/2 is exact to O(q^2), below rounding for q < 1e-8.
           const double q = Fn_part * Fn_part / new_mag2;
           const double keep = q < 1e-8 ? 1.0 + 0.5 * q : std::sqrt(1.0 + q);
           for (int d = 0; d < 3; ++d) F[d] *= keep;

@@ -12,6 +12,8 @@ packages=(
   libgtest-dev                      # unit tests
   gnuplot-nox                       # PNG figures of the postprocessors (pngcairo)
   libeigen3-dev libspectra-dev      # sparse stiffness matrix and its largest eigenvalue (critical time step)
+  libtomlplusplus-dev               # study files and manifests (TOML)
+  libcli11-dev                      # the tools' command lines
   bsdextrautils                     # `column` for the benchmarks' tables (bench/; priority optional in Debian 12)
 )
 

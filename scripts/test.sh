@@ -5,4 +5,4 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/build.sh"
 cd "$root/build"
-ctest -j "$(nproc)" --output-on-failure -LE study "$@"
+ctest -j "$(nproc)" --output-on-failure -LE '^study$' "$@"

@@ -12,20 +12,26 @@
 #include "common/dump_reader.h"
 
 int main(int argc, char **argv) {
-  CLI::App app{"compare-dumps: the largest absolute difference of the named columns between the last frames of two\n"
-               "dumps, atom by atom (matched on id), divided by --scale. Exit 1 above --tolerance, 2 on bad input."};
+  CLI::App app{
+      "compare-dumps: the largest absolute difference of the named columns between the last frames "
+      "of two\n"
+      "dumps, atom by atom (matched on id), divided by --scale. Exit 1 above --tolerance, 2 on bad "
+      "input."};
   app.name("compare-dumps");
   std::string file_a, file_b, list;
   double scale = 1.0, tol = HUGE_VAL;
   app.add_option("--a", file_a, "first dump")->required();
   app.add_option("--b", file_b, "second dump")->required();
   app.add_option("--columns", list, "columns to compare, e.g. vx,vy,vz")->required();
-  app.add_option("--scale", scale, "divide the differences by this (e.g. the velocity amplitude)")->check(CLI::PositiveNumber);
-  app.add_option("--tolerance", tol, "fail above this (default: only report)")->check(CLI::NonNegativeNumber);
+  app.add_option("--scale", scale, "divide the differences by this (e.g. the velocity amplitude)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--tolerance", tol, "fail above this (default: only report)")
+      ->check(CLI::NonNegativeNumber);
   if (const int status = tool::parse(app, argc, argv); status >= 0) return status;
   try {
     const dump::Frame A = dump::read(file_a).back(), B = dump::read(file_b).back();
-    if (A.atoms.size() != B.atoms.size()) throw dump::FormatError("the dumps hold different numbers of atoms");
+    if (A.atoms.size() != B.atoms.size())
+      throw dump::FormatError("the dumps hold different numbers of atoms");
     std::vector<std::string> names;
     for (std::size_t p = 0; p != std::string::npos;) {
       const std::size_t q = list.find(',', p);
@@ -41,7 +47,9 @@ int main(int argc, char **argv) {
       const int ca = A.column(n), cb = B.column(n);
       for (const auto &row : A.atoms) {
         auto it = b_by_id.find(static_cast<long>(row[aid]));
-        if (it == b_by_id.end()) throw dump::FormatError("atom id " + std::to_string(long(row[aid])) + " is missing from --b");
+        if (it == b_by_id.end())
+          throw dump::FormatError("atom id " + std::to_string(long(row[aid])) +
+                                  " is missing from --b");
         worst = std::fmax(worst, std::fabs(row[ca] - (*it->second)[cb]));
       }
     }

@@ -1,8 +1,8 @@
-// critical-timestep: the critical time step of velocity Verlet for a saved state, 2 / omega_max, from the
-// highest eigenfrequency of the linearised contact network (stability/system_matrix.h; translations and
-// rotations, k_N and k_T of each contact at its current overlap, walls included), by Lanczos iteration
-// (Spectra) on the sparse mass-normalised stiffness. Compared with the simple estimates sqrt(m / k_max)
-// and the Rayleigh time. Writes one CSV row (--csv).
+// critical-timestep: the critical time step of velocity Verlet for a saved state, 2 / omega_max,
+// from the highest eigenfrequency of the linearised contact network (stability/system_matrix.h;
+// translations and rotations, k_N and k_T of each contact at its current overlap, walls included),
+// by Lanczos iteration (Spectra) on the sparse mass-normalised stiffness. Compared with the simple
+// estimates sqrt(m / k_max) and the Rayleigh time. Writes one CSV row (--csv).
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymEigsSolver.h>
 
@@ -34,7 +34,10 @@ int run(const Options &o) {
   const rough::Material m = study::material_of_state(prefix);
   const std::string source = prefix + ".manifest.toml";
   for (const auto &[flag, value] : o.checks) {
-    const double known = flag == "--S_q" ? m.S_q : flag == "--G_p" ? m.G_p : flag == "--nu_p" ? m.nu_p : m.rho_p;
+    const double known = flag == "--S_q"    ? m.S_q
+                         : flag == "--G_p"  ? m.G_p
+                         : flag == "--nu_p" ? m.nu_p
+                                            : m.rho_p;
     study::agree(flag, value, known, source);
   }
   const double G = m.G_p, nu = m.nu_p, rho = m.rho_p, E_star = m.E_star();
@@ -50,7 +53,9 @@ int run(const Options &o) {
   }
   const auto body = [&](long id) {
     auto it = index.find(id);
-    if (it == index.end()) throw std::runtime_error(prefix + ": contact names sphere " + std::to_string(id) + ", not in the atoms dump");
+    if (it == index.end())
+      throw std::runtime_error(prefix + ": contact names sphere " + std::to_string(id) +
+                               ", not in the atoms dump");
     return it->second;
   };
   std::vector<stability::Spring> springs;
@@ -61,7 +66,8 @@ int run(const Options &o) {
     s.j = body(c.b);
     const auto l = packing::branch(c, st.box);
     const double len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
-    if (!(len > 0) || !(c.delta > 0)) throw std::runtime_error(prefix + ".contacts.dump: a contact with no overlap or no length");
+    if (!(len > 0) || !(c.delta > 0))
+      throw std::runtime_error(prefix + ".contacts.dump: a contact with no overlap or no length");
     for (int k = 0; k < 3; ++k) s.n[k] = l[k] / len;
     const double Ri = bodies[s.i].radius, Rj = bodies[s.j].radius;
     s.r_i = Ri, s.r_j = Rj;
@@ -90,24 +96,34 @@ int run(const Options &o) {
   Spectra::SymEigsSolver<Spectra::SparseSymMatProd<double>> eigs(op, 1, std::min(n, 30));
   eigs.init();
   eigs.compute(Spectra::SortRule::LargestAlge, 10000, 1e-12);
-  if (eigs.info() != Spectra::CompInfo::Successful) throw std::runtime_error("the eigenvalue iteration did not converge");
+  if (eigs.info() != Spectra::CompInfo::Successful)
+    throw std::runtime_error("the eigenvalue iteration did not converge");
   const double omega_max = std::sqrt(eigs.eigenvalues()[0]);
   const double dt_crit = 2.0 / omega_max;
   double m_min = HUGE_VAL, R_min = HUGE_VAL;
   for (const auto &b : bodies) m_min = std::fmin(m_min, b.mass), R_min = std::fmin(R_min, b.radius);
   const double dt_simple = std::sqrt(m_min / k_max);
   const double dt_rayleigh = M_PI * R_min * std::sqrt(rho / G) / (0.1631 * nu + 0.8766);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("critical-timestep %s: %zu spheres, %zu contacts (%zu wall), %d DOF\n", prefix.c_str(), bodies.size(), springs.size(), st.walls.size(), n);
-  std::printf("  omega_max %.6g rad/s (f_max %.6g Hz): critical time step of velocity Verlet 2/omega_max = %.6g s\n", omega_max,
-              omega_max / (2 * M_PI), dt_crit);
-  std::printf("  sqrt(m/k_max) = %.6g s (%.3f x critical), Rayleigh time = %.6g s (%.3f x critical); %.2f s\n", dt_simple, dt_simple / dt_crit,
-              dt_rayleigh, dt_rayleigh / dt_crit, seconds);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("critical-timestep %s: %zu spheres, %zu contacts (%zu wall), %d DOF\n",
+              prefix.c_str(), bodies.size(), springs.size(), st.walls.size(), n);
+  std::printf(
+      "  omega_max %.6g rad/s (f_max %.6g Hz): critical time step of velocity Verlet 2/omega_max = "
+      "%.6g s\n",
+      omega_max, omega_max / (2 * M_PI), dt_crit);
+  std::printf(
+      "  sqrt(m/k_max) = %.6g s (%.3f x critical), Rayleigh time = %.6g s (%.3f x critical); %.2f "
+      "s\n",
+      dt_simple, dt_simple / dt_crit, dt_rayleigh, dt_rayleigh / dt_crit, seconds);
   if (!o.csv.empty()) {
     FILE *f = std::fopen(o.csv.c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + o.csv);
-    std::fprintf(f, "state,spheres,contacts,dof,omega_max,dt_critical,dt_sqrt_m_over_k,dt_rayleigh,seconds\n%s,%zu,%zu,%d,%.9g,%.9g,%.9g,%.9g,%.3f\n",
-                 prefix.c_str(), bodies.size(), springs.size(), n, omega_max, dt_crit, dt_simple, dt_rayleigh, seconds);
+    std::fprintf(f,
+                 "state,spheres,contacts,dof,omega_max,dt_critical,dt_sqrt_m_over_k,dt_rayleigh,"
+                 "seconds\n%s,%zu,%zu,%d,%.9g,%.9g,%.9g,%.9g,%.3f\n",
+                 prefix.c_str(), bodies.size(), springs.size(), n, omega_max, dt_crit, dt_simple,
+                 dt_rayleigh, seconds);
     std::fclose(f);
   }
   return 0;
@@ -116,15 +132,22 @@ int run(const Options &o) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"critical-timestep: highest eigenfrequency of a saved state's contact network (6 DOF per sphere, walls\n"
-               "included) and the critical time step 2/omega_max of velocity Verlet, beside sqrt(m/k_max) and the\n"
-               "Rayleigh time. Material and S_q of spheres and walls: the state's manifest."};
+  CLI::App app{
+      "critical-timestep: highest eigenfrequency of a saved state's contact network (6 DOF per "
+      "sphere, walls\n"
+      "included) and the critical time step 2/omega_max of velocity Verlet, beside sqrt(m/k_max) "
+      "and the\n"
+      "Rayleigh time. Material and S_q of spheres and walls: the state's manifest."};
   app.name("critical-timestep");
   Options o;
   app.add_option("--state", o.state, "prefix of the saved state")->required();
   app.add_option("--csv", o.csv, "write the figures as one CSV row");
-  app.add_option("--tangential-ratio", o.tangential_ratio, "k_T / k_N (default: Eq. 15 of the material)")->check(CLI::Range(0.0, 10.0));
+  app.add_option("--tangential-ratio", o.tangential_ratio,
+                 "k_T / k_N (default: Eq. 15 of the material)")
+      ->check(CLI::Range(0.0, 10.0));
   for (const char *flag : {"--S_q", "--G_p", "--nu_p", "--rho_p"})
-    app.add_option_function<double>(flag, [&o, flag](double v) { o.checks.emplace_back(flag, v); }, "checked against the state's manifest");
+    app.add_option_function<double>(
+        flag, [&o, flag](double v) { o.checks.emplace_back(flag, v); },
+        "checked against the state's manifest");
   return tool::run(app, argc, argv, [&] { return run(o); });
 }

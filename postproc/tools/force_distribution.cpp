@@ -1,6 +1,7 @@
-// force-distribution: cumulative distribution of the contact normal forces of saved states with N_T1
-// (Eq. 3) marked for the roughnesses given (paper Fig. 9), and the fraction of contacts above N_T1.
-// Reads PREFIX.forces.csv (written by packing-state). Writes OUT.csv, OUT.fractions.csv and OUT.png.
+// force-distribution: cumulative distribution of the contact normal forces of saved states with
+// N_T1 (Eq. 3) marked for the roughnesses given (paper Fig. 9), and the fraction of contacts above
+// N_T1. Reads PREFIX.forces.csv (written by packing-state). Writes OUT.csv, OUT.fractions.csv and
+// OUT.png.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -39,7 +40,8 @@ int run(const Options &o) {
   for (const auto &s : split(o.S_q, ' ')) {
     char *end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (*end != '\0' || !(v >= 0) || !std::isfinite(v)) throw tool::UsageError("--S_q: '" + s + "' is not a roughness >= 0 m");
+    if (*end != '\0' || !(v >= 0) || !std::isfinite(v))
+      throw tool::UsageError("--S_q: '" + s + "' is not a roughness >= 0 m");
     if (v > 0) roughness.push_back(v);  // smooth contacts have no N_T1
   }
   const std::string out = o.out;
@@ -65,15 +67,20 @@ int run(const Options &o) {
     std::sort(N.begin(), N.end());
     double mean = 0;
     for (double x : N) mean += x / N.size();
-    for (std::size_t i = 0; i < N.size(); ++i) std::fprintf(f, "%s,%.9g,%.9g\n", labels[s].c_str(), N[i], (i + 1.0) / N.size());
+    for (std::size_t i = 0; i < N.size(); ++i)
+      std::fprintf(f, "%s,%.9g,%.9g\n", labels[s].c_str(), N[i], (i + 1.0) / N.size());
     // the figure reads each state's rows from OUT.csv
-    plots += std::string(plots.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") + " using 2:(strcol(1) eq " + plot::quoted(labels[s]) +
+    plots += std::string(plots.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") +
+             " using 2:(strcol(1) eq " + plot::quoted(labels[s]) +
              " ? $3 : NaN) with steps lw 2 title " + plot::quoted(labels[s]);
     for (std::size_t k = 0; k < roughness.size(); ++k) {
-      const double above = static_cast<double>(N.end() - std::upper_bound(N.begin(), N.end(), N_T1[k])) / N.size();
-      std::fprintf(g, "%s,%zu,%.9g,%.9g,%.9g,%.9g\n", labels[s].c_str(), N.size(), mean, roughness[k], N_T1[k], above);
-      std::printf("%s: %zu contacts, mean N %.4g N; S_q %.3g m: N_T1 %.4g N, %.2f %% of contacts above\n", labels[s].c_str(), N.size(), mean,
-                  roughness[k], N_T1[k], 100 * above);
+      const double above =
+          static_cast<double>(N.end() - std::upper_bound(N.begin(), N.end(), N_T1[k])) / N.size();
+      std::fprintf(g, "%s,%zu,%.9g,%.9g,%.9g,%.9g\n", labels[s].c_str(), N.size(), mean,
+                   roughness[k], N_T1[k], above);
+      std::printf(
+          "%s: %zu contacts, mean N %.4g N; S_q %.3g m: N_T1 %.4g N, %.2f %% of contacts above\n",
+          labels[s].c_str(), N.size(), mean, roughness[k], N_T1[k], 100 * above);
     }
   }
   std::fclose(f);
@@ -81,27 +88,38 @@ int run(const Options &o) {
   std::string marks;
   for (std::size_t k = 0; k < roughness.size(); ++k) {
     char b[300];
-    std::snprintf(b, sizeof b, "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lw 2 lc rgb 'red'\nset label 'N_{T1}, S_q = %.2g {/Symbol m}m' at %.9g, graph %.2f offset 0.5,0 tc rgb 'red'\n",
-                  N_T1[k], N_T1[k], 1e6 * roughness[k], N_T1[k], 0.15 + 0.1 * k);
+    std::snprintf(
+        b, sizeof b,
+        "set arrow from %.9g, graph 0 to %.9g, graph 1 nohead dt 2 lw 2 lc rgb 'red'\nset label "
+        "'N_{T1}, S_q = %.2g {/Symbol m}m' at %.9g, graph %.2f offset 0.5,0 tc rgb 'red'\n",
+        N_T1[k], N_T1[k], 1e6 * roughness[k], N_T1[k], 0.15 + 0.1 * k);
     marks += b;
   }
   if (!o.no_plot)
-    plot::png(out + ".png", "set logscale x\nset xlabel 'contact normal force N [N]'\nset ylabel 'cumulative fraction'\n"
-                            "set title 'Contact normal forces (paper Fig. 9)'\nset key bottom right\n" + marks + plots);
+    plot::png(out + ".png",
+              "set logscale x\nset xlabel 'contact normal force N [N]'\nset ylabel 'cumulative "
+              "fraction'\n"
+              "set title 'Contact normal forces (paper Fig. 9)'\nset key bottom right\n" +
+                  marks + plots);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"force-distribution: cumulative distribution of N (PREFIX.forces.csv) per state, N_T1 (Eq. 3) of\n"
-               "sphere-sphere contacts for each S_q > 0 (material of the first state's manifest), and the fraction of\n"
-               "contacts with N > N_T1 (paper Fig. 9)"};
+  CLI::App app{
+      "force-distribution: cumulative distribution of N (PREFIX.forces.csv) per state, N_T1 (Eq. "
+      "3) of\n"
+      "sphere-sphere contacts for each S_q > 0 (material of the first state's manifest), and the "
+      "fraction of\n"
+      "contacts with N > N_T1 (paper Fig. 9)"};
   app.name("force-distribution");
   Options o;
   app.add_option("--states", o.states, "state prefixes, comma-separated")->required();
-  app.add_option("--labels", o.labels, "one label per state, comma-separated (default: the prefixes)");
-  app.add_option("--S_q", o.S_q, "roughness values whose N_T1 is marked [m], space-separated (0 is skipped)");
+  app.add_option("--labels", o.labels,
+                 "one label per state, comma-separated (default: the prefixes)");
+  app.add_option("--S_q", o.S_q,
+                 "roughness values whose N_T1 is marked [m], space-separated (0 is skipped)");
   app.add_option("--out", o.out, "output prefix");
   app.add_flag("--no-plot", o.no_plot, "no PNG figure");
   return tool::run(app, argc, argv, [&] { return run(o); });

@@ -1,8 +1,9 @@
-// g0-table: G0 = rho_d V_S^2 (rho_d = rho_p / (1 + e)) against sigma' per packing and S_q (paper Fig. 8,
-// Tables 1-2), the local exponent n = d ln G0 / d ln sigma' between successive stresses, a power-law fit
-// G0 = a sigma'^n per packing and S_q, and the analytical model beside the DEM values (wave/analytic.h:
-// FCC layer chain in the long-wave limit; random packings after Yimsiri & Soga 2000 with the state's e
-// and C_N). Input: the study's results CSV (scripts/study.sh). Writes OUT.csv, OUT.fits.csv, OUT.md, OUT.png.
+// g0-table: G0 = rho_d V_S^2 (rho_d = rho_p / (1 + e)) against sigma' per packing and S_q (paper
+// Fig. 8, Tables 1-2), the local exponent n = d ln G0 / d ln sigma' between successive stresses, a
+// power-law fit G0 = a sigma'^n per packing and S_q, and the analytical model beside the DEM values
+// (wave/analytic.h: FCC layer chain in the long-wave limit; random packings after Yimsiri & Soga
+// 2000 with the state's e and C_N). Input: the study's results CSV (scripts/study.sh). Writes
+// OUT.csv, OUT.fits.csv, OUT.md, OUT.png.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +34,9 @@ struct Row {
   double G0 = NAN, G0_analytic = NAN, V_analytic = NAN, n_local = NAN;
 };
 
-double optional(const csv::Table &t, std::size_t i, const std::string &c) { return t.text(i, c).empty() ? NAN : t.number(i, c); }
+double optional(const csv::Table &t, std::size_t i, const std::string &c) {
+  return t.text(i, c).empty() ? NAN : t.number(i, c);
+}
 
 std::string cell(double v, const char *fmt = "%.6g") {
   if (!std::isfinite(v)) return "";
@@ -45,7 +48,10 @@ std::string cell(double v, const char *fmt = "%.6g") {
 int run(const Options &o) {
   const std::string results = o.results;
   const std::string beside = std::filesystem::path(results).parent_path().string() + "/study.toml";
-  const study::Study study_file = study::read_study(!o.study.empty() ? o.study : std::filesystem::exists(beside) ? beside : study::paper_study());
+  const study::Study study_file =
+      study::read_study(!o.study.empty()                  ? o.study
+                        : std::filesystem::exists(beside) ? beside
+                                                          : study::paper_study());
   const csv::Table t(results);
   const std::string out = o.out;
   std::vector<Row> rows;
@@ -53,7 +59,8 @@ int run(const Options &o) {
     Row r;
     r.packing = t.text(i, "packing");
     if (r.packing != "fcc" && r.packing != "rdp" && r.packing != "rlp")
-      throw std::runtime_error("row " + std::to_string(i + 1) + ": unknown packing '" + r.packing + "' (fcc, rdp or rlp)");
+      throw std::runtime_error("row " + std::to_string(i + 1) + ": unknown packing '" + r.packing +
+                               "' (fcc, rdp or rlp)");
     r.S_q = t.number(i, "S_q");
     r.sigma = t.number(i, "sigma");
     r.layers = static_cast<int>(t.number(i, "layers"));
@@ -76,7 +83,9 @@ int run(const Options &o) {
     }
     rows.push_back(r);
   }
-  std::sort(rows.begin(), rows.end(), [](const Row &x, const Row &y) { return std::tie(x.packing, x.S_q, x.sigma) < std::tie(y.packing, y.S_q, y.sigma); });
+  std::sort(rows.begin(), rows.end(), [](const Row &x, const Row &y) {
+    return std::tie(x.packing, x.S_q, x.sigma) < std::tie(y.packing, y.S_q, y.sigma);
+  });
   // local exponent and fit per packing and roughness
   std::map<std::pair<std::string, double>, std::vector<Row *>> groups;
   for (auto &r : rows) groups[{r.packing, r.S_q}].push_back(&r);
@@ -85,7 +94,8 @@ int run(const Options &o) {
   std::fprintf(fits, "packing,S_q,points,n_fit,a_fit,n_fit_analytic\n");
   FILE *fits_md = std::fopen((out + ".fits.md").c_str(), "w");
   if (!fits_md) throw std::runtime_error("cannot write " + out + ".fits.md");
-  std::fprintf(fits_md, "| packing | S_q [m] | points | n (DEM) | n (analytic) |\n|---|---|---|---|---|\n");
+  std::fprintf(fits_md,
+               "| packing | S_q [m] | points | n (DEM) | n (analytic) |\n|---|---|---|---|---|\n");
   std::string plots;
   int style = 1;
   for (auto &g : groups) {
@@ -110,12 +120,18 @@ int run(const Options &o) {
     double n = NAN, a0 = NAN, na = NAN, aa = NAN;
     const int c = fit(false, n, a0);
     fit(true, na, aa);
-    std::fprintf(fits, "%s,%.6g,%d,%s,%s,%s\n", g.first.first.c_str(), g.first.second, c, cell(n, "%.4f").c_str(), cell(a0).c_str(), cell(na, "%.4f").c_str());
-    std::fprintf(fits_md, "| %s | %.6g | %d | %s | %s |\n", g.first.first.c_str(), g.first.second, c, cell(n, "%.4f").c_str(), cell(na, "%.4f").c_str());
-    // the figure reads this group's rows from OUT.csv (x: sigma' in kPa, y: G0 and its analytic value in MPa)
-    const std::string pick = "(strcol(1) eq '" + g.first.first + "' && strcol(2) eq '" + cell(g.first.second) + "' ? $";
-    plots += std::string(plots.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") + " using ($3/1e3):" + pick + "11 : NaN) with linespoints lw 2 pt 7 lc " +
-             std::to_string(style) + " title '" + g.first.first + " S_q=" + cell(1e6 * g.first.second) + " um DEM', '' using ($3/1e3):" + pick +
+    std::fprintf(fits, "%s,%.6g,%d,%s,%s,%s\n", g.first.first.c_str(), g.first.second, c,
+                 cell(n, "%.4f").c_str(), cell(a0).c_str(), cell(na, "%.4f").c_str());
+    std::fprintf(fits_md, "| %s | %.6g | %d | %s | %s |\n", g.first.first.c_str(), g.first.second,
+                 c, cell(n, "%.4f").c_str(), cell(na, "%.4f").c_str());
+    // the figure reads this group's rows from OUT.csv (x: sigma' in kPa, y: G0 and its analytic
+    // value in MPa)
+    const std::string pick =
+        "(strcol(1) eq '" + g.first.first + "' && strcol(2) eq '" + cell(g.first.second) + "' ? $";
+    plots += std::string(plots.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") +
+             " using ($3/1e3):" + pick + "11 : NaN) with linespoints lw 2 pt 7 lc " +
+             std::to_string(style) + " title '" + g.first.first +
+             " S_q=" + cell(1e6 * g.first.second) + " um DEM', '' using ($3/1e3):" + pick +
              "12 : NaN) with lines dt 2 lc " + std::to_string(style) + " title 'analytic'";
     ++style;
   }
@@ -124,8 +140,13 @@ int run(const Options &o) {
   FILE *f = std::fopen((out + ".csv").c_str(), "w");
   FILE *md = std::fopen((out + ".md").c_str(), "w");
   if (!f || !md) throw std::runtime_error("cannot write " + out + ".csv");
-  std::fprintf(f, "packing,S_q,sigma,void_ratio,C_N,V_pp,V_dl,V_xc,spread,V_analytic,G0_MPa,G0_analytic_MPa,G0_ratio_analytic_over_dem,n_local,cutoff_kHz\n");
-  std::fprintf(md, "| packing | S_q [um] | sigma' [MPa] | e | C_N | V_S,P-P [m/s] | V_S,dL/dt [m/s] | V_S,xc [m/s] | spread [%%] | V_S analytic [m/s] | G0 [MPa] | G0 analytic [MPa] | n (local) | cut-off [kHz] |\n");
+  std::fprintf(f,
+               "packing,S_q,sigma,void_ratio,C_N,V_pp,V_dl,V_xc,spread,V_analytic,G0_MPa,G0_"
+               "analytic_MPa,G0_ratio_analytic_over_dem,n_local,cutoff_kHz\n");
+  std::fprintf(md,
+               "| packing | S_q [um] | sigma' [MPa] | e | C_N | V_S,P-P [m/s] | V_S,dL/dt [m/s] | "
+               "V_S,xc [m/s] | spread [%%] | V_S analytic [m/s] | G0 [MPa] | G0 analytic [MPa] | n "
+               "(local) | cut-off [kHz] |\n");
   std::fprintf(md, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto &r : rows) {
     std::vector<double> vs;
@@ -135,35 +156,52 @@ int run(const Options &o) {
     if (vs.size() >= 2) {
       double mean = 0;
       for (double x : vs) mean += x / vs.size();
-      spread = (*std::max_element(vs.begin(), vs.end()) - *std::min_element(vs.begin(), vs.end())) / mean;
+      spread = (*std::max_element(vs.begin(), vs.end()) - *std::min_element(vs.begin(), vs.end())) /
+               mean;
     }
-    std::fprintf(f, "%s,%.6g,%.6g,%.6g,%.6g,%s,%s,%s,%s,%.6g,%s,%.6g,%s,%s,%s\n", r.packing.c_str(), r.S_q, r.sigma, r.e, r.C_N, cell(r.V_pp).c_str(),
-                 cell(r.V_dl).c_str(), cell(r.V_xc).c_str(), cell(spread).c_str(), r.V_analytic, cell(1e-6 * r.G0).c_str(), 1e-6 * r.G0_analytic,
-                 cell(r.G0_analytic / r.G0).c_str(), cell(r.n_local, "%.4f").c_str(), cell(1e-3 * r.cutoff).c_str());
-    std::fprintf(md, "| %s | %.2g | %.3g | %.4f | %.3f | %s | %s | %s | %s | %.1f | %s | %.1f | %s | %s |\n", r.packing.c_str(), 1e6 * r.S_q, 1e-6 * r.sigma, r.e,
-                 r.C_N, cell(r.V_pp, "%.1f").c_str(), cell(r.V_dl, "%.1f").c_str(), cell(r.V_xc, "%.1f").c_str(), cell(100 * spread, "%.2f").c_str(),
-                 r.V_analytic, cell(1e-6 * r.G0, "%.1f").c_str(), 1e-6 * r.G0_analytic, cell(r.n_local, "%.3f").c_str(), cell(1e-3 * r.cutoff, "%.1f").c_str());
+    std::fprintf(f, "%s,%.6g,%.6g,%.6g,%.6g,%s,%s,%s,%s,%.6g,%s,%.6g,%s,%s,%s\n", r.packing.c_str(),
+                 r.S_q, r.sigma, r.e, r.C_N, cell(r.V_pp).c_str(), cell(r.V_dl).c_str(),
+                 cell(r.V_xc).c_str(), cell(spread).c_str(), r.V_analytic,
+                 cell(1e-6 * r.G0).c_str(), 1e-6 * r.G0_analytic,
+                 cell(r.G0_analytic / r.G0).c_str(), cell(r.n_local, "%.4f").c_str(),
+                 cell(1e-3 * r.cutoff).c_str());
+    std::fprintf(
+        md, "| %s | %.2g | %.3g | %.4f | %.3f | %s | %s | %s | %s | %.1f | %s | %.1f | %s | %s |\n",
+        r.packing.c_str(), 1e6 * r.S_q, 1e-6 * r.sigma, r.e, r.C_N, cell(r.V_pp, "%.1f").c_str(),
+        cell(r.V_dl, "%.1f").c_str(), cell(r.V_xc, "%.1f").c_str(),
+        cell(100 * spread, "%.2f").c_str(), r.V_analytic, cell(1e-6 * r.G0, "%.1f").c_str(),
+        1e-6 * r.G0_analytic, cell(r.n_local, "%.3f").c_str(),
+        cell(1e-3 * r.cutoff, "%.1f").c_str());
   }
   std::fclose(f);
   std::fclose(md);
   if (!o.no_plot)
-    plot::png(out + ".png", "set logscale xy\nset xlabel \"mean confining stress sigma' [kPa]\"\nset ylabel 'G_0 [MPa]'\n"
-                            "set title 'G_0 against confining stress (paper Fig. 8; DEM: V_{S,P-P}; dashed: analytical model)'\nset key top left\n" + plots,
+    plot::png(out + ".png",
+              "set logscale xy\nset xlabel \"mean confining stress sigma' [kPa]\"\nset ylabel 'G_0 "
+              "[MPa]'\n"
+              "set title 'G_0 against confining stress (paper Fig. 8; DEM: V_{S,P-P}; dashed: "
+              "analytical model)'\nset key top left\n" +
+                  plots,
               900, 700);
-  std::printf("g0-table: %zu rows, %zu packing/roughness groups: %s.csv, %s.fits.csv, %s.md\n", rows.size(), groups.size(), out.c_str(), out.c_str(), out.c_str());
+  std::printf("g0-table: %zu rows, %zu packing/roughness groups: %s.csv, %s.fits.csv, %s.md\n",
+              rows.size(), groups.size(), out.c_str(), out.c_str(), out.c_str());
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"g0-table: G0 = rho_d V_S^2 against sigma' per packing and S_q, the local exponent n, power-law fits and\n"
-               "the analytical model (paper Fig. 8, Tables 1-2). FILE: CSV with columns packing,S_q,sigma,layers,\n"
-               "void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz (empty cell: no answer)."};
+  CLI::App app{
+      "g0-table: G0 = rho_d V_S^2 against sigma' per packing and S_q, the local exponent n, "
+      "power-law fits and\n"
+      "the analytical model (paper Fig. 8, Tables 1-2). FILE: CSV with columns "
+      "packing,S_q,sigma,layers,\n"
+      "void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz (empty cell: no answer)."};
   app.name("g0-table");
   Options o;
   app.add_option("--results", o.results, "the study's results.csv")->required();
-  app.add_option("--study", o.study, "the material (default: the study.toml beside FILE, else the paper's)");
+  app.add_option("--study", o.study,
+                 "the material (default: the study.toml beside FILE, else the paper's)");
   app.add_option("--out", o.out, "output prefix");
   app.add_flag("--no-plot", o.no_plot, "no PNG figure");
   return tool::run(app, argc, argv, [&] { return run(o); });

@@ -1,7 +1,8 @@
-// state-table: the saved states of a folder (PREFIX.summary.csv of packing-state, PREFIX.manifest.toml)
-// as one CSV and a Markdown table like the paper's Tables 1-2: void ratio e and mean coordination number
-// C_N (rattlers included, and without them) against sigma' and S_q, with the 12-contact fraction and the
-// unbalanced-force ratio. Writes DIR/states.csv and DIR/states.md and prints the table.
+// state-table: the saved states of a folder (PREFIX.summary.csv of packing-state,
+// PREFIX.manifest.toml) as one CSV and a Markdown table like the paper's Tables 1-2: void ratio e
+// and mean coordination number C_N (rattlers included, and without them) against sigma' and S_q,
+// with the 12-contact fraction and the unbalanced-force ratio. Writes DIR/states.csv and
+// DIR/states.md and prints the table.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -20,7 +21,10 @@ int main(int argc, char **argv) {
   CLI::App app{"state-table: the saved states of a folder as a table like the paper's Tables 1-2"};
   app.name("state-table");
   std::string dir;
-  app.add_option("dir", dir, "folder of saved states (PREFIX.summary.csv with PREFIX.manifest.toml)")->required()->check(CLI::ExistingDirectory);
+  app.add_option("dir", dir,
+                 "folder of saved states (PREFIX.summary.csv with PREFIX.manifest.toml)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   return tool::run(app, argc, argv, [&] {
     struct Row {
       std::string packing;
@@ -32,10 +36,12 @@ int main(int argc, char **argv) {
     std::vector<fs::path> files;
     for (const auto &entry : fs::directory_iterator(dir)) {
       const std::string name = entry.path().filename().string();
-      if (name.size() > 12 && name.compare(name.size() - 12, 12, ".summary.csv") == 0) files.push_back(entry.path());
+      if (name.size() > 12 && name.compare(name.size() - 12, 12, ".summary.csv") == 0)
+        files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
-    if (files.empty()) throw std::runtime_error(dir + ": no *.summary.csv (a folder of saved states?)");
+    if (files.empty())
+      throw std::runtime_error(dir + ": no *.summary.csv (a folder of saved states?)");
     for (const auto &f : files) {
       const std::string prefix = f.string().substr(0, f.string().size() - 12);
       const toml::table manifest = study::read_manifest(prefix);
@@ -44,7 +50,8 @@ int main(int argc, char **argv) {
       r.packing = manifest["sample"]["packing"].value_or<std::string>("?");
       r.S_q = manifest["particles"]["roughness"].value_or(0.0);
       r.sigma = manifest["stress"]["mean"].value_or(0.0);
-      r.mean_stress = (t.number(0, "sigma_xx") + t.number(0, "sigma_yy") + t.number(0, "sigma_zz")) / 3;
+      r.mean_stress =
+          (t.number(0, "sigma_xx") + t.number(0, "sigma_yy") + t.number(0, "sigma_zz")) / 3;
       r.e = t.number(0, "void_ratio");
       r.C_N = t.number(0, "C_N");
       r.C_N_free = t.number(0, "C_N_without_rattlers");
@@ -55,16 +62,22 @@ int main(int argc, char **argv) {
       std::getline(in, r.csv_line);
       rows.push_back(r);
     }
-    std::sort(rows.begin(), rows.end(), [](const Row &a, const Row &b) { return std::tie(a.packing, a.S_q, a.sigma) < std::tie(b.packing, b.S_q, b.sigma); });
+    std::sort(rows.begin(), rows.end(), [](const Row &a, const Row &b) {
+      return std::tie(a.packing, a.S_q, a.sigma) < std::tie(b.packing, b.S_q, b.sigma);
+    });
     std::ofstream csv(dir + "/states.csv"), md(dir + "/states.md");
     csv << rows.front().csv_header << "\n";
     for (const auto &r : rows) csv << r.csv_line << "\n";
-    std::string table = "| packing | S_q [m] | sigma' [Pa] | mean stress [Pa] | e | C_N | C_N (no rattlers) | 12 contacts [%] | unbalanced |\n"
-                        "|---|---|---|---|---|---|---|---|---|\n";
+    std::string table =
+        "| packing | S_q [m] | sigma' [Pa] | mean stress [Pa] | e | C_N | C_N (no rattlers) | 12 "
+        "contacts [%] | unbalanced |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
     for (const auto &r : rows) {
       char line[300];
-      std::snprintf(line, sizeof line, "| %s | %s | %s | %.0f | %.4f | %.3f | %.3f | %.2f | %.3g |\n", r.packing.c_str(), study::readable(r.S_q).c_str(),
-                    study::readable(r.sigma).c_str(), r.mean_stress, r.e, r.C_N, r.C_N_free, 100 * r.f12, r.unbalanced);
+      std::snprintf(
+          line, sizeof line, "| %s | %s | %s | %.0f | %.4f | %.3f | %.3f | %.2f | %.3g |\n",
+          r.packing.c_str(), study::readable(r.S_q).c_str(), study::readable(r.sigma).c_str(),
+          r.mean_stress, r.e, r.C_N, r.C_N_free, 100 * r.f12, r.unbalanced);
       table += line;
     }
     md << table;

@@ -1,7 +1,7 @@
-// study-plan: the planner of liggghts-rough. Reads and checks study files, writes the LIGGGHTS include
-// files the decks take their numbers from, writes the manifest of every state and wave it plans, and
-// decides whether a finished result can be kept (study/manifest.h). The drivers in scripts/ call it;
-// they do no arithmetic of their own.
+// study-plan: the planner of liggghts-rough. Reads and checks study files, writes the LIGGGHTS
+// include files the decks take their numbers from, writes the manifest of every state and wave it
+// plans, and decides whether a finished result can be kept (study/manifest.h). The drivers in
+// scripts/ call it; they do no arithmetic of their own.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -39,7 +39,8 @@ std::vector<double> numbers_of(const std::string &list, const std::string &optio
   for (std::string w; words >> w;) {
     char *end = nullptr;
     const double v = std::strtod(w.c_str(), &end);
-    if (end == w.c_str() || *end != '\0' || !std::isfinite(v)) throw study::Error("option " + option + ": '" + w + "' is not a finite number");
+    if (end == w.c_str() || *end != '\0' || !std::isfinite(v))
+      throw study::Error("option " + option + ": '" + w + "' is not a finite number");
     out.push_back(v);
   }
   return out;
@@ -51,14 +52,19 @@ std::string shell_quote(const std::string &s) {
   return out + "'";
 }
 
-// --- LIGGGHTS include files -------------------------------------------------------------------------
+// --- LIGGGHTS include files
+// -------------------------------------------------------------------------
 class Include {
  public:
-  explicit Include(const std::string &title) { text_ << "# " << title << "\n# Written by study-plan (liggghts-rough " << LIGGGHTS_ROUGH_VERSION << "); do not edit.\n"; }
+  explicit Include(const std::string &title) {
+    text_ << "# " << title << "\n# Written by study-plan (liggghts-rough " << LIGGGHTS_ROUGH_VERSION
+          << "); do not edit.\n";
+  }
   void number(const std::string &name, double v, const std::string &comment) {
     text_ << "variable " << pad(name) << " index " << exact_number(v) << "   # " << comment << "\n";
   }
-  // equal-style: LIGGGHTS substitutes it rounded to 15 digits (as the lattice deck has always read it)
+  // equal-style: LIGGGHTS substitutes it rounded to 15 digits (as the lattice deck has always read
+  // it)
   void formula(const std::string &name, double v, const std::string &comment) {
     text_ << "variable " << pad(name) << " equal " << exact_number(v) << "   # " << comment << "\n";
   }
@@ -93,8 +99,10 @@ class Include {
   std::ostringstream text_;
 };
 
-// --- manifests of the inputs ------------------------------------------------------------------------
-toml::table state_inputs(const std::string &made_by, const std::string &study_path, const rough::Material &m, double mu, const toml::table &sample,
+// --- manifests of the inputs
+// ------------------------------------------------------------------------
+toml::table state_inputs(const std::string &made_by, const std::string &study_path,
+                         const rough::Material &m, double mu, const toml::table &sample,
                          double sigma) {
   toml::table t;
   toml::table head = study::header("state", made_by);
@@ -120,10 +128,11 @@ int print_decision(study::Decision d) {
   return 0;
 }
 
-// --- subcommands --------------------------------------------------------------------------------------
+// --- subcommands
+// --------------------------------------------------------------------------------------
 
-// check: the study file alone, or with --out the study folder it will fill (refused when it holds another
-// study or files that are not a study's). Legacy flags of scripts/study.sh override keys.
+// check: the study file alone, or with --out the study folder it will fill (refused when it holds
+// another study or files that are not a study's). Legacy flags of scripts/study.sh override keys.
 struct CheckOptions {
   std::string study, out, packings, roughness, stresses, dt, vtk_dt;
   int layers_z = 0;
@@ -147,8 +156,10 @@ toml::table effective_study(const CheckOptions &o) {
     for (double x : v) a.push_back(x);
     return a;
   };
-  if (!o.roughness.empty()) set_array("particles", "roughness", number_array(numbers_of(o.roughness, "--S_q")));
-  if (!o.stresses.empty()) set_array("stress", "mean", number_array(numbers_of(o.stresses, "--sigma")));
+  if (!o.roughness.empty())
+    set_array("particles", "roughness", number_array(numbers_of(o.roughness, "--S_q")));
+  if (!o.stresses.empty())
+    set_array("stress", "mean", number_array(numbers_of(o.stresses, "--sigma")));
   if (o.layers_z > 0) {
     toml::array layers;
     if (const toml::array *old = t["samples"]["fcc_layers"].as_array(); old && old->size() == 3) {
@@ -165,8 +176,10 @@ toml::table effective_study(const CheckOptions &o) {
   const auto set_auto_or = [&](const char *key, const std::string &v) {
     if (v.empty()) return;
     if (!t["wave"].as_table()) t.insert("wave", toml::table{});
-    if (v == "auto") t["wave"].as_table()->insert_or_assign(key, "auto");
-    else t["wave"].as_table()->insert_or_assign(key, numbers_of(v, key).at(0));
+    if (v == "auto")
+      t["wave"].as_table()->insert_or_assign(key, "auto");
+    else
+      t["wave"].as_table()->insert_or_assign(key, numbers_of(v, key).at(0));
   };
   set_auto_or("time_step", o.dt);
   set_auto_or("vtk_interval", o.vtk_dt);
@@ -174,22 +187,27 @@ toml::table effective_study(const CheckOptions &o) {
 }
 
 int check(const CheckOptions &o) {
-  const study::Study plain = study::read_study(o.study);  // the file as written, errors with its lines
+  const study::Study plain =
+      study::read_study(o.study);  // the file as written, errors with its lines
   const toml::table effective = effective_study(o);
   if (o.out.empty()) {
-    std::printf("%s: valid study: %zu packing(s) x %zu roughness value(s) x %zu stress(es)\n", o.study.c_str(), plain.packings.size(),
-                plain.roughness.size(), plain.stresses.size());
+    std::printf("%s: valid study: %zu packing(s) x %zu roughness value(s) x %zu stress(es)\n",
+                o.study.c_str(), plain.packings.size(), plain.roughness.size(),
+                plain.stresses.size());
     return 0;
   }
   // The effective study (file + overrides) is written as DIR/study.toml and checked like a file.
   fs::create_directories(o.out);
   const std::string target = o.out + "/study.toml", fresh = o.out + "/study.toml.new";
-  study::write_toml(fresh, effective, "effective study of this folder: " + o.study + " with the command line's overrides");
+  study::write_toml(
+      fresh, effective,
+      "effective study of this folder: " + o.study + " with the command line's overrides");
   try {
     study::read_study(fresh);
   } catch (const study::Error &e) {
     fs::remove(fresh);
-    throw study::Error(std::string(e.what()) + " (after the command line's overrides of " + o.study + ")");
+    throw study::Error(std::string(e.what()) + " (after the command line's overrides of " +
+                       o.study + ")");
   }
   if (fs::exists(target)) {
     const auto diff = study::differences(study::parse_toml(target), study::parse_toml(fresh));
@@ -204,7 +222,8 @@ int check(const CheckOptions &o) {
   for (const auto &e : fs::directory_iterator(o.out)) {
     if (e.path() == fs::path(fresh)) continue;
     fs::remove(fresh);
-    throw study::Error(o.out + " is not empty and holds no study.toml (e.g. " + e.path().filename().string() +
+    throw study::Error(o.out + " is not empty and holds no study.toml (e.g. " +
+                       e.path().filename().string() +
                        "): not a study folder of this workflow; choose another --out");
   }
   fs::rename(fresh, target);
@@ -220,26 +239,42 @@ int get(const std::string &path, const std::string &key) {
     return out;
   };
   std::string v;
-  if (key == "particles.roughness") v = join(s.roughness);
-  else if (key == "stress.mean") v = join(s.stresses);
+  if (key == "particles.roughness")
+    v = join(s.roughness);
+  else if (key == "stress.mean")
+    v = join(s.stresses);
   else if (key == "samples.packings") {
     for (const auto &p : s.packings) v += (v.empty() ? "" : " ") + p;
-  } else if (key == "samples.fcc_layers") v = std::to_string(s.fcc_layers[0]) + " " + std::to_string(s.fcc_layers[1]) + " " + std::to_string(s.fcc_layers[2]);
-  else if (key == "samples.random_particles") v = std::to_string(s.random_particles);
-  else if (key == "samples.random_aspect") v = short_number(s.random_aspect);
-  else if (key == "samples.random_seed") v = std::to_string(s.random_seed);
-  else if (key == "wave.kind") v = s.wave_kind;
-  else if (key == "wave.direction") v = s.direction();
-  else if (key == "wave.time_step") v = s.time_step.text();
-  else if (key == "wave.vtk_interval") v = s.vtk_interval.text();
-  else if (key == "wave.pulse") v = s.pulse;
+  } else if (key == "samples.fcc_layers")
+    v = std::to_string(s.fcc_layers[0]) + " " + std::to_string(s.fcc_layers[1]) + " " +
+        std::to_string(s.fcc_layers[2]);
+  else if (key == "samples.random_particles")
+    v = std::to_string(s.random_particles);
+  else if (key == "samples.random_aspect")
+    v = short_number(s.random_aspect);
+  else if (key == "samples.random_seed")
+    v = std::to_string(s.random_seed);
+  else if (key == "wave.kind")
+    v = s.wave_kind;
+  else if (key == "wave.direction")
+    v = s.direction();
+  else if (key == "wave.time_step")
+    v = s.time_step.text();
+  else if (key == "wave.vtk_interval")
+    v = s.vtk_interval.text();
+  else if (key == "wave.pulse")
+    v = s.pulse;
   else {  // any other key as the file writes it (numbers in their short form)
     const toml::table root = study::parse_toml(path);
     const toml::node *n = root.at_path(key).node();
-    if (!n || n->is_table() || n->is_array()) throw study::Error("get: " + path + " has no value '" + key + "'");
-    if (const auto t = n->value_exact<std::string>()) v = *t;
-    else if (const auto d = n->value<double>()) v = short_number(*d);
-    else throw study::Error("get: " + path + ": '" + key + "' is not a number or a string");
+    if (!n || n->is_table() || n->is_array())
+      throw study::Error("get: " + path + " has no value '" + key + "'");
+    if (const auto t = n->value_exact<std::string>())
+      v = *t;
+    else if (const auto d = n->value<double>())
+      v = short_number(*d);
+    else
+      throw study::Error("get: " + path + ": '" + key + "' is not a number or a string");
   }
   std::puts(v.c_str());
   return 0;
@@ -267,7 +302,9 @@ struct StateOptions {
 
 double S_q_of(const StateOptions &o, const study::Study &s) {
   if (o.S_q_text.empty()) {
-    if (s.roughness.size() != 1) throw study::Error("--S_q is required: " + s.path + " lists " + std::to_string(s.roughness.size()) + " roughness values");
+    if (s.roughness.size() != 1)
+      throw study::Error("--S_q is required: " + s.path + " lists " +
+                         std::to_string(s.roughness.size()) + " roughness values");
     return s.roughness.front();
   }
   return numbers_of(o.S_q_text, "--S_q").at(0);
@@ -285,14 +322,19 @@ int fcc_state(const StateOptions &o) {
   in.sigma = o.sigma;
   in.layers_z = o.layers_z > 0 ? o.layers_z : s.fcc_layers[2];
   in.layers_xy = o.layers_xy > 0 ? o.layers_xy : s.fcc_layers[0];
-  if (!(o.sigma > 0 && o.sigma <= 0.01 * m.G_p)) throw study::Error("--sigma " + readable(o.sigma) + " Pa is outside (0, G_p/100]");
-  const toml::table inputs = state_inputs("scripts/prepare-fcc.sh", o.study, m, s.mu_preparation,
-                                          toml::table{{"packing", "fcc"}, {"layers", toml::array{in.layers_xy, in.layers_xy, in.layers_z}}}, o.sigma);
+  if (!(o.sigma > 0 && o.sigma <= 0.01 * m.G_p))
+    throw study::Error("--sigma " + readable(o.sigma) + " Pa is outside (0, G_p/100]");
+  const toml::table inputs =
+      state_inputs("scripts/prepare-fcc.sh", o.study, m, s.mu_preparation,
+                   toml::table{{"packing", "fcc"},
+                               {"layers", toml::array{in.layers_xy, in.layers_xy, in.layers_z}}},
+                   o.sigma);
   const study::Decision d = study::decide(o.out, inputs, o.replace, "FCC state");
   if (d == study::Decision::make) {
     make_parent(o.out);
     const packing::FccState g = packing::fcc_prestress(in);
-    Include inc("FCC state " + o.out + ": pre-stressed to sigma' = " + short_number(o.sigma) + " Pa (docs/fcc_prestress.md)");
+    Include inc("FCC state " + o.out + ": pre-stressed to sigma' = " + short_number(o.sigma) +
+                " Pa (docs/fcc_prestress.md)");
     inc.material(m);
     inc.number("mu", s.mu_preparation, "friction during preparation [-]");
     inc.number("sigma", o.sigma, "target isotropic stress [Pa]");
@@ -310,9 +352,11 @@ int fcc_state(const StateOptions &o) {
     inc.formula("fcc_delta_in", g.delta_in, "[m]");
     inc.formula("fcc_delta_out", g.delta_out, "[m]");
     inc.formula("fcc_delta_wall", g.delta_wall, "[m]");
-    inc.formula("fcc_sigma_xx", packing::fcc_sigma_xx(in, g), "Love-Weber sigma_xx of the construction [Pa]");
+    inc.formula("fcc_sigma_xx", packing::fcc_sigma_xx(in, g),
+                "Love-Weber sigma_xx of the construction [Pa]");
     inc.write(o.out + ".inputs.liggghts");
-    study::write_toml(o.out + ".inputs.toml", inputs, "inputs of an unfinished state (study-plan finish makes it the manifest)");
+    study::write_toml(o.out + ".inputs.toml", inputs,
+                      "inputs of an unfinished state (study-plan finish makes it the manifest)");
   }
   return print_decision(d);
 }
@@ -321,63 +365,83 @@ int fcc_state(const StateOptions &o) {
 int random_stage(const StateOptions &o) {
   const study::Study s = study::read_study(o.study);
   const rough::Material m = s.material_for(S_q_of(o, s));
-  if (o.packing != "rdp" && o.packing != "rlp") throw study::Error("--packing must be rdp or rlp, got '" + o.packing + "'");
-  const bool frictionless = o.stage.size() > 13 && o.stage.compare(o.stage.size() - 13, 13, "_frictionless") == 0;
-  const double sigma = numbers_of(frictionless ? o.stage.substr(0, o.stage.size() - 13) : o.stage, "--stage").at(0);
+  if (o.packing != "rdp" && o.packing != "rlp")
+    throw study::Error("--packing must be rdp or rlp, got '" + o.packing + "'");
+  const bool frictionless =
+      o.stage.size() > 13 && o.stage.compare(o.stage.size() - 13, 13, "_frictionless") == 0;
+  const double sigma =
+      numbers_of(frictionless ? o.stage.substr(0, o.stage.size() - 13) : o.stage, "--stage").at(0);
   const bool first = o.previous.empty();
   const long n = o.n != -1 ? o.n : s.random_particles;
   const double aspect = o.aspect != -1 ? o.aspect : s.random_aspect;
   const long seed = o.seed != -1 ? o.seed : s.random_seed;
-  if (n < 10 || n > 100000000) throw study::Error("--n must be an integer in [10, 1e8], got " + std::to_string(n));
-  if (!(aspect >= 0.5 && aspect <= 100)) throw study::Error("--aspect must be a number in [0.5, 100], got " + readable(aspect));
-  if (!study::is_prime(seed) || seed <= 10000) throw study::Error("--seed must be a prime above 10000 (LIGGGHTS' requirement), got " + std::to_string(seed));
+  if (n < 10 || n > 100000000)
+    throw study::Error("--n must be an integer in [10, 1e8], got " + std::to_string(n));
+  if (!(aspect >= 0.5 && aspect <= 100))
+    throw study::Error("--aspect must be a number in [0.5, 100], got " + readable(aspect));
+  if (!study::is_prime(seed) || seed <= 10000)
+    throw study::Error("--seed must be a prime above 10000 (LIGGGHTS' requirement), got " +
+                       std::to_string(seed));
   for (long t : study::deck_seeds)
-    if (seed == t) throw study::Error("--seed " + std::to_string(seed) + " is used by the deck's sphere template or size distribution; choose another prime");
+    if (seed == t)
+      throw study::Error(
+          "--seed " + std::to_string(seed) +
+          " is used by the deck's sphere template or size distribution; choose another prime");
   // friction: RDP frictionless to 1 kPa, then mu_preparation; RLP mu_preparation throughout (paper)
   const double mu = (first && o.packing == "rdp") ? 0.0 : s.mu_preparation;
 
   toml::array path;
   std::istringstream stages(o.path.empty() ? o.stage : o.path);
   for (std::string w; stages >> w;) path.push_back(w);
-  toml::table sample{{"packing", o.packing}, {"particles", n}, {"aspect", aspect}, {"seed", seed}, {"path", path}};
+  toml::table sample{
+      {"packing", o.packing}, {"particles", n}, {"aspect", aspect}, {"seed", seed}, {"path", path}};
   std::string z_top_text = "0";
   if (!first) {
     sample.insert("previous_state", study::file_digest(o.previous + ".atoms.dump"));
-    z_top_text = keyvalue::File(o.previous + ".walls.txt").text("z_top");  // as written, to all its digits
+    z_top_text =
+        keyvalue::File(o.previous + ".walls.txt").text("z_top");  // as written, to all its digits
   }
   toml::table inputs = state_inputs("scripts/prepare-random.sh", o.study, m, mu, sample, sigma);
   const study::Decision d = study::decide(o.out, inputs, o.replace, "random state");
   if (d == study::Decision::make) {
     make_parent(o.out);
-    // Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample. Length at
-    // aspect ratio a and solid fraction 0.62: L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the step below
-    // (dt = 0.15 sqrt(m / k_N(10 N))) and V_S about 0.5 D sqrt(k_N(N) / m) (measured on the random
-    // packings) a transit takes (2 / 0.15) 10^(1/6) L/D = 19.6 L/D steps for Hertzian contacts; 23.5 L/D,
-    // at least 1,300 steps. (The rounding of each number as the shell driver used to write it.)
+    // Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample.
+    // Length at aspect ratio a and solid fraction 0.62: L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the
+    // step below (dt = 0.15 sqrt(m / k_N(10 N))) and V_S about 0.5 D sqrt(k_N(N) / m) (measured on
+    // the random packings) a transit takes (2 / 0.15) 10^(1/6) L/D = 19.6 L/D steps for Hertzian
+    // contacts; 23.5 L/D, at least 1,300 steps. (The rounding of each number as the shell driver
+    // used to write it.)
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.4g", std::cbrt(aspect * aspect * n * M_PI / 6 / 0.62));
     const double L_over_D = std::strtod(buffer, nullptr);
     const long chunk = std::max(1300L, static_cast<long>(23.5 * L_over_D));
-    // Servo reference overlap at N = sigma' D^2, and dt = 0.15 sqrt(m / k_N) with k_N at 10 sigma' D^2.
-    // Margin: critical-timestep on the 2,000-sphere RLP state at 1 kPa gives 3.2e-6 s, 0.62 of that with
-    // the contact damping ratio 0.5, against dt = 8.3e-7 s here; the margin lasts up to about 60 times
-    // the target stress (docs/critical_timestep.md).
+    // Servo reference overlap at N = sigma' D^2, and dt = 0.15 sqrt(m / k_N) with k_N at 10 sigma'
+    // D^2. Margin: critical-timestep on the 2,000-sphere RLP state at 1 kPa gives 3.2e-6 s, 0.62 of
+    // that with the contact damping ratio 0.5, against dt = 8.3e-7 s here; the margin lasts up to
+    // about 60 times the target stress (docs/critical_timestep.md).
     const auto rounded = [&](const char *format, double v) {
       std::snprintf(buffer, sizeof buffer, format, v);
       return std::strtod(buffer, nullptr);
     };
     const rough::Stages st = m.stages_pair();
-    const double N = rounded("%.10g", sigma * m.D * m.D), N_high = rounded("%.10g", 10 * sigma * m.D * m.D);
-    const double delta_target = rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N));
-    const double delta_high = rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N_high));
-    const double k = rounded("%.10g", rough::normal_contact(st, m.E_star(), m.R_star_pair(), delta_high).k_N);
+    const double N = rounded("%.10g", sigma * m.D * m.D),
+                 N_high = rounded("%.10g", 10 * sigma * m.D * m.D);
+    const double delta_target =
+        rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N));
+    const double delta_high =
+        rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N_high));
+    const double k =
+        rounded("%.10g", rough::normal_contact(st, m.E_star(), m.R_star_pair(), delta_high).k_N);
     const double dt = rounded("%.3g", 0.15 * std::sqrt(m.mass() / k));
-    // Acceptance: the frictionless start is not held to equilibrium (barely jammed frictionless packings
-    // creep); the 1 kPa start stays within 3 % undamped; every state of the paper within 1 %.
-    const double tolerance = frictionless ? 0.03 : 0.008, settle = frictionless ? 1.0 : (sigma == 1e3 ? 0.03 : 0.01);
+    // Acceptance: the frictionless start is not held to equilibrium (barely jammed frictionless
+    // packings creep); the 1 kPa start stays within 3 % undamped; every state of the paper within 1
+    // %.
+    const double tolerance = frictionless ? 0.03 : 0.008,
+                 settle = frictionless ? 1.0 : (sigma == 1e3 ? 0.03 : 0.01);
     const double check_tolerance = sigma == 1e3 ? 0.03 : 0.01;
 
-    Include inc("random stage " + o.out + ": " + o.packing + ", sigma' = " + short_number(sigma) + " Pa" + (frictionless ? ", frictionless" : ""));
+    Include inc("random stage " + o.out + ": " + o.packing + ", sigma' = " + short_number(sigma) +
+                " Pa" + (frictionless ? ", frictionless" : ""));
     inc.material(m);
     inc.number("mu", mu, "friction in this stage [-]");
     inc.number("sigma", sigma, "target isotropic stress [Pa]");
@@ -386,11 +450,13 @@ int random_stage(const StateOptions &o) {
     inc.number("seed", seed, "insertion seed (a prime > 10000)");
     inc.number("cloud_template_seed", study::deck_seeds[0], "seed of the sphere template");
     inc.number("cloud_distribution_seed", study::deck_seeds[1], "seed of the size distribution");
-    inc.word("start", first ? "random_cloud" : "random_resume", "the cloud, or the previous saved state");
+    inc.word("start", first ? "random_cloud" : "random_resume",
+             "the cloud, or the previous saved state");
     inc.word("restart_in", first ? "none" : o.previous + ".restart", "previous state");
     inc.word("z_top_start", z_top_text, "top wall height of the previous state [m]");
     inc.number("dt", dt, "0.15 sqrt(m / k_N(10 sigma' D^2)) [s]");
-    inc.number("chunk", chunk, "relaxation steps between servo updates (about 1.2 shear-wave transits)");
+    inc.number("chunk", chunk,
+               "relaxation steps between servo updates (about 1.2 shear-wave transits)");
     inc.number("delta_target", delta_target, "contact overlap at N = sigma' D^2 [m]");
     inc.number("tolerance", tolerance, "relative stress error accepted by the servo");
     inc.number("settle_tolerance", settle, "relative stress error allowed over the undamped steps");
@@ -399,25 +465,31 @@ int random_stage(const StateOptions &o) {
       inc.number("max_ke_ratio", 1e300, "kinetic / elastic energy accepted (none: a start)");
     }
     inc.write(o.out + ".inputs.liggghts");
-    inputs.insert("acceptance", toml::table{{"equilibrium", !frictionless}, {"tolerance", check_tolerance}, {"max_unbalanced", 1e-3}});
-    study::write_toml(o.out + ".inputs.toml", inputs, "inputs of an unfinished state (study-plan finish makes it the manifest)");
-    std::fprintf(stderr, "stage %s: mu = %s, dt = %s s, %ld steps per servo update, %ld spheres\n", o.stage.c_str(), readable(mu).c_str(),
-                 readable(dt).c_str(), chunk, n);
+    inputs.insert("acceptance", toml::table{{"equilibrium", !frictionless},
+                                            {"tolerance", check_tolerance},
+                                            {"max_unbalanced", 1e-3}});
+    study::write_toml(o.out + ".inputs.toml", inputs,
+                      "inputs of an unfinished state (study-plan finish makes it the manifest)");
+    std::fprintf(stderr, "stage %s: mu = %s, dt = %s s, %ld steps per servo update, %ld spheres\n",
+                 o.stage.c_str(), readable(mu).c_str(), readable(dt).c_str(), chunk, n);
   }
   return print_decision(d);
 }
 
-// wave: the manifest of a wave run through a saved state; the numbers of the run are planned later by
-// wave-plan (they need the state's critical time step, which is computed only when the run is made).
+// wave: the manifest of a wave run through a saved state; the numbers of the run are planned later
+// by wave-plan (they need the state's critical time step, which is computed only when the run is
+// made).
 struct WaveOptions {
-  std::string state, out, study, packing, S_q, sigma, direction, dt, vtk_dt, pulse, f, A, cycles, mu, reseat, energy_dt;
+  std::string state, out, study, packing, S_q, sigma, direction, dt, vtk_dt, pulse, f, A, cycles,
+      mu, reseat, energy_dt;
   bool replace = false;
 };
 
 int wave(const WaveOptions &o) {
   const toml::table state = study::read_manifest(o.state);
   const std::string state_manifest = o.state + ".manifest.toml";
-  if (state["manifest"]["kind"].value_or<std::string>("") != "state") throw study::Error(state_manifest + ": not the manifest of a state");
+  if (state["manifest"]["kind"].value_or<std::string>("") != "state")
+    throw study::Error(state_manifest + ": not the manifest of a state");
   const rough::Material m = study::read_material(state, state_manifest);
   const std::string packing = state["sample"]["packing"].value_or<std::string>("");
   const double sigma = state["stress"]["mean"].value_or(0.0);
@@ -426,29 +498,40 @@ int wave(const WaveOptions &o) {
     if (given.empty()) return;
     const double v = numbers_of(given, flag).at(0);
     if (v != known)
-      throw study::Error(flag + " " + given + " differs from the state's " + readable(known) + " (" + state_manifest + "); omit " + flag);
+      throw study::Error(flag + " " + given + " differs from the state's " + readable(known) +
+                         " (" + state_manifest + "); omit " + flag);
   };
   agree("--S_q", o.S_q, m.S_q);
   agree("--sigma", o.sigma, sigma);
   const std::string kind = packing == "fcc" ? "fcc" : "random";
   if (!o.packing.empty() && o.packing != kind)
-    throw study::Error("--packing " + o.packing + " differs from the state's " + packing + " (" + state_manifest + "); omit --packing");
+    throw study::Error("--packing " + o.packing + " differs from the state's " + packing + " (" +
+                       state_manifest + "); omit --packing");
   if (fs::weakly_canonical(o.out) == fs::weakly_canonical(o.state))
-    throw study::Error("--out " + o.out + " is the state itself: its walls.txt and log would be overwritten; choose another --out");
-  if (fs::exists(o.out + ".manifest.toml") && study::read_manifest(o.out)["manifest"]["kind"].value_or<std::string>("") != "wave")
-    throw study::Error("--out " + o.out + " is the prefix of a saved state, not of a wave; choose another --out");
+    throw study::Error(
+        "--out " + o.out +
+        " is the state itself: its walls.txt and log would be overwritten; choose another --out");
+  if (fs::exists(o.out + ".manifest.toml") &&
+      study::read_manifest(o.out)["manifest"]["kind"].value_or<std::string>("") != "wave")
+    throw study::Error("--out " + o.out +
+                       " is the prefix of a saved state, not of a wave; choose another --out");
 
   const study::Study s = study::read_study(o.study.empty() ? default_study : o.study);
-  const auto number = [&](const std::string &text, double fallback, const char *flag, double lo, double hi) {
+  const auto number = [&](const std::string &text, double fallback, const char *flag, double lo,
+                          double hi) {
     if (text.empty()) return fallback;
     const double v = numbers_of(text, flag).at(0);
-    if (!(v >= lo && v <= hi)) throw study::Error(std::string(flag) + " " + text + " is outside [" + readable(lo) + ", " + readable(hi) + "]");
+    if (!(v >= lo && v <= hi))
+      throw study::Error(std::string(flag) + " " + text + " is outside [" + readable(lo) + ", " +
+                         readable(hi) + "]");
     return v;
   };
   const std::string direction = o.direction.empty() ? s.direction() : o.direction;
-  if (direction != "x" && direction != "z") throw study::Error("--direction must be x (S-wave) or z (P-wave), got '" + direction + "'");
+  if (direction != "x" && direction != "z")
+    throw study::Error("--direction must be x (S-wave) or z (P-wave), got '" + direction + "'");
   const std::string pulse = o.pulse.empty() ? s.pulse : o.pulse;
-  if (pulse != "cosine" && pulse != "hann") throw study::Error("--pulse must be cosine or hann, got '" + pulse + "'");
+  if (pulse != "cosine" && pulse != "hann")
+    throw study::Error("--pulse must be cosine or hann, got '" + pulse + "'");
   const double f = number(o.f, s.frequency, "--f", 1, 1e9);
   const double A = number(o.A, 0.5 * s.double_amplitude, "--A", 1e-15, 1e-3 * m.D);
   const double cycles = number(o.cycles, s.cycles, "--cycles", 1, 100);
@@ -456,7 +539,8 @@ int wave(const WaveOptions &o) {
   // Random states were saved on primitive walls and are re-seated on the mesh walls first.
   const double reseat = number(o.reseat, kind == "random" ? 10000 : 0, "--reseat-steps", 0, 1e8);
   const double energy_dt = number(o.energy_dt, 0, "--energy-dt", 0, 1);
-  const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag, double lo, double hi) {
+  const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag,
+                           double lo, double hi) {
     if (text.empty()) return fallback.text();
     if (text == "auto") return std::string("auto");
     return short_number(number(text, 0, flag, lo, hi));
@@ -464,36 +548,53 @@ int wave(const WaveOptions &o) {
   const std::string dt = auto_or(o.dt, s.time_step, "--dt", 1e-14, 1e-3);
   const std::string vtk = auto_or(o.vtk_dt, s.vtk_interval, "--vtk-dt", 0, 1);
   if (dt != "auto" && 1.0 / (f * std::strtod(dt.c_str(), nullptr)) < 20)
-    throw study::Error("--dt " + dt + " s resolves the period 1/f = " + readable(1 / f) + " s with fewer than 20 steps");
+    throw study::Error("--dt " + dt + " s resolves the period 1/f = " + readable(1 / f) +
+                       " s with fewer than 20 steps");
 
   toml::table t;
   toml::table head = study::header("wave", "scripts/wave.sh");
   t.insert("manifest", head);
-  t.insert("state", toml::table{{"prefix", o.state}, {"digest", study::file_digest(o.state + ".atoms.dump")}});
+  t.insert("state", toml::table{{"prefix", o.state},
+                                {"digest", study::file_digest(o.state + ".atoms.dump")}});
   t.insert("material", study::material_table(m));
   t.insert("particles", toml::table{{"diameter", m.D}, {"roughness", m.S_q}});
   t.insert("walls", toml::table{{"roughness", m.S_q_wall}});
   t.insert("law", study::law_table(m));
   t.insert("sample", toml::table{{"packing", packing}});
   t.insert("stress", toml::table{{"mean", sigma}});
-  t.insert("wave", toml::table{{"direction", direction}, {"frequency", f}, {"amplitude", A}, {"pulse", pulse}, {"cycles", cycles},
-                               {"friction", mu}, {"time_step", dt}, {"vtk_interval", vtk}, {"reseat_steps", reseat}, {"energy_interval", energy_dt}});
+  t.insert("wave", toml::table{{"direction", direction},
+                               {"frequency", f},
+                               {"amplitude", A},
+                               {"pulse", pulse},
+                               {"cycles", cycles},
+                               {"friction", mu},
+                               {"time_step", dt},
+                               {"vtk_interval", vtk},
+                               {"reseat_steps", reseat},
+                               {"energy_interval", energy_dt}});
   const study::Decision d = study::decide(o.out, t, o.replace, "wave run");
   if (d == study::Decision::make) {
-    fs::create_directories(fs::path(o.out).has_parent_path() ? fs::path(o.out).parent_path() : fs::path("."));
-    study::write_toml(o.out + ".inputs.toml", t, "inputs of an unfinished wave run (study-plan finish makes it the manifest)");
+    fs::create_directories(fs::path(o.out).has_parent_path() ? fs::path(o.out).parent_path()
+                                                             : fs::path("."));
+    study::write_toml(o.out + ".inputs.toml", t,
+                      "inputs of an unfinished wave run (study-plan finish makes it the manifest)");
   }
   return print_decision(d);
 }
 
-// finish: the result is complete; its inputs become its manifest (with the digest of a state's atoms).
+// finish: the result is complete; its inputs become its manifest (with the digest of a state's
+// atoms).
 int finish(const std::string &prefix) {
   const std::string inputs = prefix + ".inputs.toml";
-  if (!fs::exists(inputs)) throw study::Error(inputs + ": no planned inputs to finish (run the planner first)");
+  if (!fs::exists(inputs))
+    throw study::Error(inputs + ": no planned inputs to finish (run the planner first)");
   toml::table t = study::parse_toml(inputs);
-  if (fs::exists(prefix + ".atoms.dump") && t["manifest"]["kind"].value_or<std::string>("") == "state")
-    t.insert_or_assign("products", toml::table{{"atoms_digest", study::file_digest(prefix + ".atoms.dump")}});
-  study::write_toml(prefix + ".manifest.toml", t, "manifest: what this result was made from (liggghts-rough)");
+  if (fs::exists(prefix + ".atoms.dump") &&
+      t["manifest"]["kind"].value_or<std::string>("") == "state")
+    t.insert_or_assign("products",
+                       toml::table{{"atoms_digest", study::file_digest(prefix + ".atoms.dump")}});
+  study::write_toml(prefix + ".manifest.toml", t,
+                    "manifest: what this result was made from (liggghts-rough)");
   fs::remove(inputs);
   return 0;
 }
@@ -512,7 +613,8 @@ std::vector<Job> jobs_of(const study::Study &s, const std::string &out) {
         j.S_q = short_number(q);
         j.sigma = short_number(sigma);
         j.folder = p == "fcc" ? out + "/states/fcc" : out + "/states/" + p + "_Sq" + j.S_q;
-        j.state = p == "fcc" ? j.folder + "/fcc_Sq" + j.S_q + "_sigma" + j.sigma : j.folder + "/" + p + "_sigma" + j.sigma;
+        j.state = p == "fcc" ? j.folder + "/fcc_Sq" + j.S_q + "_sigma" + j.sigma
+                             : j.folder + "/" + p + "_sigma" + j.sigma;
         j.wave = out + "/waves/" + p + "_Sq" + j.S_q + "_sigma" + j.sigma;
         jobs.push_back(j);
       }
@@ -529,15 +631,17 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
   if (kind == "preparation") {
     for (const auto &j : all)
       if (j.sigma == short_number(s.stresses.front()))
-        std::printf("packing=%s S_q=%s folder=%s\n", j.packing.c_str(), j.S_q.c_str(), shell_quote(j.folder).c_str());
+        std::printf("packing=%s S_q=%s folder=%s\n", j.packing.c_str(), j.S_q.c_str(),
+                    shell_quote(j.folder).c_str());
   } else if (kind == "wave") {
     for (const auto &j : all)
-      std::printf("packing=%s S_q=%s sigma=%s state=%s wave=%s\n", j.packing.c_str(), j.S_q.c_str(), j.sigma.c_str(), shell_quote(j.state).c_str(),
-                  shell_quote(j.wave).c_str());
+      std::printf("packing=%s S_q=%s sigma=%s state=%s wave=%s\n", j.packing.c_str(), j.S_q.c_str(),
+                  j.sigma.c_str(), shell_quote(j.state).c_str(), shell_quote(j.wave).c_str());
   } else if (kind == "forces") {
     std::string states, labels;
     for (const auto &j : all)
-      if (j.S_q == short_number(s.roughness.front()) && j.sigma == short_number(s.stresses.front())) {
+      if (j.S_q == short_number(s.roughness.front()) &&
+          j.sigma == short_number(s.stresses.front())) {
         states += (states.empty() ? "" : ",") + j.state;
         labels += (labels.empty() ? "" : ",") + j.packing;
       }
@@ -548,8 +652,8 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
   return 0;
 }
 
-// collect: DIR/results.csv from the study's own states and waves (each must be finished: a manifest),
-// read by column name. Nothing else in the folder is picked up.
+// collect: DIR/results.csv from the study's own states and waves (each must be finished: a
+// manifest), read by column name. Nothing else in the folder is picked up.
 int collect(const std::string &path, const std::string &out) {
   const study::Study s = study::read_study(path);
   const std::string results = out + "/results.csv";
@@ -562,13 +666,15 @@ int collect(const std::string &path, const std::string &out) {
     const csv::Table velocity(j.wave + ".velocity.csv"), cutoff(j.wave + ".cutoff.csv");
     const auto velocity_of = [&](const std::string &method) {
       for (std::size_t r = 0; r < velocity.rows(); ++r)
-        if (velocity.text(r, "method") == method) return velocity.text(r, "status") == "ok" ? velocity.text(r, "V_m_per_s") : std::string();
+        if (velocity.text(r, "method") == method)
+          return velocity.text(r, "status") == "ok" ? velocity.text(r, "V_m_per_s") : std::string();
       throw study::Error(j.wave + ".velocity.csv: no row for method " + method);
     };
     const std::string cut = cutoff.text(0, "status") == "ok" ? cutoff.text(0, "cutoff_Hz") : "";
-    f << j.packing << "," << j.S_q << "," << j.sigma << "," << (j.packing == "fcc" ? std::to_string(s.fcc_layers[2]) : "0") << ","
-      << summary.text(0, "void_ratio") << "," << summary.text(0, "C_N") << "," << velocity_of("p-p") << "," << velocity_of("dl-dt") << ","
-      << velocity_of("xcorr") << "," << cut << "\n";
+    f << j.packing << "," << j.S_q << "," << j.sigma << ","
+      << (j.packing == "fcc" ? std::to_string(s.fcc_layers[2]) : "0") << ","
+      << summary.text(0, "void_ratio") << "," << summary.text(0, "C_N") << "," << velocity_of("p-p")
+      << "," << velocity_of("dl-dt") << "," << velocity_of("xcorr") << "," << cut << "\n";
   }
   f.close();
   if (!f) throw study::Error("cannot write " + results);
@@ -585,52 +691,72 @@ int compare(const std::string &a, const std::string &b) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"study-plan: checks study files, plans states and waves (include files, manifests) and decides what a rerun keeps"};
+  CLI::App app{
+      "study-plan: checks study files, plans states and waves (include files, manifests) and "
+      "decides what a rerun keeps"};
   app.name("study-plan");
   app.require_subcommand(1);
 
   CheckOptions co;
-  CLI::App *c = app.add_subcommand("check", "check a study file; with --out, the folder it fills (writes DIR/study.toml)");
+  CLI::App *c = app.add_subcommand(
+      "check", "check a study file; with --out, the folder it fills (writes DIR/study.toml)");
   c->add_option("study", co.study, "study file (TOML)")->required();
   c->add_option("--out", co.out, "study folder");
   c->add_option("--packings", co.packings, "override samples.packings (space-separated)");
   c->add_option("--S_q", co.roughness, "override particles.roughness [m] (space-separated)");
   c->add_option("--sigma", co.stresses, "override stress.mean [Pa] (space-separated)");
-  c->add_option("--layers-z", co.layers_z, "override the third entry of samples.fcc_layers")->check(CLI::Range(2, 100000));
-  c->add_option("--n", co.n, "override samples.random_particles")->check(CLI::Range(10L, 100000000L));
+  c->add_option("--layers-z", co.layers_z, "override the third entry of samples.fcc_layers")
+      ->check(CLI::Range(2, 100000));
+  c->add_option("--n", co.n, "override samples.random_particles")
+      ->check(CLI::Range(10L, 100000000L));
   c->add_option("--dt", co.dt, "override wave.time_step (auto or s)");
   c->add_option("--vtk-dt", co.vtk_dt, "override wave.vtk_interval (auto or s)");
 
   std::string get_study, get_key, material_study, material_out;
-  CLI::App *g = app.add_subcommand("get", "print one value of a study file (lists space-separated)");
+  CLI::App *g =
+      app.add_subcommand("get", "print one value of a study file (lists space-separated)");
   g->add_option("study", get_study, "study file")->required();
-  g->add_option("key", get_key, "e.g. particles.roughness, stress.mean, samples.packings, wave.direction")->required();
-  CLI::App *mat = app.add_subcommand("material", "write the material of a study as a LIGGGHTS include");
+  g->add_option("key", get_key,
+                "e.g. particles.roughness, stress.mean, samples.packings, wave.direction")
+      ->required();
+  CLI::App *mat =
+      app.add_subcommand("material", "write the material of a study as a LIGGGHTS include");
   mat->add_option("study", material_study, "study file")->required();
   mat->add_option("--out", material_out, "include file")->required();
 
   StateOptions so;
-  CLI::App *fcc = app.add_subcommand("fcc-state", "plan one FCC state (include, manifest); prints keep or make");
-  CLI::App *rnd = app.add_subcommand("random-stage", "plan one stage of a random path (include, manifest); prints keep or make");
+  CLI::App *fcc = app.add_subcommand("fcc-state",
+                                     "plan one FCC state (include, manifest); prints keep or make");
+  CLI::App *rnd = app.add_subcommand(
+      "random-stage", "plan one stage of a random path (include, manifest); prints keep or make");
   for (CLI::App *sub : {fcc, rnd}) {
     sub->add_option("--study", so.study, "study file (default: the paper's)");
-    sub->add_option("--S_q", so.S_q_text, "RMS roughness of each sphere surface [m] (a value of particles.roughness)");
+    sub->add_option("--S_q", so.S_q_text,
+                    "RMS roughness of each sphere surface [m] (a value of particles.roughness)");
     sub->add_option("--out", so.out, "prefix of the state")->required();
-    sub->add_flag("--replace", so.replace, "remove a finished state made from other inputs and make it again");
+    sub->add_flag("--replace", so.replace,
+                  "remove a finished state made from other inputs and make it again");
   }
   fcc->add_option("--sigma", so.sigma, "isotropic stress [Pa]")->required();
-  fcc->add_option("--layers-z", so.layers_z, "(001) layers (default: the study's)")->check(CLI::Range(2, 100000));
-  fcc->add_option("--layers-xy", so.layers_xy, "spheres per row (default: the study's)")->check(CLI::Range(2, 10000));
-  rnd->add_option("--packing", so.packing, "rdp or rlp")->required()->check(CLI::IsMember({"rdp", "rlp"}));
-  rnd->add_option("--stage", so.stage, "stage name: the stress in Pa, or 1e3_frictionless")->required();
+  fcc->add_option("--layers-z", so.layers_z, "(001) layers (default: the study's)")
+      ->check(CLI::Range(2, 100000));
+  fcc->add_option("--layers-xy", so.layers_xy, "spheres per row (default: the study's)")
+      ->check(CLI::Range(2, 10000));
+  rnd->add_option("--packing", so.packing, "rdp or rlp")
+      ->required()
+      ->check(CLI::IsMember({"rdp", "rlp"}));
+  rnd->add_option("--stage", so.stage, "stage name: the stress in Pa, or 1e3_frictionless")
+      ->required();
   rnd->add_option("--path", so.path, "the stages of the path up to this one (space-separated)");
-  rnd->add_option("--previous", so.previous, "prefix of the previous stage's state (none for the first)");
+  rnd->add_option("--previous", so.previous,
+                  "prefix of the previous stage's state (none for the first)");
   rnd->add_option("--n", so.n, "spheres (default: the study's)");
   rnd->add_option("--aspect", so.aspect, "cloud length / width (default: the study's)");
   rnd->add_option("--seed", so.seed, "insertion seed (default: the study's)");
 
   WaveOptions wo;
-  CLI::App *w = app.add_subcommand("wave", "plan the manifest of a wave run through a state; prints keep or make");
+  CLI::App *w = app.add_subcommand(
+      "wave", "plan the manifest of a wave run through a state; prints keep or make");
   w->add_option("--state", wo.state, "prefix of the saved state")->required();
   w->add_option("--out", wo.out, "prefix of the wave run")->required();
   w->add_option("--study", wo.study, "study file for the wave parameters (default: the paper's)");
@@ -647,18 +773,22 @@ int main(int argc, char **argv) {
   w->add_option("--mu", wo.mu, "friction during the wave");
   w->add_option("--reseat-steps", wo.reseat, "damped steps on the new mesh walls");
   w->add_option("--energy-dt", wo.energy_dt, "energy record interval [s] (0: none)");
-  w->add_flag("--replace", wo.replace, "remove a finished run made from other inputs and make it again");
+  w->add_flag("--replace", wo.replace,
+              "remove a finished run made from other inputs and make it again");
 
   std::string finish_prefix;
-  CLI::App *fin = app.add_subcommand("finish", "the result is complete: its inputs become its manifest");
+  CLI::App *fin =
+      app.add_subcommand("finish", "the result is complete: its inputs become its manifest");
   fin->add_option("--result", finish_prefix, "prefix of the state or wave")->required();
 
   std::string jobs_study, jobs_out, jobs_kind;
-  CLI::App *jb = app.add_subcommand("jobs", "the states and waves of a study as shell assignments, one per line");
+  CLI::App *jb = app.add_subcommand(
+      "jobs", "the states and waves of a study as shell assignments, one per line");
   jb->add_option("study", jobs_study, "study file")->required();
   jb->add_option("--out", jobs_out, "study folder")->required();
   jb->add_option("--kind", jobs_kind, "preparation, wave or forces")->required();
-  CLI::App *col = app.add_subcommand("collect", "write DIR/results.csv from the study's finished states and waves");
+  CLI::App *col = app.add_subcommand(
+      "collect", "write DIR/results.csv from the study's finished states and waves");
   col->add_option("study", jobs_study, "study file")->required();
   col->add_option("--out", jobs_out, "study folder")->required();
 
@@ -667,7 +797,8 @@ int main(int argc, char **argv) {
   nm->add_option("value", name_value)->required();
 
   std::string compare_a, compare_b;
-  CLI::App *cmp = app.add_subcommand("compare", "the differences of two manifests (exit 1 when they differ)");
+  CLI::App *cmp =
+      app.add_subcommand("compare", "the differences of two manifests (exit 1 when they differ)");
   cmp->add_option("old", compare_a)->required();
   cmp->add_option("new", compare_b)->required();
 

@@ -1,8 +1,9 @@
-// wave-energy: the energy balance of one wave run recorded with energy_dt > 0 (decks/wave_energy_1.liggghts):
-// kinetic + elastic energy of the spheres, less their value at the start, less the work of the
-// transmitter wall (wave/energy_balance.h, docs/energy_balance.md), as a fraction of the energy the wall
-// put in. The contact forces in the record are checked against the rough law at the recorded overlaps,
-// so a record of another material, roughness or column layout is refused rather than balanced wrongly.
+// wave-energy: the energy balance of one wave run recorded with energy_dt > 0
+// (decks/include/wave_energy_1.liggghts): kinetic + elastic energy of the spheres, less their value at the
+// start, less the work of the transmitter wall (wave/energy_balance.h, docs/energy_balance.md), as
+// a fraction of the energy the wall put in. The contact forces in the record are checked against
+// the rough law at the recorded overlaps, so a record of another material, roughness or column
+// layout is refused rather than balanced wrongly.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,8 +29,8 @@ struct Options {
   bool no_plot = false;
 };
 
-// Columns of the local dumps, in LIGGGHTS' fixed order (docs/notes.md): pair/gran/local id force_normal
-// force_tangential delta; wall/gran/local id force delta.
+// Columns of the local dumps, in LIGGGHTS' fixed order (docs/notes.md): pair/gran/local id
+// force_normal force_tangential delta; wall/gran/local id force delta.
 constexpr std::size_t pair_columns = 10, wall_columns = 7;
 
 struct Law {
@@ -37,15 +38,21 @@ struct Law {
   double E_star = 0, tangential_ratio = 0;
 };
 
-// Checks one contact's normal force against the law; returns the tangential stiffness. `where()` names
-// the contact, built only for the message.
+// Checks one contact's normal force against the law; returns the tangential stiffness. `where()`
+// names the contact, built only for the message.
 template <typename Where>
-double checked_k_T(const Law &law, const rough::Stages &stages, double R_star, double delta, double F_N, double N_scale, const Where &where) {
+double checked_k_T(const Law &law, const rough::Stages &stages, double R_star, double delta,
+                   double F_N, double N_scale, const Where &where) {
   const rough::NormalContact c = rough::normal_contact(stages, law.E_star, R_star, delta);
   if (std::fabs(c.N - F_N) > 1e-6 * std::max(c.N, N_scale)) {
     char text[200];
-    std::snprintf(text, sizeof text, ": normal force %.6g N differs from the rough law's %.6g N at the recorded overlap %.6g m", F_N, c.N, delta);
-    throw std::runtime_error(where() + text + " (G_p, nu_p or S_q of PREFIX.wave.txt not those of the run, or not a wave_energy_1 record)");
+    std::snprintf(
+        text, sizeof text,
+        ": normal force %.6g N differs from the rough law's %.6g N at the recorded overlap %.6g m",
+        F_N, c.N, delta);
+    throw std::runtime_error(where() + text +
+                             " (G_p, nu_p or S_q of PREFIX.wave.txt not those of the run, or not a "
+                             "wave_energy_1 record)");
   }
   return law.tangential_ratio * c.k_N;
 }
@@ -55,9 +62,10 @@ int run(const Options &o) {
   const wave::RunInfo info = wave::read_info(prefix);
   const keyvalue::File kv(prefix + ".wave.txt");
   if (!kv.has("energy_dt") || !(kv.number("energy_dt") > 0))
-    throw std::runtime_error(prefix + ".wave.txt: the run has no energy record (run it with wave.sh --energy-dt S)");
-  // the material as the deck ran it (PREFIX.wave.txt; records written before the wall roughness and the
-  // law's coefficients were recorded: the spheres' roughness and the paper's coefficients)
+    throw std::runtime_error(
+        prefix + ".wave.txt: the run has no energy record (run it with wave.sh --energy-dt S)");
+  // the material as the deck ran it (PREFIX.wave.txt; records written before the wall roughness and
+  // the law's coefficients were recorded: the spheres' roughness and the paper's coefficients)
   rough::Material m;
   m.G_p = kv.number("G_p");
   m.nu_p = kv.number("nu_p");
@@ -83,8 +91,8 @@ int run(const Options &o) {
   const int c = info.shear() ? 0 : 2;
   std::vector<wave::WallRecord> records;
   for (const auto &r : rows) records.push_back({r[0], r[1], r[2 + c]});
-  // the records start one interval after the pulse's start (fix print writes after a step), unless a
-  // record at t = 0 exists
+  // the records start one interval after the pulse's start (fix print writes after a step), unless
+  // a record at t = 0 exists
   const wave::Series work = wave::wall_work(records, records.front().t > 0.5 * info.dt);
 
   const auto atoms = dump::read(prefix + ".energy_atoms.dump");
@@ -108,7 +116,9 @@ int run(const Options &o) {
   }
   const auto radius_of = [&](double id) {
     auto it = radius.find(static_cast<long>(id));
-    if (it == radius.end()) throw std::runtime_error(prefix + ": contact with sphere " + std::to_string(static_cast<long>(id)) + ", which the record lacks");
+    if (it == radius.end())
+      throw std::runtime_error(prefix + ": contact with sphere " +
+                               std::to_string(static_cast<long>(id)) + ", which the record lacks");
     return it->second;
   };
 
@@ -122,12 +132,16 @@ int run(const Options &o) {
     if (t < -0.5 * info.dt) continue;  // before the pulse (re-seating)
     auto ip = pair_at.find(f.step), iw = wall_at.find(f.step);
     if (ip == pair_at.end() || iw == wall_at.end())
-      throw std::runtime_error(prefix + ": the energy record has spheres but no contacts at step " + std::to_string(f.step) + " (truncated?)");
+      throw std::runtime_error(prefix + ": the energy record has spheres but no contacts at step " +
+                               std::to_string(f.step) + " (truncated?)");
     const dump::Frame &P = *ip->second, &Wf = *iw->second;
-    if ((!P.atoms.empty() && P.atoms[0].size() != pair_columns) || (!Wf.atoms.empty() && Wf.atoms[0].size() != wall_columns))
-      throw std::runtime_error(prefix + ": contact records need " + std::to_string(pair_columns) + " and " + std::to_string(wall_columns) +
-                               " columns (decks/wave_energy_1.liggghts)");
-    const int cm = f.column("mass"), cr = f.column("radius"), cv = f.column("vx"), cw = f.column("omegax");
+    if ((!P.atoms.empty() && P.atoms[0].size() != pair_columns) ||
+        (!Wf.atoms.empty() && Wf.atoms[0].size() != wall_columns))
+      throw std::runtime_error(prefix + ": contact records need " + std::to_string(pair_columns) +
+                               " and " + std::to_string(wall_columns) +
+                               " columns (decks/include/wave_energy_1.liggghts)");
+    const int cm = f.column("mass"), cr = f.column("radius"), cv = f.column("vx"),
+              cw = f.column("omegax");
     double K = 0;
     for (const auto &s : f.atoms) {
       const double v[3] = {s[cv], s[cv + 1], s[cv + 2]}, w[3] = {s[cw], s[cw + 1], s[cw + 2]};
@@ -140,8 +154,11 @@ int run(const Options &o) {
     double EN = 0;
     std::vector<wave::TangentialSample> samples;
     samples.reserve(P.atoms.size() + Wf.atoms.size());
-    const auto at = [&](const std::string &what) { return prefix + " step " + std::to_string(f.step) + " " + what; };
-    std::unordered_set<std::uint64_t> seen;  // with MPI ranks a pair across two ranks is listed by both
+    const auto at = [&](const std::string &what) {
+      return prefix + " step " + std::to_string(f.step) + " " + what;
+    };
+    std::unordered_set<std::uint64_t>
+        seen;  // with MPI ranks a pair across two ranks is listed by both
     for (const auto &p : P.atoms) {
       const double delta = p[9];
       if (!(delta > 0)) continue;
@@ -150,17 +167,22 @@ int run(const Options &o) {
       if (!seen.insert(key).second) continue;
       const double Ri = radius_of(p[0]), Rj = radius_of(p[1]), R_star = Ri * Rj / (Ri + Rj);
       const double F_N = std::sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
-      const double k_T = checked_k_T(law, law.stages, R_star, delta, F_N, N_scale, [&] { return at("pair " + std::to_string(lo) + "-" + std::to_string(hi)); });
+      const double k_T = checked_k_T(law, law.stages, R_star, delta, F_N, N_scale, [&] {
+        return at("pair " + std::to_string(lo) + "-" + std::to_string(hi));
+      });
       EN += rough::elastic_energy(law.stages, law.E_star, R_star, delta);
       samples.push_back({key, p[6] * p[6] + p[7] * p[7] + p[8] * p[8], k_T});
     }
     for (const auto &q : Wf.atoms) {  // horizontal walls: the normal is z
       const double delta = q[6];
       if (!(delta > 0)) continue;
-      const std::uint64_t key = (std::uint64_t(1) << 63) | (std::uint64_t(q[0]) << 56) | (std::uint64_t(q[1]) << 40) | std::uint64_t(q[2]);
+      const std::uint64_t key = (std::uint64_t(1) << 63) | (std::uint64_t(q[0]) << 56) |
+                                (std::uint64_t(q[1]) << 40) | std::uint64_t(q[2]);
       if (!seen.insert(key).second) continue;
       const double R_star = radius_of(q[2]);
-      const double k_T = checked_k_T(law, law.wall_stages, R_star, delta, std::fabs(q[5]), N_scale, [&] { return at("wall contact of sphere " + std::to_string(long(q[2]))); });
+      const double k_T =
+          checked_k_T(law, law.wall_stages, R_star, delta, std::fabs(q[5]), N_scale,
+                      [&] { return at("wall contact of sphere " + std::to_string(long(q[2]))); });
       EN += rough::elastic_energy(law.wall_stages, law.E_star, R_star, delta);
       samples.push_back({key, q[3] * q[3] + q[4] * q[4], k_T});
     }
@@ -183,28 +205,51 @@ int run(const Options &o) {
     ++used;
   }
   std::fclose(out);
-  if (used < 2) throw std::runtime_error(prefix + ": the energy record holds " + std::to_string(used) + " record(s) from the pulse on, at least 2 needed");
-  if (!(W_in > 0)) throw std::runtime_error(prefix + ": the transmitter did no work on the spheres (no pulse in the record?)");
+  if (used < 2)
+    throw std::runtime_error(prefix + ": the energy record holds " + std::to_string(used) +
+                             " record(s) from the pulse on, at least 2 needed");
+  if (!(W_in > 0))
+    throw std::runtime_error(
+        prefix + ": the transmitter did no work on the spheres (no pulse in the record?)");
   if (!o.no_plot) {
-    const std::string stem = csv.size() > 4 && csv.compare(csv.size() - 4, 4, ".csv") == 0 ? csv.substr(0, csv.size() - 4) : csv;
+    const std::string stem = csv.size() > 4 && csv.compare(csv.size() - 4, 4, ".csv") == 0
+                                 ? csv.substr(0, csv.size() - 4)
+                                 : csv;
     char scale[64];
     std::snprintf(scale, sizeof scale, "%.9g", W_in);
     const std::string w = scale;
     plot::png(stem + ".png",
-              "set xlabel 't [ms]'\nset ylabel 'energy / W_{in}'\nset y2label 'balance / W_{in}'\nset y2tics\nset ytics nomirror\n"
-              "set title 'Energy balance of the wave (W_{in} = " + w + " J, docs/energy\\_balance.md)'\nset key outside bottom center horizontal\n"
-              "plot " + plot::quoted(csv) + " using ($1*1e3):($2/" + w + ") with lines lw 2 title 'kinetic', "
-              "'' using ($1*1e3):($3/" + w + ") with lines lw 2 title 'normal (change)', "
-              "'' using ($1*1e3):($4/" + w + ") with lines lw 2 title 'tangential (change)', "
-              "'' using ($1*1e3):($5/" + w + ") with lines lw 2 title 'work of the transmitter', "
-              "'' using ($1*1e3):($6/" + w + ") axes x1y2 with lines lw 2 dt 2 title 'balance (right axis)'",
+              "set xlabel 't [ms]'\nset ylabel 'energy / W_{in}'\nset y2label 'balance / "
+              "W_{in}'\nset y2tics\nset ytics nomirror\n"
+              "set title 'Energy balance of the wave (W_{in} = " +
+                  w +
+                  " J, docs/energy\\_balance.md)'\nset key outside bottom center horizontal\n"
+                  "plot " +
+                  plot::quoted(csv) + " using ($1*1e3):($2/" + w +
+                  ") with lines lw 2 title 'kinetic', "
+                  "'' using ($1*1e3):($3/" +
+                  w +
+                  ") with lines lw 2 title 'normal (change)', "
+                  "'' using ($1*1e3):($4/" +
+                  w +
+                  ") with lines lw 2 title 'tangential (change)', "
+                  "'' using ($1*1e3):($5/" +
+                  w +
+                  ") with lines lw 2 title 'work of the transmitter', "
+                  "'' using ($1*1e3):($6/" +
+                  w + ") axes x1y2 with lines lw 2 dt 2 title 'balance (right axis)'",
               900, 650);
   }
-  std::printf("wave energy %s: %ld records, work of the transmitter W_in = %.6g J\n", prefix.c_str(), used, W_in);
-  std::printf("balance (kinetic + elastic - work): largest %.4g %% of W_in (t = %.6g s), at the end %.4g %%\n", 100 * largest / W_in, t_largest,
-              100 * final_balance / W_in);
-  std::printf("contacts formed %ld, opened %ld (their tangential energy %.4g %% of W_in, kept in the balance)\n", tangential.opened(),
-              tangential.closed(), 100 * tangential.released() / W_in);
+  std::printf("wave energy %s: %ld records, work of the transmitter W_in = %.6g J\n",
+              prefix.c_str(), used, W_in);
+  std::printf(
+      "balance (kinetic + elastic - work): largest %.4g %% of W_in (t = %.6g s), at the end %.4g "
+      "%%\n",
+      100 * largest / W_in, t_largest, 100 * final_balance / W_in);
+  std::printf(
+      "contacts formed %ld, opened %ld (their tangential energy %.4g %% of W_in, kept in the "
+      "balance)\n",
+      tangential.opened(), tangential.closed(), 100 * tangential.released() / W_in);
   std::printf("%.6g %.6g\n", largest / W_in, final_balance / W_in);
   return 0;
 }
@@ -212,8 +257,10 @@ int run(const Options &o) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"wave-energy: the energy balance of a wave run with an energy record (wave.sh --energy-dt S):\n"
-               "kinetic + elastic energy - work of the transmitter, per record (docs/energy_balance.md)"};
+  CLI::App app{
+      "wave-energy: the energy balance of a wave run with an energy record (wave.sh --energy-dt "
+      "S):\n"
+      "kinetic + elastic energy - work of the transmitter, per record (docs/energy_balance.md)"};
   app.name("wave-energy");
   Options o;
   app.add_option("--run", o.run, "prefix of the wave run")->required();

@@ -1,10 +1,10 @@
 // wave-plan: the numbers of a wave run through a saved state (scripts/wave.sh passes them to
-// decks/wave.liggghts as an include file): the wall heights, the line of spheres in z from the transmitter
-// (Fig. 5), the simulated time from an arrival estimated with the state's contact stiffness (analytic V of
-// wave/analytic.h; the DEM wave of a random packing is slower, so its estimate is halved) instead of
-// simulating dead time, the time step (auto: the state's critical step / 4) and the VTK interval (auto:
-// every 1e-5 s, coarser so that a run writes at most about 150 MB of snapshots).
-// The material, S_q, sigma' and packing come from the state's manifest.
+// decks/wave.liggghts as an include file): the wall heights, the line of spheres in z from the
+// transmitter (Fig. 5), the simulated time from an arrival estimated with the state's contact
+// stiffness (analytic V of wave/analytic.h; the DEM wave of a random packing is slower, so its
+// estimate is halved) instead of simulating dead time, the time step (auto: the state's critical
+// step / 4) and the VTK interval (auto: every 1e-5 s, coarser so that a run writes at most about
+// 150 MB of snapshots). The material, S_q, sigma' and packing come from the state's manifest.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -30,20 +30,22 @@ struct Plan {
   std::size_t spheres = 0;
 };
 
-Plan plan_run(const std::string &state, const rough::Material &m, const std::string &packing, double sigma, const std::string &direction,
-              const wave::Pulse &p) {
+Plan plan_run(const std::string &state, const rough::Material &m, const std::string &packing,
+              double sigma, const std::string &direction, const wave::Pulse &p) {
   Plan out;
   const keyvalue::File walls(state + ".walls.txt");
   out.z_bottom = walls.number("z_bottom");
   out.z_top = walls.number("z_top");
-  if (!(out.z_top > out.z_bottom)) throw std::runtime_error(state + ".walls.txt: z_top must be above z_bottom");
+  if (!(out.z_top > out.z_bottom))
+    throw std::runtime_error(state + ".walls.txt: z_top must be above z_bottom");
   const csv::Table summary(state + ".summary.csv");
   const double e = summary.number(0, "void_ratio"), C_N = summary.number(0, "C_N");
   const auto frames = dump::read(state + ".atoms.dump");
   const dump::Frame &f = frames.back();
   const int cx = f.column("x"), cy = f.column("y"), cz = f.column("z");
   out.spheres = f.atoms.size();
-  // the line: through the sphere of the lowest layer (within D/2 of the lowest centre) nearest the box axis
+  // the line: through the sphere of the lowest layer (within D/2 of the lowest centre) nearest the
+  // box axis
   const double xm = 0.5 * (f.box[0][0] + f.box[0][1]), ym = 0.5 * (f.box[1][0] + f.box[1][1]);
   double z_low = HUGE_VAL;
   for (const auto &r : f.atoms) z_low = std::fmin(z_low, r[cz]);
@@ -60,7 +62,8 @@ Plan plan_run(const std::string &state, const rough::Material &m, const std::str
     }
   }
   if (packing == "fcc") {
-    const double n_xy = std::round((f.box[0][1] - f.box[0][0]) / m.D);  // spheres per row (d_xy is within 0.1 % of D)
+    const double n_xy = std::round((f.box[0][1] - f.box[0][0]) /
+                                   m.D);  // spheres per row (d_xy is within 0.1 % of D)
     const int layers = static_cast<int>(std::lround(f.atoms.size() / (n_xy * n_xy)));
     const wave::LongWave lw = wave::fcc_long_wave(wave::fcc_chain(m, sigma, layers));
     out.V = direction == "x" ? lw.V_S : lw.V_P;
@@ -69,22 +72,27 @@ Plan plan_run(const std::string &state, const rough::Material &m, const std::str
     out.V = direction == "x" ? ra.V_S : ra.V_P;
   }
   const double H = out.z_top - out.z_bottom;
-  out.t_end = wave::simulated_time(p.duration(), H, wave::lower_speed_bound(out.V, packing == "fcc"));
+  out.t_end =
+      wave::simulated_time(p.duration(), H, wave::lower_speed_bound(out.V, packing == "fcc"));
   out.line_radius = 0.5 * m.D;
   return out;
 }
 
-// Rounded as the deck receives them (and as the shell driver wrote them before the planner existed).
+// Rounded as the deck receives them (and as the shell driver wrote them before the planner
+// existed).
 double digits(double v, int n) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.*g", n, v);
   return std::strtod(buffer, nullptr);
 }
-double three_digits(double v) { return digits(v, 3); }
+double three_digits(double v) {
+  return digits(v, 3);
+}
 
 // The include file of decks/wave.liggghts from the run's inputs (study-plan wave) and the state's
 // critical step (critical-timestep --csv).
-int write_include(const std::string &inputs_path, const std::string &critical_path, const std::string &include_path) {
+int write_include(const std::string &inputs_path, const std::string &critical_path,
+                  const std::string &include_path) {
   const toml::table inputs = study::parse_toml(inputs_path);
   const std::string state = inputs["state"]["prefix"].value_or<std::string>("");
   const toml::table state_manifest = study::read_manifest(state);
@@ -108,26 +116,40 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
 
   const double dt_crit = csv::Table(critical_path).number(0, "dt_critical");
   const std::string dt_request = w["time_step"].value_or<std::string>("");
-  // auto: a quarter of the critical step of velocity Verlet (README, time step: V_S within 0.06 % of the
-  // 1e-9 s result on the lattice; 0.2 % is reached near dt_crit/2).
-  const double dt = dt_request == "auto" ? three_digits(dt_crit / 4) : std::strtod(dt_request.c_str(), nullptr);
-  if (!(dt > 0)) throw std::runtime_error(inputs_path + ": wave.time_step must be auto or a step > 0 s");
+  // auto: a quarter of the critical step of velocity Verlet (README, time step: V_S within 0.06 %
+  // of the 1e-9 s result on the lattice; 0.2 % is reached near dt_crit/2).
+  const double dt =
+      dt_request == "auto" ? three_digits(dt_crit / 4) : std::strtod(dt_request.c_str(), nullptr);
+  if (!(dt > 0))
+    throw std::runtime_error(inputs_path + ": wave.time_step must be auto or a step > 0 s");
   if (dt >= dt_crit)
-    std::fprintf(stderr, "wave-plan: WARNING: time step %s s is not below the critical step %s s of this state (velocity Verlet is unstable)\n",
+    std::fprintf(stderr,
+                 "wave-plan: WARNING: time step %s s is not below the critical step %s s of this "
+                 "state (velocity Verlet is unstable)\n",
                  short_number(dt).c_str(), short_number(dt_crit).c_str());
   const double t_end = digits(plan.t_end, 6), V_estimate = digits(plan.V, 6);
   const double steps = t_end / dt;
-  if (steps > 2e9) throw std::runtime_error("the run would take " + short_number(steps) + " steps of " + short_number(dt) + " s (more than 2e9); raise the time step");
+  if (steps > 2e9)
+    throw std::runtime_error("the run would take " + short_number(steps) + " steps of " +
+                             short_number(dt) + " s (more than 2e9); raise the time step");
   const std::string vtk_request = w["vtk_interval"].value_or<std::string>("");
-  // auto: binary .vtu take about 90 bytes per sphere; at most ~150 MB of snapshots, at least every 1e-5 s apart
-  const double vtk_dt = vtk_request == "auto" ? three_digits(std::fmax(t_end * plan.spheres * 90 / 1.5e8, 1e-5))
-                                              : std::strtod(vtk_request.c_str(), nullptr);
-  if (vtk_dt > 0 && t_end / vtk_dt > 1e5) throw std::runtime_error("more than 1e5 VTK snapshots: raise --vtk-dt");
+  // auto: binary .vtu take about 90 bytes per sphere; at most ~150 MB of snapshots, at least every
+  // 1e-5 s apart
+  const double vtk_dt = vtk_request == "auto"
+                            ? three_digits(std::fmax(t_end * plan.spheres * 90 / 1.5e8, 1e-5))
+                            : std::strtod(vtk_request.c_str(), nullptr);
+  if (vtk_dt > 0 && t_end / vtk_dt > 1e5)
+    throw std::runtime_error("more than 1e5 VTK snapshots: raise --vtk-dt");
 
   std::ofstream f(include_path);
-  const auto number = [&](const char *name, double v, const char *comment) { f << "variable " << name << " index " << exact_number(v) << "   # " << comment << "\n"; };
-  const auto word = [&](const char *name, const std::string &v, const char *comment) { f << "variable " << name << " index " << v << "   # " << comment << "\n"; };
-  f << "# wave run planned by wave-plan from " << inputs_path << " and " << critical_path << "; do not edit\n";
+  const auto number = [&](const char *name, double v, const char *comment) {
+    f << "variable " << name << " index " << exact_number(v) << "   # " << comment << "\n";
+  };
+  const auto word = [&](const char *name, const std::string &v, const char *comment) {
+    f << "variable " << name << " index " << v << "   # " << comment << "\n";
+  };
+  f << "# wave run planned by wave-plan from " << inputs_path << " and " << critical_path
+    << "; do not edit\n";
   number("G_p", m.G_p, "particle shear modulus [Pa]");
   number("nu_p", m.nu_p, "[-]");
   number("E_p", m.E_p(), "Young's modulus [Pa]");
@@ -143,7 +165,8 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   number("A", p.A, "half the double amplitude [m]");
   word("pulse", p.shape, "cosine (paper) or hann");
   number("cycles", p.cycles, "periods under the Hann window");
-  number("dt", dt, ("time step [s] (" + dt_request + "; critical " + short_number(dt_crit) + " s)").c_str());
+  number("dt", dt,
+         ("time step [s] (" + dt_request + "; critical " + short_number(dt_crit) + " s)").c_str());
   number("t_end", t_end, "simulated time [s]");
   number("V_estimate", V_estimate, "analytic wave velocity of the state [m/s]");
   number("z_bottom", plan.z_bottom, "transmitter wall [m]");
@@ -153,12 +176,15 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   number("line_radius", plan.line_radius, "[m]");
   number("vtk_dt", vtk_dt, "VTK snapshot interval [s] (0: none)");
   number("reseat_steps", need("reseat_steps"), "damped steps on the new mesh walls");
-  // re-seating: 2e-7 s (the paper-scale states' step), below a third of the critical step for stiffer ones
-  number("reseat_dt", std::fmin(2e-7, three_digits(dt_crit / 3)), "time step of the re-seating [s]");
+  // re-seating: 2e-7 s (the paper-scale states' step), below a third of the critical step for
+  // stiffer ones
+  number("reseat_dt", std::fmin(2e-7, three_digits(dt_crit / 3)),
+         "time step of the re-seating [s]");
   number("energy_dt", need("energy_interval"), "energy record interval [s] (0: none)");
   if (!f) throw std::runtime_error("cannot write " + include_path);
-  std::printf("%s-wave, V estimate %s m/s, %s s simulated in steps of %s s\n", direction.c_str(), short_number(three_digits(plan.V)).c_str(),
-              short_number(t_end).c_str(), short_number(dt).c_str());
+  std::printf("%s-wave, V estimate %s m/s, %s s simulated in steps of %s s\n", direction.c_str(),
+              short_number(three_digits(plan.V)).c_str(), short_number(t_end).c_str(),
+              short_number(dt).c_str());
   return 0;
 }
 
@@ -171,7 +197,8 @@ int main(int argc, char **argv) {
   double sigma = -1, S_q = -1, f = -1;
   int cycles = 3;
   app.add_option("--state", state, "prefix of the saved state (legacy mode: prints key=value)");
-  app.add_option("--packing", packing, "fcc|random (checked against the state)")->check(CLI::IsMember({"fcc", "random"}));
+  app.add_option("--packing", packing, "fcc|random (checked against the state)")
+      ->check(CLI::IsMember({"fcc", "random"}));
   app.add_option("--sigma", sigma, "checked against the state [Pa]");
   app.add_option("--S_q", S_q, "checked against the state [m]");
   app.add_option("--direction", direction, "x or z")->check(CLI::IsMember({"x", "z"}));
@@ -183,25 +210,30 @@ int main(int argc, char **argv) {
   app.add_option("--include", include, "planning mode: the include file to write");
   return tool::run(app, argc, argv, [&] {
     if (!inputs.empty()) {
-      if (critical.empty() || include.empty()) throw tool::UsageError("--inputs needs --critical and --include");
+      if (critical.empty() || include.empty())
+        throw tool::UsageError("--inputs needs --critical and --include");
       return write_include(inputs, critical, include);
     }
     if (state.empty()) throw tool::UsageError("--state (or --inputs) is required");
     const toml::table manifest = study::read_manifest(state);
     const rough::Material m = study::read_material(manifest, state + ".manifest.toml");
-    const std::string kind = manifest["sample"]["packing"].value_or<std::string>("") == "fcc" ? "fcc" : "random";
+    const std::string kind =
+        manifest["sample"]["packing"].value_or<std::string>("") == "fcc" ? "fcc" : "random";
     const double state_sigma = manifest["stress"]["mean"].value_or(0.0);
     if (sigma >= 0) study::agree("--sigma", sigma, state_sigma, state + ".manifest.toml");
     if (S_q >= 0) study::agree("--S_q", S_q, m.S_q, state + ".manifest.toml");
-    if (!packing.empty() && packing != kind) throw tool::UsageError("--packing " + packing + " differs from the state's " + kind);
+    if (!packing.empty() && packing != kind)
+      throw tool::UsageError("--packing " + packing + " differs from the state's " + kind);
     wave::Pulse p;
     p.shape = pulse;
     p.f = f > 0 ? f : study::read_study(study::paper_study()).frequency;
     p.cycles = cycles;
     p.check();
     const Plan plan = plan_run(state, m, kind, state_sigma, direction, p);
-    std::printf("z_bottom=%.17g\nz_top=%.17g\nline_x=%.17g\nline_y=%.17g\nline_radius=%.17g\nV_estimate=%.6g\nt_end=%.6g\n", plan.z_bottom, plan.z_top,
-                plan.line_x, plan.line_y, plan.line_radius, plan.V, plan.t_end);
+    std::printf(
+        "z_bottom=%.17g\nz_top=%.17g\nline_x=%.17g\nline_y=%.17g\nline_radius=%.17g\nV_estimate=%."
+        "6g\nt_end=%.6g\n",
+        plan.z_bottom, plan.z_top, plan.line_x, plan.line_y, plan.line_radius, plan.V, plan.t_end);
     return 0;
   });
 }

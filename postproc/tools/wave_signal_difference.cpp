@@ -1,5 +1,6 @@
-// wave-signal-difference: the receiver (and transmitter) stress of one wave run against a reference run
-// through the same state, e.g. a coarser time step against the finest (bench/timestep_sweep.sh).
+// wave-signal-difference: the receiver (and transmitter) stress of one wave run against a reference
+// run through the same state, e.g. a coarser time step against the finest
+// (bench/timestep_sweep.sh).
 #include <cstdio>
 #include <string>
 
@@ -16,13 +17,17 @@ struct Options {
 int run(const Options &o) {
   const wave::RunInfo ref_info = wave::read_info(o.reference), run_info = wave::read_info(o.run);
   if (ref_info.direction != run_info.direction)
-    throw std::runtime_error("the runs move their transmitters along different axes (" + ref_info.direction + ", " + run_info.direction + ")");
+    throw std::runtime_error("the runs move their transmitters along different axes (" +
+                             ref_info.direction + ", " + run_info.direction + ")");
   const wave::WallSignals ref = wave::read_walls(ref_info), other = wave::read_walls(run_info);
   const wave::SignalDifference r = wave::signal_difference(ref.receiver, other.receiver);
   const wave::SignalDifference t = wave::signal_difference(ref.transmitter, other.transmitter);
-  std::printf("receiver stress: RMS difference %.4g %%, largest %.4g %% of the reference peak (%zu records to t = %.6g s)\n",
-              100 * r.rms, 100 * r.max, r.points, r.t_end);
-  std::printf("transmitter stress: RMS difference %.4g %%, largest %.4g %% of the reference peak\n", 100 * t.rms, 100 * t.max);
+  std::printf(
+      "receiver stress: RMS difference %.4g %%, largest %.4g %% of the reference peak (%zu records "
+      "to t = %.6g s)\n",
+      100 * r.rms, 100 * r.max, r.points, r.t_end);
+  std::printf("transmitter stress: RMS difference %.4g %%, largest %.4g %% of the reference peak\n",
+              100 * t.rms, 100 * t.max);
   std::printf("%.6g %.6g\n", r.rms, r.max);
   return 0;
 }
@@ -30,9 +35,12 @@ int run(const Options &o) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"wave-signal-difference: for the receiver and the transmitter stress of two runs (PREFIX.wave.txt,\n"
-               ".walls.txt), the RMS and the largest difference relative to the reference's peak, over the time both\n"
-               "records cover. Last line: receiver_rms receiver_max (fractions)."};
+  CLI::App app{
+      "wave-signal-difference: for the receiver and the transmitter stress of two runs "
+      "(PREFIX.wave.txt,\n"
+      ".walls.txt), the RMS and the largest difference relative to the reference's peak, over the "
+      "time both\n"
+      "records cover. Last line: receiver_rms receiver_max (fractions)."};
   app.name("wave-signal-difference");
   Options o;
   app.add_option("--reference", o.reference, "prefix of the reference run")->required();

@@ -1,7 +1,8 @@
 // wave-spectrum: amplitude spectra of the transmitter and receiver wall stresses, the gain factor
 // |R(f)| / |T(f)| (paper Fig. 7) and the cut-off frequency, the highest frequency transmitted
-// (wave/spectrum.h and README "Cut-off frequency": the gain falls below 0.1 of its pass-band level).
-// Writes PREFIX.spectrum.csv and PREFIX.spectrum.png; exit 3 when the cut-off is not resolved.
+// (wave/spectrum.h and README "Cut-off frequency": the gain falls below 0.1 of its pass-band
+// level). Writes PREFIX.spectrum.csv and PREFIX.spectrum.png; exit 3 when the cut-off is not
+// resolved.
 #include <cstdio>
 #include <string>
 
@@ -24,26 +25,30 @@ int run(const Options &o) {
   const double threshold = o.threshold, band = o.band;
   const wave::RunInfo r = wave::read_info(prefix);
   const wave::WallSignals w = wave::read_walls(r);
-  // Each signal is cut before the wall sees the next reflection: the transmitter at its first peak plus one
-  // transit, the receiver at its first major peak plus one transit (the reflections return after two),
-  // with a cosine taper over the last 20 % of each window. The transit is the P-P time.
+  // Each signal is cut before the wall sees the next reflection: the transmitter at its first peak
+  // plus one transit, the receiver at its first major peak plus one transit (the reflections return
+  // after two), with a cosine taper over the last 20 % of each window. The transit is the P-P time.
   const wave::Velocity pp = wave::peak_to_peak(r, w);
   if (!pp.ok) {
-    std::printf("cut-off frequency not resolved: no P-P transit time to window the signals (%s)\n", pp.why.c_str());
+    std::printf("cut-off frequency not resolved: no P-P transit time to window the signals (%s)\n",
+                pp.why.c_str());
     return 3;
   }
   const double t_T = pp.t_T, t_R = pp.t_R;
-  const std::vector<double> Ty = wave::windowed(w.transmitter, t_T + pp.time, 0.2), Ry = wave::windowed(w.receiver, t_R + pp.time, 0.2);
+  const std::vector<double> Ty = wave::windowed(w.transmitter, t_T + pp.time, 0.2),
+                            Ry = wave::windowed(w.receiver, t_R + pp.time, 0.2);
   // pad to 8 x the record for a fine frequency grid (the spectra are smooth: no extra information)
   const std::size_t pad = 8 * w.transmitter.y.size();
-  const wave::Spectrum T = wave::amplitude_spectrum(Ty, w.record_dt, pad), R = wave::amplitude_spectrum(Ry, w.record_dt, pad);
+  const wave::Spectrum T = wave::amplitude_spectrum(Ty, w.record_dt, pad),
+                       R = wave::amplitude_spectrum(Ry, w.record_dt, pad);
   const wave::Gain g = wave::gain_factor(T, R, r.f, band, threshold);
   FILE *f = std::fopen((out + ".spectrum.csv").c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + out + ".spectrum.csv");
   std::fprintf(f, "f_kHz,transmitter_Pa_s,receiver_Pa_s,gain\n");
   for (std::size_t k = 0; k < T.f.size() && T.f[k] <= 6 * r.f; ++k) {
     if (g.gain[k] >= 0)
-      std::fprintf(f, "%.9g,%.9g,%.9g,%.9g\n", 1e-3 * T.f[k], T.amplitude[k], R.amplitude[k], g.gain[k]);
+      std::fprintf(f, "%.9g,%.9g,%.9g,%.9g\n", 1e-3 * T.f[k], T.amplitude[k], R.amplitude[k],
+                   g.gain[k]);
     else
       std::fprintf(f, "%.9g,%.9g,%.9g,\n", 1e-3 * T.f[k], T.amplitude[k], R.amplitude[k]);
   }
@@ -54,22 +59,33 @@ int run(const Options &o) {
   if (g.resolved)
     std::fprintf(s, "%.9g,%.9g,%.9g,%.9g,ok\n", g.cutoff, g.pass_band, g.f_band_end, threshold);
   else
-    std::fprintf(s, ",%.9g,%.9g,%.9g,not resolved: %s\n", g.pass_band, g.f_band_end, threshold, g.why.c_str());
+    std::fprintf(s, ",%.9g,%.9g,%.9g,not resolved: %s\n", g.pass_band, g.f_band_end, threshold,
+                 g.why.c_str());
   std::fclose(s);
   if (!o.no_plot) {
-    std::string mark = g.resolved ? "set arrow from " + std::to_string(1e-3 * g.cutoff) + ", graph 0 to " + std::to_string(1e-3 * g.cutoff) +
-                                         ", graph 1 nohead lw 2 dt 2 lc rgb 'red'\nset label 'cut-off' at " +
-                                         std::to_string(1e-3 * g.cutoff) + ", graph 0.9 offset 0.5,0 tc rgb 'red'\n"
-                                   : "";
-    plot::png(out + ".spectrum.png",
-              "set multiplot layout 2,1\nset xlabel 'f [kHz]'\nset ylabel '|FFT| [Pa s]'\nset title 'Wall stress spectra'\n"
-              "plot " + plot::quoted(out + ".spectrum.csv") + " using 1:2 with lines lw 2 title 'transmitter', '' using 1:3 with lines lw 2 title 'receiver'\n" +
-                  mark + "set ylabel 'gain factor |R|/|T|'\nset title 'Gain factor (paper Fig. 7)'\nplot " + plot::quoted(out + ".spectrum.csv") +
-                  " using 1:4 with lines lw 2 title 'gain'\nunset multiplot",
-              900, 900);
+    std::string mark =
+        g.resolved ? "set arrow from " + std::to_string(1e-3 * g.cutoff) + ", graph 0 to " +
+                         std::to_string(1e-3 * g.cutoff) +
+                         ", graph 1 nohead lw 2 dt 2 lc rgb 'red'\nset label 'cut-off' at " +
+                         std::to_string(1e-3 * g.cutoff) + ", graph 0.9 offset 0.5,0 tc rgb 'red'\n"
+                   : "";
+    plot::png(
+        out + ".spectrum.png",
+        "set multiplot layout 2,1\nset xlabel 'f [kHz]'\nset ylabel '|FFT| [Pa s]'\nset title "
+        "'Wall stress spectra'\n"
+        "plot " +
+            plot::quoted(out + ".spectrum.csv") +
+            " using 1:2 with lines lw 2 title 'transmitter', '' using 1:3 with lines lw 2 title "
+            "'receiver'\n" +
+            mark +
+            "set ylabel 'gain factor |R|/|T|'\nset title 'Gain factor (paper Fig. 7)'\nplot " +
+            plot::quoted(out + ".spectrum.csv") +
+            " using 1:4 with lines lw 2 title 'gain'\nunset multiplot",
+        900, 900);
   }
   if (g.resolved) {
-    std::printf("cut-off frequency %.4g kHz (gain below %.3g of its pass-band level %.4g)\n", 1e-3 * g.cutoff, threshold, g.pass_band);
+    std::printf("cut-off frequency %.4g kHz (gain below %.3g of its pass-band level %.4g)\n",
+                1e-3 * g.cutoff, threshold, g.pass_band);
     return 0;
   }
   std::printf("cut-off frequency not resolved: %s\n", g.why.c_str());
@@ -79,15 +95,21 @@ int run(const Options &o) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"wave-spectrum: gain factor of a wave run and its cut-off frequency: the lowest frequency above f0/2\n"
-               "where the gain falls below THRESHOLD x its median over [0.25 f0, 0.75 f0], searched where the\n"
-               "transmitted amplitude is at least BAND x its maximum. Exit 3 when the cut-off lies beyond that band."};
+  CLI::App app{
+      "wave-spectrum: gain factor of a wave run and its cut-off frequency: the lowest frequency "
+      "above f0/2\n"
+      "where the gain falls below THRESHOLD x its median over [0.25 f0, 0.75 f0], searched where "
+      "the\n"
+      "transmitted amplitude is at least BAND x its maximum. Exit 3 when the cut-off lies beyond "
+      "that band."};
   app.name("wave-spectrum");
   Options o;
   app.add_option("--run", o.run, "prefix of the wave run")->required();
   app.add_option("--out", o.out, "output prefix (default: the run's)");
-  app.add_option("--threshold", o.threshold, "gain level of the cut-off, relative to the pass band")->check(CLI::Range(1e-6, 1.0));
-  app.add_option("--band", o.band, "relative transmitted amplitude where the gain is computed")->check(CLI::Range(1e-9, 1.0));
+  app.add_option("--threshold", o.threshold, "gain level of the cut-off, relative to the pass band")
+      ->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--band", o.band, "relative transmitted amplitude where the gain is computed")
+      ->check(CLI::Range(1e-9, 1.0));
   app.add_flag("--no-plot", o.no_plot, "no PNG figure");
   return tool::run(app, argc, argv, [&] { return run(o); });
 }

@@ -1,9 +1,10 @@
-// wave-velocity: the wave velocity of one run by three methods (paper Figs. 5-6; README "Picking rules"):
+// wave-velocity: the wave velocity of one run by three methods (paper Figs. 5-6; README "Picking
+// rules"):
 //   p-p    first transmitter stress peak to the first major receiver peak of the same sign
 //   dl-dt  slope of the displacement maxima of the spheres on the line (10 % - 90 % of the sample)
 //   xcorr  lag of the largest transmitter-receiver stress cross-correlation
-// Writes PREFIX.velocity.csv, PREFIX.signals.csv/.png (Fig. 6), PREFIX.arrivals.csv, PREFIX.line.png (Fig. 5).
-// A method that cannot give an answer says why and the tool exits with 3.
+// Writes PREFIX.velocity.csv, PREFIX.signals.csv/.png (Fig. 6), PREFIX.arrivals.csv,
+// PREFIX.line.png (Fig. 5). A method that cannot give an answer says why and the tool exits with 3.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -33,34 +34,43 @@ void write_signals(const std::string &out, const wave::WallSignals &w, bool plot
   if (!f) throw std::runtime_error("cannot write " + out + ".signals.csv");
   std::fprintf(f, "t_ms,X_transmitter_nm,sigma_transmitter_Pa,sigma_receiver_Pa\n");
   for (std::size_t i = 0; i < w.input.t.size(); ++i)
-    std::fprintf(f, "%.9g,%.9g,%.9g,%.9g\n", 1e3 * w.input.t[i], 1e9 * w.input.y[i], w.transmitter.y[i], w.receiver.y[i]);
+    std::fprintf(f, "%.9g,%.9g,%.9g,%.9g\n", 1e3 * w.input.t[i], 1e9 * w.input.y[i],
+                 w.transmitter.y[i], w.receiver.y[i]);
   std::fclose(f);
   if (plots)
     plot::png(out + ".signals.png",
-              "set xlabel 't [ms]'\nset ylabel 'stress change at the wall [Pa]'\nset title 'Wall stresses (paper Fig. 6)'\n"
-              "plot " + plot::quoted(out + ".signals.csv") + " using 1:3 with lines lw 2 title 'transmitter', '' using 1:4 with lines lw 2 title 'receiver'");
+              "set xlabel 't [ms]'\nset ylabel 'stress change at the wall [Pa]'\nset title 'Wall "
+              "stresses (paper Fig. 6)'\n"
+              "plot " +
+                  plot::quoted(out + ".signals.csv") +
+                  " using 1:3 with lines lw 2 title 'transmitter', '' using 1:4 with lines lw 2 "
+                  "title 'receiver'");
 }
 
-void write_line(const std::string &out, const wave::LineTraces &L, const std::vector<wave::Arrival> &arrivals, const wave::Velocity &v,
+void write_line(const std::string &out, const wave::LineTraces &L,
+                const std::vector<wave::Arrival> &arrivals, const wave::Velocity &v,
                 const wave::RunInfo &r, bool plots) {
   FILE *f = std::fopen((out + ".arrivals.csv").c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + out + ".arrivals.csv");
   std::fprintf(f, "id,z_mm,t_arrival_ms\n");
-  for (const auto &a : arrivals) std::fprintf(f, "%ld,%.9g,%.9g\n", a.id, 1e3 * (a.z - r.z_bottom), 1e3 * a.t);
+  for (const auto &a : arrivals)
+    std::fprintf(f, "%ld,%.9g,%.9g\n", a.id, 1e3 * (a.z - r.z_bottom), 1e3 * a.t);
   std::fclose(f);
   // traces offset by their height (Fig. 5): u scaled so that 2A spans 2 sphere diameters
   FILE *g = std::fopen((out + ".line_traces.csv").c_str(), "w");
   if (!g) throw std::runtime_error("cannot write " + out + ".line_traces.csv");
   std::vector<std::size_t> order(L.id.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return L.z[a] < L.z[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return L.z[a] < L.z[b]; });
   const double scale = 2 * 2.54 / (2 * r.A);  // mm of plot per m of displacement
   std::fprintf(g, "t_ms");
   for (std::size_t k : order) std::fprintf(g, ",z%ld", L.id[k]);
   std::fprintf(g, "\n");
   for (std::size_t i = 0; i < L.t.size(); ++i) {
     std::fprintf(g, "%.9g", 1e3 * L.t[i]);
-    for (std::size_t k : order) std::fprintf(g, ",%.6g", 1e3 * (L.z[k] - r.z_bottom) + scale * L.u[k][i]);
+    for (std::size_t k : order)
+      std::fprintf(g, ",%.6g", 1e3 * (L.z[k] - r.z_bottom) + scale * L.u[k][i]);
     std::fprintf(g, "\n");
   }
   std::fclose(g);
@@ -68,16 +78,24 @@ void write_line(const std::string &out, const wave::LineTraces &L, const std::ve
   std::string fit;
   if (v.ok) {
     char b[256];
-    std::snprintf(b, sizeof b, ", (x - %.9g) * %.9g + %.9g with lines lw 2 dt 2 lc rgb 'red' title 'V_{dL/dt} = %.1f m/s'", 1e3 * arrivals.front().t,
-                  v.V, 1e3 * (arrivals.front().z - r.z_bottom), v.V);
+    std::snprintf(
+        b, sizeof b,
+        ", (x - %.9g) * %.9g + %.9g with lines lw 2 dt 2 lc rgb 'red' title 'V_{dL/dt} = %.1f m/s'",
+        1e3 * arrivals.front().t, v.V, 1e3 * (arrivals.front().z - r.z_bottom), v.V);
     fit = b;
   }
-  plot::png(out + ".line.png",
-            "set xlabel 't [ms]'\nset ylabel 'distance from the transmitter z [mm] (traces: displacement)'\n"
-            "set title 'Displacements along the line (paper Fig. 5)'\nset key top left\nset yrange [-5:" + std::to_string(1e3 * r.length() + 10) + "]\n"
-            "plot for [i=2:" + std::to_string(L.id.size() + 1) + "] " + plot::quoted(out + ".line_traces.csv") + " using 1:i with lines lc rgb '#606060' notitle, " +
-                plot::quoted(out + ".arrivals.csv") + " using 3:2 with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima'" + fit,
-            900, 800);
+  plot::png(
+      out + ".line.png",
+      "set xlabel 't [ms]'\nset ylabel 'distance from the transmitter z [mm] (traces: "
+      "displacement)'\n"
+      "set title 'Displacements along the line (paper Fig. 5)'\nset key top left\nset yrange [-5:" +
+          std::to_string(1e3 * r.length() + 10) +
+          "]\n"
+          "plot for [i=2:" +
+          std::to_string(L.id.size() + 1) + "] " + plot::quoted(out + ".line_traces.csv") +
+          " using 1:i with lines lc rgb '#606060' notitle, " + plot::quoted(out + ".arrivals.csv") +
+          " using 3:2 with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima'" + fit,
+      900, 800);
 }
 
 int run(const Options &o) {
@@ -99,11 +117,13 @@ int run(const Options &o) {
   const char *wave_name = r.shear() ? "V_S" : "V_P";
   std::vector<double> ok;
   bool all = true;
-  for (const auto &m : {std::make_pair("p-p", pp), std::make_pair("dl-dt", dl), std::make_pair("xcorr", xc)}) {
+  for (const auto &m :
+       {std::make_pair("p-p", pp), std::make_pair("dl-dt", dl), std::make_pair("xcorr", xc)}) {
     const wave::Velocity &v = m.second;
     if (v.ok) {
       ok.push_back(v.V);
-      std::fprintf(f, "%s,%.9g,%.9g,%.9g,ok,%s\n", m.first, v.V, v.time, v.distance, csv_cell(v.detail).c_str());
+      std::fprintf(f, "%s,%.9g,%.9g,%.9g,ok,%s\n", m.first, v.V, v.time, v.distance,
+                   csv_cell(v.detail).c_str());
       std::printf("%s %-6s %10.4f m/s  (%s)\n", wave_name, m.first, v.V, v.detail.c_str());
     } else {
       all = false;
@@ -112,10 +132,12 @@ int run(const Options &o) {
     }
   }
   if (ok.size() >= 2) {
-    const double lo = *std::min_element(ok.begin(), ok.end()), hi = *std::max_element(ok.begin(), ok.end());
+    const double lo = *std::min_element(ok.begin(), ok.end()),
+                 hi = *std::max_element(ok.begin(), ok.end());
     double mean = 0;
     for (double x : ok) mean += x / ok.size();
-    std::fprintf(f, "spread,%.9g,,,ok,(max - min) / mean of the methods with an answer\n", (hi - lo) / mean);
+    std::fprintf(f, "spread,%.9g,,,ok,(max - min) / mean of the methods with an answer\n",
+                 (hi - lo) / mean);
     std::printf("spread between methods: %.2f %%\n", 100 * (hi - lo) / mean);
   }
   std::fclose(f);
@@ -125,8 +147,11 @@ int run(const Options &o) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"wave-velocity: V by P-P, dL/dt and cross-correlation of a wave run (PREFIX.wave.txt, .walls.txt,\n"
-               ".line.dump from decks/wave.liggghts or lattice-chain) and their spread; exit 3 if a method has no answer"};
+  CLI::App app{
+      "wave-velocity: V by P-P, dL/dt and cross-correlation of a wave run (PREFIX.wave.txt, "
+      ".walls.txt,\n"
+      ".line.dump from decks/wave.liggghts or lattice-chain) and their spread; exit 3 if a method "
+      "has no answer"};
   app.name("wave-velocity");
   Options o;
   app.add_option("--run", o.run, "prefix of the wave run")->required();

@@ -1,7 +1,9 @@
-// The assembled stiffness of stability/system_matrix.h against the closed-form spectrum of a ring of
-// spheres (a chain closed through the periodic boundary): axial waves omega^2 = 4 k_N/m sin^2(q/2); the
-// transverse translation coupled with the rotation gives per wavenumber q the 2 x 2 problem
-//   [[2 (k_T + g)(1 - cos q), 2 k_T sin q], [2 k_T sin q, 2 k_T (1 + cos q)]] x = omega^2 diag(m, I/r^2) x
+// The assembled stiffness of stability/system_matrix.h against the closed-form spectrum of a ring
+// of spheres (a chain closed through the periodic boundary): axial waves omega^2 = 4 k_N/m
+// sin^2(q/2); the transverse translation coupled with the rotation gives per wavenumber q the 2 x 2
+// problem
+//   [[2 (k_T + g)(1 - cos q), 2 k_T sin q], [2 k_T sin q, 2 k_T (1 + cos q)]] x = omega^2 diag(m,
+//   I/r^2) x
 // (g = N/l, geometric stiffness), derived in docs/critical_timestep.md.
 #include <gtest/gtest.h>
 
@@ -19,7 +21,8 @@ double closed_form_omega_max(int N, double m, double r, double kN, double kT, do
     const double q = 2 * M_PI * j / N, c = std::cos(q), s = std::sin(q);
     w2 = std::fmax(w2, 4 * kN / m * std::pow(std::sin(q / 2), 2));
     // generalised 2 x 2 eigenproblem K x = w2 M x, M = diag(m, mr): eigenvalues of M^-1/2 K M^-1/2
-    const double a = 2 * (kT + g) * (1 - c) / m, d = 2 * kT * (1 + c) / mr, b = 2 * kT * s / std::sqrt(m * mr);
+    const double a = 2 * (kT + g) * (1 - c) / m, d = 2 * kT * (1 + c) / mr,
+                 b = 2 * kT * s / std::sqrt(m * mr);
     w2 = std::fmax(w2, 0.5 * (a + d) + std::sqrt(0.25 * (a - d) * (a - d) + b * b));
   }
   return std::sqrt(w2);
@@ -46,9 +49,11 @@ TEST(SystemMatrix, RingMatchesClosedForm) {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
   const double omega = std::sqrt(es.eigenvalues().maxCoeff());
   EXPECT_NEAR(omega / closed_form_omega_max(N, m, r, kN, kT, g), 1.0, 1e-10);
-  // rigid-body modes of a free ring: 3 translations and the rotation about the ring's axis direction x
+  // rigid-body modes of a free ring: 3 translations and the rotation about the ring's axis
+  // direction x
   int zero = 0;
-  for (int k = 0; k < es.eigenvalues().size(); ++k) zero += std::fabs(es.eigenvalues()[k]) < 1e-6 * es.eigenvalues().maxCoeff();
+  for (int k = 0; k < es.eigenvalues().size(); ++k)
+    zero += std::fabs(es.eigenvalues()[k]) < 1e-6 * es.eigenvalues().maxCoeff();
   EXPECT_GE(zero, 4);
 }
 
@@ -65,9 +70,12 @@ TEST(SystemMatrix, WallSpringIsOneSided) {
   s.k_T = kT;
   const Eigen::MatrixXd A = Eigen::MatrixXd(stability::normalised_stiffness(bodies, {s}));
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
-  EXPECT_NEAR(std::sqrt(es.eigenvalues().maxCoeff()) / std::sqrt(kT * (1 / m + r * r / (0.4 * m * r * r))), 1.0, 1e-10);
+  EXPECT_NEAR(
+      std::sqrt(es.eigenvalues().maxCoeff()) / std::sqrt(kT * (1 / m + r * r / (0.4 * m * r * r))),
+      1.0, 1e-10);
   bool normal = false;
-  for (int k = 0; k < 6; ++k) normal = normal || std::fabs(es.eigenvalues()[k] / (kN / m) - 1) < 1e-10;
+  for (int k = 0; k < 6; ++k)
+    normal = normal || std::fabs(es.eigenvalues()[k] / (kN / m) - 1) < 1e-10;
   EXPECT_TRUE(normal);
 }
 

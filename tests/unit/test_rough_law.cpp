@@ -17,7 +17,9 @@ const double E_star = rough::effective_modulus(E_p, nu_p, E_p, nu_p);
 const double R_pair = rough::effective_radius(D / 2, D / 2);
 const double R_wall = rough::effective_radius(D / 2);
 
-double rel(double a, double b) { return std::fabs(a - b) / std::fmax(std::fabs(b), 1e-300); }
+double rel(double a, double b) {
+  return std::fabs(a - b) / std::fmax(std::fabs(b), 1e-300);
+}
 
 const std::vector<double> roughnesses = {0.1e-6, 0.5e-6, 1e-6 * std::sqrt(2.0), 2e-6};
 
@@ -34,14 +36,17 @@ TEST(RoughLawStages, ForceAndTangentStiffnessAreContinuousAtBothThresholds) {
     for (double R : {R_pair, R_wall}) {
       const rough::Stages s = rough::paper_stages(S_q);
       for (double boundary : {s.delta_T1, s.delta_T2}) {
-        const rough::NormalContact below = rough::normal_contact(s, E_star, R, std::nextafter(boundary, 0.0));
+        const rough::NormalContact below =
+            rough::normal_contact(s, E_star, R, std::nextafter(boundary, 0.0));
         const rough::NormalContact at = rough::normal_contact(s, E_star, R, boundary);
         ASSERT_NE(below.stage, at.stage) << "boundary must separate two stages";
         EXPECT_LT(rel(below.N, at.N), 1e-12) << "S_q=" << S_q << " boundary=" << boundary;
         EXPECT_LT(rel(below.k_N, at.k_N), 1e-12) << "S_q=" << S_q << " boundary=" << boundary;
       }
-      EXPECT_LT(rel(rough::normal_contact(s, E_star, R, s.delta_T1).N, rough::N_T1(s, E_star, R)), 1e-12);
-      EXPECT_LT(rel(rough::normal_contact(s, E_star, R, s.delta_T2).N, rough::N_T2(s, E_star, R)), 1e-12);
+      EXPECT_LT(rel(rough::normal_contact(s, E_star, R, s.delta_T1).N, rough::N_T1(s, E_star, R)),
+                1e-12);
+      EXPECT_LT(rel(rough::normal_contact(s, E_star, R, s.delta_T2).N, rough::N_T2(s, E_star, R)),
+                1e-12);
     }
 }
 
@@ -70,14 +75,15 @@ TEST(RoughLawStages, PowerCoefficientsOfTangentStiffnessMatchThePaper) {
   }
 }
 
-// S_q = 0 is Hertz, Eqs. 1-2, to rounding (a few ulp: the law writes delta^1.5 as delta*sqrt(delta)).
+// S_q = 0 is Hertz, Eqs. 1-2, to rounding (a few ulp: the law writes delta^1.5 as
+// delta*sqrt(delta)).
 TEST(RoughLawSmooth, ZeroRoughnessIsHertz) {
   const rough::Stages s = rough::paper_stages(0.0);
   EXPECT_TRUE(s.smooth);
   for (double delta = 1e-10; delta < 1e-4; delta *= 1.7) {
     const rough::NormalContact c = rough::normal_contact(s, E_star, R_pair, delta);
-    const double N_hertz = 4.0 / 3.0 * E_star * std::sqrt(R_pair) * std::pow(delta, 1.5);       // Eq. 1
-    const double k_hertz = std::cbrt(6.0 * E_star * E_star * R_pair) * std::cbrt(N_hertz);       // Eq. 2
+    const double N_hertz = 4.0 / 3.0 * E_star * std::sqrt(R_pair) * std::pow(delta, 1.5);   // Eq. 1
+    const double k_hertz = std::cbrt(6.0 * E_star * E_star * R_pair) * std::cbrt(N_hertz);  // Eq. 2
     EXPECT_EQ(c.stage, rough::Stage::hertzian);
     EXPECT_LT(rel(c.N, N_hertz), 4e-16);
     EXPECT_LT(rel(c.k_N, k_hertz), 1e-14);
@@ -86,12 +92,16 @@ TEST(RoughLawSmooth, ZeroRoughnessIsHertz) {
 
 TEST(RoughLawInverse, OverlapAtInvertsTheForceLawInEveryStage) {
   for (double S_q : roughnesses)
-    for (const rough::Stages &s : {rough::paper_stages(S_q), rough::cavarretta_stages(S_q, 0.7 * S_q), rough::paper_stages(0.0)}) {
+    for (const rough::Stages &s :
+         {rough::paper_stages(S_q), rough::cavarretta_stages(S_q, 0.7 * S_q),
+          rough::paper_stages(0.0)}) {
       int seen[4] = {0, 0, 0, 0};
-      for (double delta = 1e-3 * std::fmax(s.delta_T1, 1e-9); delta < 1e3 * std::fmax(s.delta_T2, 1e-9); delta *= 1.3) {
+      for (double delta = 1e-3 * std::fmax(s.delta_T1, 1e-9);
+           delta < 1e3 * std::fmax(s.delta_T2, 1e-9); delta *= 1.3) {
         const rough::NormalContact c = rough::normal_contact(s, E_star, R_pair, delta);
         ++seen[static_cast<int>(c.stage)];
-        EXPECT_LT(rel(rough::overlap_at(s, E_star, R_pair, c.N), delta), 1e-12) << "delta=" << delta;
+        EXPECT_LT(rel(rough::overlap_at(s, E_star, R_pair, c.N), delta), 1e-12)
+            << "delta=" << delta;
       }
       if (!s.smooth) {
         EXPECT_GT(seen[static_cast<int>(rough::Stage::transitional)], 0);
@@ -103,14 +113,20 @@ TEST(RoughLawInverse, OverlapAtInvertsTheForceLawInEveryStage) {
 // The elastic energy is the integral of N: its derivative (central difference) gives N back.
 TEST(RoughLawEnergy, EnergyDerivativeIsTheForce) {
   const rough::Stages s = rough::paper_stages(1e-6);
-  for (double delta : {0.3 * s.delta_T1, 0.99 * s.delta_T1, 1.01 * s.delta_T1, 0.5 * s.delta_T2, 1.01 * s.delta_T2, 10 * s.delta_T2}) {
+  for (double delta : {0.3 * s.delta_T1, 0.99 * s.delta_T1, 1.01 * s.delta_T1, 0.5 * s.delta_T2,
+                       1.01 * s.delta_T2, 10 * s.delta_T2}) {
     const double h = 1e-5 * delta;
-    const double dW = (rough::elastic_energy(s, E_star, R_pair, delta + h) - rough::elastic_energy(s, E_star, R_pair, delta - h)) / (2 * h);
-    EXPECT_LT(rel(dW, rough::normal_contact(s, E_star, R_pair, delta).N), 1e-7) << "delta=" << delta;
+    const double dW = (rough::elastic_energy(s, E_star, R_pair, delta + h) -
+                       rough::elastic_energy(s, E_star, R_pair, delta - h)) /
+                      (2 * h);
+    EXPECT_LT(rel(dW, rough::normal_contact(s, E_star, R_pair, delta).N), 1e-7)
+        << "delta=" << delta;
   }
   const rough::Stages smooth = rough::paper_stages(0.0);
   const double delta = 1e-6;
-  EXPECT_LT(rel(rough::elastic_energy(smooth, E_star, R_pair, delta), 8.0 / 15.0 * E_star * std::sqrt(R_pair) * std::pow(delta, 2.5)), 1e-14);
+  EXPECT_LT(rel(rough::elastic_energy(smooth, E_star, R_pair, delta),
+                8.0 / 15.0 * E_star * std::sqrt(R_pair) * std::pow(delta, 2.5)),
+            1e-14);
 }
 
 // The Cavarretta reduction: delta_1 = 0, N_T1 = delta_T1 = 0, Hertz offset by delta_2 above N_T2.
@@ -120,23 +136,29 @@ TEST(RoughLawCavarretta, ReducesToTransitionalThenOffsetHertz) {
   const rough::Stages s = rough::cavarretta_stages(S_q, delta_2);
   EXPECT_EQ(s.delta_T1, 0.0);
   EXPECT_EQ(s.n_T1, 0.0);
-  EXPECT_EQ(rough::normal_contact(s, E_star, R_pair, 0.5 * s.delta_T2).stage, rough::Stage::transitional);
-  const rough::NormalContact below = rough::normal_contact(s, E_star, R_pair, std::nextafter(s.delta_T2, 0.0));
+  EXPECT_EQ(rough::normal_contact(s, E_star, R_pair, 0.5 * s.delta_T2).stage,
+            rough::Stage::transitional);
+  const rough::NormalContact below =
+      rough::normal_contact(s, E_star, R_pair, std::nextafter(s.delta_T2, 0.0));
   const rough::NormalContact at = rough::normal_contact(s, E_star, R_pair, s.delta_T2);
   EXPECT_LT(rel(below.N, at.N), 1e-12);
   EXPECT_LT(rel(below.k_N, at.k_N), 1e-12);
   const double delta = 3 * s.delta_T2;
-  EXPECT_LT(rel(rough::normal_contact(s, E_star, R_pair, delta).N, 4.0 / 3.0 * E_star * std::sqrt(R_pair) * std::pow(delta - delta_2, 1.5)), 1e-13);
+  EXPECT_LT(rel(rough::normal_contact(s, E_star, R_pair, delta).N,
+                4.0 / 3.0 * E_star * std::sqrt(R_pair) * std::pow(delta - delta_2, 1.5)),
+            1e-13);
   // The same reduction through the general constructor with delta_1 = 0 and no asperity stage.
   EXPECT_THROW(rough::make_stages(S_q, 0.1 * S_q, delta_2, false), std::invalid_argument);
 }
 
-// Fig. 2 (not in our copy): a_rough/a_smooth of the law against Yimsiri & Soga (Eq. 14) for alpha in
-// [0.01, 5]. Measured: the largest relative difference is 2.30 % (at alpha = 1.79); the paper calls the
-// agreement good. Held at 2.5 %; the law must also stay above 1 (roughness widens the contact).
+// Fig. 2 (not in our copy): a_rough/a_smooth of the law against Yimsiri & Soga (Eq. 14) for alpha
+// in [0.01, 5]. Measured: the largest relative difference is 2.30 % (at alpha = 1.79); the paper
+// calls the agreement good. Held at 2.5 %; the law must also stay above 1 (roughness widens the
+// contact).
 TEST(RoughLawFigure2, ContactRadiusRatioAgreesWithYimsiriSoga) {
   const double N = 1.0;
-  const double delta_smooth = std::pow(0.75 * N / (E_star * std::sqrt(R_pair)), 2.0 / 3.0);  // Eq. 1
+  const double delta_smooth =
+      std::pow(0.75 * N / (E_star * std::sqrt(R_pair)), 2.0 / 3.0);  // Eq. 1
   double worst = 0.0;
   for (int i = 0; i <= 400; ++i) {
     const double alpha = 0.01 * std::pow(500.0, i / 400.0);
@@ -152,8 +174,11 @@ TEST(RoughLawFigure2, ContactRadiusRatioAgreesWithYimsiriSoga) {
 
 TEST(RoughLawTangential, Eq15AndItsTwoMaterialForm) {
   EXPECT_DOUBLE_EQ(rough::tangential_stiffness_ratio(0.2), 2.0 * 0.8 / 1.8);
-  EXPECT_LT(rel(rough::tangential_stiffness_ratio(E_p, nu_p, E_p, nu_p), rough::tangential_stiffness_ratio(nu_p)), 1e-14);
-  // Hertz tangent 2E* sqrt(R delta) times Eq. 15 equals Mindlin's 8G* sqrt(R delta) for one material.
+  EXPECT_LT(rel(rough::tangential_stiffness_ratio(E_p, nu_p, E_p, nu_p),
+                rough::tangential_stiffness_ratio(nu_p)),
+            1e-14);
+  // Hertz tangent 2E* sqrt(R delta) times Eq. 15 equals Mindlin's 8G* sqrt(R delta) for one
+  // material.
   const double G_star = 1.0 / (2.0 * (2.0 - nu_p) / G_p);
   EXPECT_LT(rel(rough::tangential_stiffness_ratio(nu_p) * 2.0 * E_star, 8.0 * G_star), 1e-14);
 }
@@ -162,7 +187,8 @@ TEST(RoughLawInput, RejectsImpossibleParameters) {
   EXPECT_THROW(rough::paper_stages(-1e-6), std::invalid_argument);
   EXPECT_THROW(rough::paper_stages(NAN), std::invalid_argument);
   EXPECT_THROW(rough::paper_stages(1e-6, -0.1), std::invalid_argument);
-  EXPECT_THROW(rough::overlap_at(rough::paper_stages(1e-6), E_star, R_pair, -1.0), std::invalid_argument);
+  EXPECT_THROW(rough::overlap_at(rough::paper_stages(1e-6), E_star, R_pair, -1.0),
+               std::invalid_argument);
   EXPECT_EQ(rough::normal_contact(rough::paper_stages(1e-6), E_star, R_pair, -1e-9).N, 0.0);
 }
 
@@ -173,7 +199,8 @@ namespace {
 // The per-contact memo (normal_contact_memo) must give the law to rounding along any path: small
 // steps (series path), jumps (re-reference), and stage changes.
 TEST(RoughLawMemo, MemoisedForceEqualsTheLawAlongAPath) {
-  for (const rough::Stages &s : {rough::paper_stages(1e-6), rough::cavarretta_stages(1e-6, 1e-6), rough::paper_stages(0.0)}) {
+  for (const rough::Stages &s : {rough::paper_stages(1e-6), rough::cavarretta_stages(1e-6, 1e-6),
+                                 rough::paper_stages(0.0)}) {
     const double scale = E_star * std::sqrt(R_pair);
     double memo[rough::memo_size] = {0, 0, 0, 0};
     int series = 0, exact = 0;
@@ -186,7 +213,8 @@ TEST(RoughLawMemo, MemoisedForceEqualsTheLawAlongAPath) {
       const rough::NormalContact d = rough::normal_contact_scaled(s, scale, delta);
       (memo[rough::memo_x_ref] == before ? series : exact)++;
       ASSERT_EQ(m.stage, d.stage);
-      // The exact path itself rounds at about |m ln r| eps ~ 1e-15; the series adds less than 1e-16.
+      // The exact path itself rounds at about |m ln r| eps ~ 1e-15; the series adds less than
+      // 1e-16.
       ASSERT_LT(rel(m.N, d.N), 1e-14) << "delta=" << delta;
       ASSERT_LT(rel(m.k_N, d.k_N), 1e-14) << "delta=" << delta;
     }

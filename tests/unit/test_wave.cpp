@@ -17,17 +17,20 @@
 namespace {
 
 // The paper's material (studies/paper.toml), spheres and walls of roughness S_q.
-wave::Material paper_material(double S_q = 0.0) { return study::material_of_study(study::paper_study(), S_q); }
+wave::Material paper_material(double S_q = 0.0) {
+  return study::material_of_study(study::paper_study(), S_q);
+}
 
-// Ideal FCC (all contacts alike, rotations at the macroscopic rotation gamma/2): the standard result
-// G = (k_N + k_T) / (sqrt 2 d) for shear on a cube face, V_S = d sqrt((k_N + k_T) / (2 m)), derived
-// independently of the layer chain in docs/wave_analytic.md. A long sample approaches it.
+// Ideal FCC (all contacts alike, rotations at the macroscopic rotation gamma/2): the standard
+// result G = (k_N + k_T) / (sqrt 2 d) for shear on a cube face, V_S = d sqrt((k_N + k_T) / (2 m)),
+// derived independently of the layer chain in docs/wave_analytic.md. A long sample approaches it.
 TEST(FccAnalytic, LongWaveMatchesIdealLattice) {
   const wave::Material m = paper_material();
   const wave::FccChain k = wave::fcc_chain(m, 1e5, 20000);
   const wave::LongWave lw = wave::fcc_long_wave(k);
   const double d = k.geometry.d_out;
-  const wave::ContactStiffness c = wave::contact_at(m, m.stages_pair(), m.R_star_pair(), k.geometry.N_out);
+  const wave::ContactStiffness c =
+      wave::contact_at(m, m.stages_pair(), m.R_star_pair(), k.geometry.N_out);
   const double geometric = 3.0 * c.N / d;  // pre-stress turning with the contact normals (docs)
   const double V_ideal = d * std::sqrt((c.k_N + c.k_T + geometric) / (2.0 * m.mass()));
   EXPECT_NEAR(lw.V_S / V_ideal, 1.0, 1e-4);
@@ -37,8 +40,9 @@ TEST(FccAnalytic, LongWaveMatchesIdealLattice) {
   EXPECT_NEAR(lw.V_P / V_P_ideal, 1.0, 1e-4);
 }
 
-// The layer chain without walls is a periodic lattice: its acoustic branch at small k gives the long-wave
-// velocity, and a uniform shear strain with theta = theta_per_gamma gamma is in equilibrium.
+// The layer chain without walls is a periodic lattice: its acoustic branch at small k gives the
+// long-wave velocity, and a uniform shear strain with theta = theta_per_gamma gamma is in
+// equilibrium.
 TEST(FccChain, UniformShearIsStatic) {
   const wave::Material m = paper_material(1e-6);
   const wave::FccChain k = wave::fcc_chain(m, 3e5, 200);
@@ -59,13 +63,14 @@ TEST(FccChain, UniformShearIsStatic) {
 }
 
 TEST(RandomAnalytic, AffineIsotropicModuli) {
-  // With k_T = 0 the affine isotropic packing has G / K = 3/5 (Poisson's ratio 1/4); with the paper's k_T
-  // G = C_N phi (2 k_N + 3 k_T) / (10 pi D).
+  // With k_T = 0 the affine isotropic packing has G / K = 3/5 (Poisson's ratio 1/4); with the
+  // paper's k_T G = C_N phi (2 k_N + 3 k_T) / (10 pi D).
   const wave::Material m = paper_material();
   const wave::RandomAnalytic r = wave::random_isotropic(m, 1e5, 0.6, 6.0);
   const double phi = 1 / 1.6;
   EXPECT_NEAR(r.G, 6.0 * phi * (2 * r.k_N + 3 * r.k_T) / (10 * M_PI * m.D), 1e-9 * r.G);
-  // central forces only (k_T = 0): the affine isotropic packing has Poisson's ratio 1/4, G / K = 3/5
+  // central forces only (k_T = 0): the affine isotropic packing has Poisson's ratio 1/4, G / K =
+  // 3/5
   const double G_central = 6.0 * phi * 2 * r.k_N / (10 * M_PI * m.D);
   EXPECT_NEAR(G_central / r.K, 0.6, 1e-12);
   // mean contact force from the Love-Weber trace: sigma' = C_N phi N / (pi D^2)
@@ -73,7 +78,8 @@ TEST(RandomAnalytic, AffineIsotropicModuli) {
   EXPECT_THROW(wave::random_isotropic(m, -1.0, 0.6, 6.0), std::invalid_argument);
 }
 
-wave::WallSignals synthetic(double delay, double gain, double record_dt, double t_end, double f = 2e4) {
+wave::WallSignals synthetic(double delay, double gain, double record_dt, double t_end,
+                            double f = 2e4) {
   wave::Pulse p;
   p.f = f;
   wave::WallSignals w;
@@ -124,7 +130,8 @@ TEST(Picking, ReportsInsteadOfGuessing) {
   w = synthetic(1e-4, 1.0, 1e-7, 3e-4);
   for (std::size_t i = 0; i < w.receiver.t.size(); ++i) {
     const double t = w.receiver.t[i];
-    w.receiver.y[i] = -1000 * (std::exp(-std::pow((t - 1.2e-4) / 3e-6, 2)) + std::exp(-std::pow((t - 1.35e-4) / 3e-6, 2)));
+    w.receiver.y[i] = -1000 * (std::exp(-std::pow((t - 1.2e-4) / 3e-6, 2)) +
+                               std::exp(-std::pow((t - 1.35e-4) / 3e-6, 2)));
   }
   const wave::Velocity v = wave::peak_to_peak(r, w);
   EXPECT_FALSE(v.ok);
@@ -148,10 +155,13 @@ TEST(Spectrum, KnownTransforms) {
   for (double t = 0; t < 4e-4; t += dt) g.push_back(std::exp(-std::pow((t - t0) / s, 2)));
   const wave::Spectrum G = wave::amplitude_spectrum(g, dt, 8 * g.size());
   for (std::size_t k = 1; k < G.f.size() && G.f[k] < 1e5; k += 50)
-    EXPECT_NEAR(G.amplitude[k], std::sqrt(M_PI) * s * std::exp(-std::pow(M_PI * s * G.f[k], 2)), 1e-9 * s) << G.f[k];
+    EXPECT_NEAR(G.amplitude[k], std::sqrt(M_PI) * s * std::exp(-std::pow(M_PI * s * G.f[k], 2)),
+                1e-9 * s)
+        << G.f[k];
   // correlation by FFT against the direct sum
   std::vector<double> a(200), b(200);
-  for (int i = 0; i < 200; ++i) a[i] = std::sin(0.1 * i) * std::exp(-0.01 * i), b[i] = std::cos(0.07 * i);
+  for (int i = 0; i < 200; ++i)
+    a[i] = std::sin(0.1 * i) * std::exp(-0.01 * i), b[i] = std::cos(0.07 * i);
   const auto c = wave::correlate(a, b);
   for (int k : {0, 5, 77, 199}) {
     double direct = 0;
@@ -161,8 +171,8 @@ TEST(Spectrum, KnownTransforms) {
 }
 
 TEST(Spectrum, CutoffOfAKnownLowPass) {
-  // receiver = transmitter through an ideal first-order low pass |H| = 1 / sqrt(1 + (f/fc)^2): the gain
-  // falls below 0.1 of its pass-band level where sqrt(1 + (f/fc)^2) = 10 sqrt(1 + (f_pb/fc)^2)
+  // receiver = transmitter through an ideal first-order low pass |H| = 1 / sqrt(1 + (f/fc)^2): the
+  // gain falls below 0.1 of its pass-band level where sqrt(1 + (f/fc)^2) = 10 sqrt(1 + (f_pb/fc)^2)
   wave::Spectrum T, R;
   const double fc = 3e4, f0 = 2e4;
   for (double f = 0; f <= 1e6; f += 100) {
@@ -172,7 +182,8 @@ TEST(Spectrum, CutoffOfAKnownLowPass) {
   }
   const wave::Gain g = wave::gain_factor(T, R, f0);
   ASSERT_TRUE(g.resolved) << g.why;
-  const double pass = 1.0 / std::sqrt(1 + std::pow(0.5 * f0 / fc, 2));  // median over [0.25 f0, 0.75 f0]
+  const double pass =
+      1.0 / std::sqrt(1 + std::pow(0.5 * f0 / fc, 2));  // median over [0.25 f0, 0.75 f0]
   EXPECT_NEAR(g.pass_band, pass, 1e-3);
   EXPECT_NEAR(g.cutoff, fc * std::sqrt(std::pow(1.0 / (0.1 * g.pass_band), 2) - 1), 100);
   // a flat gain has no cut-off in the band
@@ -198,9 +209,10 @@ TEST(Pulse, StartsAndEndsAtRest) {
 
 }  // namespace
 
-// sin(w t) against sin(w (t - tau)) over whole periods: the difference 2 sin(w tau / 2) cos(...) has RMS
-// sqrt(2) |sin(w tau / 2)| and peak 2 |sin(w tau / 2)| of the unit reference peak; records of the other
-// signal at a different spacing are interpolated (error O(h^2), far below the 1e-3 held here).
+// sin(w t) against sin(w (t - tau)) over whole periods: the difference 2 sin(w tau / 2) cos(...)
+// has RMS sqrt(2) |sin(w tau / 2)| and peak 2 |sin(w tau / 2)| of the unit reference peak; records
+// of the other signal at a different spacing are interpolated (error O(h^2), far below the 1e-3
+// held here).
 TEST(SignalDifference, DelayedSineAgainstItsAnalyticDifference) {
   const double w = 2 * M_PI * 2e4, tau = 1e-6;
   wave::Series ref, other;
@@ -225,14 +237,16 @@ TEST(SignalDifference, DelayedSineAgainstItsAnalyticDifference) {
 
 namespace {
 
-// Work of a wall with X = A (1 - cos w t) against a force F = F0 sin(w2 t) that is no function of X (for
-// F linear in X the trapezoid rule would already be exact): W = -integral F dX has the closed form
+// Work of a wall with X = A (1 - cos w t) against a force F = F0 sin(w2 t) that is no function of X
+// (for F linear in X the trapezoid rule would already be exact): W = -integral F dX has the closed
+// form
 //   W(t) = -F0 A w / 2 [sin((w2 - w) t) / (w2 - w) - sin((w2 + w) t) / (w2 + w)].
-// The piecewise-cubic rule is 4th order: halving the spacing divides the error by about 16 (held at > 10),
-// and at 100 records per period it is below 1e-5 of F0 A (measured 1.9e-6; the trapezoid rule's error,
-// about (w2 h)^2 / 12 ~ 1e-3, would fail both).
+// The piecewise-cubic rule is 4th order: halving the spacing divides the error by about 16 (held at
+// > 10), and at 100 records per period it is below 1e-5 of F0 A (measured 1.9e-6; the trapezoid
+// rule's error, about (w2 h)^2 / 12 ~ 1e-3, would fail both).
 double wall_work_error(int records_per_period) {
-  const double w = 2 * M_PI * 2e4, w2 = 1.7 * w, A = 1e-8, F0 = 0.3, h = 2 * M_PI / w / records_per_period;
+  const double w = 2 * M_PI * 2e4, w2 = 1.7 * w, A = 1e-8, F0 = 0.3,
+               h = 2 * M_PI / w / records_per_period;
   std::vector<wave::WallRecord> r;
   for (int i = 1; i <= 2 * records_per_period; ++i) {
     const double t = i * h;
@@ -242,7 +256,8 @@ double wall_work_error(int records_per_period) {
   double worst = 0;
   for (std::size_t i = 0; i < W.t.size(); ++i) {
     const double t = W.t[i];
-    const double exact = -F0 * A * w / 2 * (std::sin((w2 - w) * t) / (w2 - w) - std::sin((w2 + w) * t) / (w2 + w));
+    const double exact =
+        -F0 * A * w / 2 * (std::sin((w2 - w) * t) / (w2 - w) - std::sin((w2 + w) * t) / (w2 + w));
     worst = std::fmax(worst, std::fabs(W.y[i] - exact));
   }
   return worst / (F0 * A);
@@ -252,12 +267,14 @@ TEST(EnergyBalance, WallWorkAgainstClosedForm) {
   const double coarse = wall_work_error(100), fine = wall_work_error(200);
   EXPECT_LT(coarse, 1e-5);
   EXPECT_GT(coarse / fine, 10.0);
-  EXPECT_THROW(wave::wall_work({{1, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, false), std::invalid_argument);
+  EXPECT_THROW(wave::wall_work({{1, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, false),
+               std::invalid_argument);
 }
 
-// The incremental tangential spring stores integral F dF / k_T. With F = F1 sin(w t) and k_T = k0 (1 + a
-// sin(w t)), u = sin(w t): E = F1^2 / k0 [u / a - ln(1 + a u) / a^2], while F^2 / (2 k_T) would differ at
-// first order in a. A contact that opens is counted as released with the energy it held.
+// The incremental tangential spring stores integral F dF / k_T. With F = F1 sin(w t) and k_T = k0
+// (1 + a sin(w t)), u = sin(w t): E = F1^2 / k0 [u / a - ln(1 + a u) / a^2], while F^2 / (2 k_T)
+// would differ at first order in a. A contact that opens is counted as released with the energy it
+// held.
 TEST(EnergyBalance, TangentialAccountFollowsTheIncrementalSpring) {
   const double w = 2 * M_PI * 2e4, F1 = 0.01, k0 = 1e6, a = 0.3, h = 2 * M_PI / w / 400;
   wave::TangentialAccount account;

@@ -22,7 +22,7 @@ copy nomodulus; grep -v '^G_p' "$good.wave.txt" > "$work/nomodulus.wave.txt"
 expect "no value for 'G_p'" "$build/wave-energy" --run "$work/nomodulus"
 copy noatoms; rm "$work/noatoms.energy_atoms.dump"
 expect "cannot open" "$build/wave-energy" --run "$work/noatoms"
-expect "missing required option --run" "$build/wave-energy"
+expect "--run is required" "$build/wave-energy"
 expect "energy-dt -1 is outside \\[0, 1\\]" env LIGGGHTS_ROUGH_BUILD="$build" bash "$root/scripts/wave.sh" --state "$state" --packing fcc --S_q 0 --sigma 1e5 --energy-dt -1 --out "$work/x"
 expect "not a finite number" env LIGGGHTS_ROUGH_BUILD="$build" bash "$root/scripts/wave.sh" --state "$state" --packing fcc --S_q 0 --sigma 1e5 --energy-dt abc --out "$work/x"
 rm -f "$work"/*.energy_*.dump

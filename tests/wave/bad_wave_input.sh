@@ -17,9 +17,9 @@ copy nokey; grep -v '^area' "$good.wave.txt" > "$work/nokey.wave.txt"
 expect "no value for 'area'" "$build/wave-velocity" --run "$work/nokey"
 copy cutline; head -n 200 "$good.line.dump" > "$work/cutline.line.dump"
 expect "truncated|fewer than|frames" "$build/wave-velocity" --run "$work/cutline"
-expect "unknown option" "$build/wave-velocity" --run "$good" --bogus 1
+expect "arguments were not expected" "$build/wave-velocity" --run "$good" --bogus 1
 expect "truncated|columns" "$build/wave-signal-difference" --reference "$good" --run "$work/truncated"
-expect "missing required option --run" "$build/wave-signal-difference" --reference "$good"
+expect "--run is required" "$build/wave-signal-difference" --reference "$good"
 expect "unknown packing" "$build/g0-table" --results <(printf 'packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz\nhex,0,1e5,0,0.5,6,300,,,\n')
 expect "truncated" "$build/g0-table" --results <(printf 'packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz\nfcc,0,1e5\n')
 expect "no saved state" bash "$root/scripts/wave.sh" --state "$work/none" --packing fcc --S_q 0 --sigma 1e5 --out "$work/x"

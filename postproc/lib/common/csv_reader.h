@@ -1,5 +1,6 @@
-// Reads the one-header CSV files the postprocessors write (e.g. PREFIX.summary.csv of a state) by column
-// name. Missing files, columns or non-numeric cells are errors that name the file and the column.
+// Reads the one-header CSV files the postprocessors write (e.g. PREFIX.summary.csv of a state) by
+// column name. Missing files, columns or non-numeric cells are errors that name the file and the
+// column.
 #ifndef LIGGGHTS_ROUGH_CSV_READER_H
 #define LIGGGHTS_ROUGH_CSV_READER_H
 
@@ -38,7 +39,8 @@ class Table {
       if (line.empty()) continue;
       rows_.push_back(split(line));
       if (rows_.back().size() != header_.size())
-        throw FormatError(path + ": row " + std::to_string(rows_.size()) + " has " + std::to_string(rows_.back().size()) + " cells, the header " +
+        throw FormatError(path + ": row " + std::to_string(rows_.size()) + " has " +
+                          std::to_string(rows_.back().size()) + " cells, the header " +
                           std::to_string(header_.size()) + " (truncated?)");
     }
     if (rows_.empty()) throw FormatError(path + ": no data rows");
@@ -49,13 +51,16 @@ class Table {
       if (header_[c] == name) return c;
     throw FormatError(path_ + ": no column '" + name + "'");
   }
-  std::string text(std::size_t row, const std::string &name) const { return rows_.at(row)[column(name)]; }
+  std::string text(std::size_t row, const std::string &name) const {
+    return rows_.at(row)[column(name)];
+  }
   double number(std::size_t row, const std::string &name) const {
     const std::string t = text(row, name);
     char *end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
     if (t.empty() || *end != '\0' || !std::isfinite(v))
-      throw FormatError(path_ + ": row " + std::to_string(row + 1) + ", column '" + name + "' is not a finite number: '" + t + "'");
+      throw FormatError(path_ + ": row " + std::to_string(row + 1) + ", column '" + name +
+                        "' is not a finite number: '" + t + "'");
     return v;
   }
 

@@ -38,7 +38,8 @@ class File {
   std::string text(const std::string &key, std::size_t index = 0) const {
     auto it = entries_.find(key);
     if (it == entries_.end() || it->second.size() <= index)
-      throw FormatError(path_ + ": no value for '" + key + "' (truncated or not written by the deck?)");
+      throw FormatError(path_ + ": no value for '" + key +
+                        "' (truncated or not written by the deck?)");
     return it->second[index];
   }
   double number(const std::string &key, std::size_t index = 0) const {

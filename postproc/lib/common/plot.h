@@ -1,6 +1,7 @@
-// PNG figures through gnuplot (Debian gnuplot-nox, pngcairo terminal): a tool writes its data as CSV and
-// hands gnuplot a script that reads that CSV, so every figure can be redrawn from its table. gnuplot is
-// started directly (posix_spawnp, the script path as its one argument): no shell ever sees a file name.
+// PNG figures through gnuplot (Debian gnuplot-nox, pngcairo terminal): a tool writes its data as
+// CSV and hands gnuplot a script that reads that CSV, so every figure can be redrawn from its
+// table. gnuplot is started directly (posix_spawnp, the script path as its one argument): no shell
+// ever sees a file name.
 #ifndef LIGGGHTS_ROUGH_PLOT_H
 #define LIGGGHTS_ROUGH_PLOT_H
 
@@ -25,26 +26,31 @@ inline std::string quoted(const std::string &text) {
   return out + "'";
 }
 
-// Runs `gnuplot` on `commands` after a PNG terminal header; throws with gnuplot's messages on failure.
-inline void png(const std::string &png_path, const std::string &commands, int width = 900, int height = 600) {
+// Runs `gnuplot` on `commands` after a PNG terminal header; throws with gnuplot's messages on
+// failure.
+inline void png(const std::string &png_path, const std::string &commands, int width = 900,
+                int height = 600) {
   const std::string script = png_path + ".gp", messages_path = png_path + ".gp.log";
   {
     std::ofstream f(script);
-    f << "set terminal pngcairo size " << width << "," << height << " enhanced font 'sans,11'\nset output " << quoted(png_path)
+    f << "set terminal pngcairo size " << width << "," << height
+      << " enhanced font 'sans,11'\nset output " << quoted(png_path)
       << "\nset datafile separator ','\nset key autotitle columnhead\nset grid\n"
       << commands << "\n";
     if (!f) throw std::runtime_error("cannot write " + script);
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, messages_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, messages_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   char program[] = "gnuplot";
   char *argv[] = {program, const_cast<char *>(script.c_str()), nullptr};
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw std::runtime_error("cannot run gnuplot (install gnuplot-nox: scripts/install-deps.sh)");
+  if (spawned != 0)
+    throw std::runtime_error("cannot run gnuplot (install gnuplot-nox: scripts/install-deps.sh)");
   int status = 0;
   waitpid(pid, &status, 0);
   std::ifstream log(messages_path);
@@ -52,7 +58,8 @@ inline void png(const std::string &png_path, const std::string &commands, int wi
   messages << log.rdbuf();
   std::remove(messages_path.c_str());
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("gnuplot failed on " + script + " (status " + std::to_string(status) + "): " + messages.str());
+    throw std::runtime_error("gnuplot failed on " + script + " (status " + std::to_string(status) +
+                             "): " + messages.str());
   std::remove(script.c_str());
 }
 

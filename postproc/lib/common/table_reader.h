@@ -1,6 +1,7 @@
 // Reads whitespace-separated numeric tables written by the decks (LIGGGHTS `print`/`fix print`):
-// lines starting with '#' are comments; every other line must hold exactly `columns` finite numbers.
-// A truncated or malformed file is an error that names the file and the line, never a silent skip.
+// lines starting with '#' are comments; every other line must hold exactly `columns` finite
+// numbers. A truncated or malformed file is an error that names the file and the line, never a
+// silent skip.
 #ifndef LIGGGHTS_ROUGH_TABLE_READER_H
 #define LIGGGHTS_ROUGH_TABLE_READER_H
 
@@ -17,7 +18,8 @@ struct FormatError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline std::vector<std::vector<double>> read(const std::string &path, std::size_t columns, std::size_t min_rows = 1) {
+inline std::vector<std::vector<double>> read(const std::string &path, std::size_t columns,
+                                             std::size_t min_rows = 1) {
   std::ifstream in(path);
   if (!in) throw FormatError(path + ": cannot open file");
   std::vector<std::vector<double>> rows;
@@ -34,16 +36,19 @@ inline std::vector<std::vector<double>> read(const std::string &path, std::size_
       char *end = nullptr;
       const double v = std::strtod(field.c_str(), &end);
       if (end == field.c_str() || *end != '\0' || !std::isfinite(v))
-        throw FormatError(path + ":" + std::to_string(number) + ": '" + field + "' is not a finite number");
+        throw FormatError(path + ":" + std::to_string(number) + ": '" + field +
+                          "' is not a finite number");
       row.push_back(v);
     }
     if (row.size() != columns)
-      throw FormatError(path + ":" + std::to_string(number) + ": expected " + std::to_string(columns) + " columns, found " +
-                        std::to_string(row.size()) + " (truncated or malformed line)");
+      throw FormatError(path + ":" + std::to_string(number) + ": expected " +
+                        std::to_string(columns) + " columns, found " + std::to_string(row.size()) +
+                        " (truncated or malformed line)");
     rows.push_back(row);
   }
   if (rows.size() < min_rows)
-    throw FormatError(path + ": " + std::to_string(rows.size()) + " data rows, at least " + std::to_string(min_rows) + " needed");
+    throw FormatError(path + ": " + std::to_string(rows.size()) + " data rows, at least " +
+                      std::to_string(min_rows) + " needed");
   return rows;
 }
 

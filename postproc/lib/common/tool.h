@@ -16,8 +16,8 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Parses the command line; returns -1 to go on, or the exit status (0 after --help, 2 on a usage error,
-// with the tool's name and CLI11's message naming the option).
+// Parses the command line; returns -1 to go on, or the exit status (0 after --help, 2 on a usage
+// error, with the tool's name and CLI11's message naming the option).
 inline int parse(CLI::App &app, int argc, char **argv) {
   for (CLI::Option *o : app.get_options()) o->capture_default_str();  // defaults in --help
   try {
@@ -25,7 +25,8 @@ inline int parse(CLI::App &app, int argc, char **argv) {
   } catch (const CLI::Success &e) {
     return app.exit(e);
   } catch (const CLI::ParseError &e) {
-    std::fprintf(stderr, "%s: %s\n(%s --help for usage)\n", app.get_name().c_str(), e.what(), app.get_name().c_str());
+    std::fprintf(stderr, "%s: %s\n(%s --help for usage)\n", app.get_name().c_str(), e.what(),
+                 app.get_name().c_str());
     return 2;
   }
   return -1;

@@ -30,48 +30,59 @@ struct Box {
 };
 
 struct StateMeasures {
-  std::array<std::array<double, 3>, 3> sigma{};  // Love-Weber, particle-particle and particle-wall [Pa]
+  std::array<std::array<double, 3>, 3>
+      sigma{};  // Love-Weber, particle-particle and particle-wall [Pa]
   double sigma_wall_bottom = 0, sigma_wall_top = 0;  // wall force / area [Pa]
   double void_ratio = 0, solid_fraction = 0;
-  double C_N = 0;                  // 2 (pair contacts) / particles, all particles
-  double C_N_without_rattlers = 0; // same after removing rattlers (see measure_state), iterated
+  double C_N = 0;                   // 2 (pair contacts) / particles, all particles
+  double C_N_without_rattlers = 0;  // same after removing rattlers (see measure_state), iterated
   double rattler_fraction = 0;
-  double fraction_12 = 0;          // particles with 12 or more particle contacts
-  double fraction_12_interior = 0; // the same among particles without a wall contact
-  double mean_N = 0, max_N = 0;    // particle-particle normal force [N]
-  double kinetic_energy = 0;       // [J]
-  double kinetic_energy_ratio = 0; // KE / sum over contacts of N delta / 2
+  double fraction_12 = 0;             // particles with 12 or more particle contacts
+  double fraction_12_interior = 0;    // the same among particles without a wall contact
+  double mean_N = 0, max_N = 0;       // particle-particle normal force [N]
+  double kinetic_energy = 0;          // [J]
+  double kinetic_energy_ratio = 0;    // KE / sum over contacts of N delta / 2
   double unbalanced_force_ratio = 0;  // mean |net contact force| / mean contact force
   long particles = 0, pair_contacts = 0, wall_contacts = 0;
 };
 
-inline double minimum_image(double d, double L) { return d - L * std::round(d / L); }
+inline double minimum_image(double d, double L) {
+  return d - L * std::round(d / L);
+}
 
-// Branch vector from a to b (minimum image in the periodic x and y) and the normal force it carries.
+// Branch vector from a to b (minimum image in the periodic x and y) and the normal force it
+// carries.
 inline std::array<double, 3> branch(const PairContact &c, const Box &box) {
-  return {minimum_image(c.xb[0] - c.xa[0], box.lx), minimum_image(c.xb[1] - c.xa[1], box.ly), c.xb[2] - c.xa[2]};
+  return {minimum_image(c.xb[0] - c.xa[0], box.lx), minimum_image(c.xb[1] - c.xa[1], box.ly),
+          c.xb[2] - c.xa[2]};
 }
 inline double normal_force(const PairContact &c, const std::array<double, 3> &l) {
   const double len = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
-  return -(c.f[0] * l[0] + c.f[1] * l[1] + c.f[2] * l[2]) / len;  // repulsive: f on a points away from b
+  return -(c.f[0] * l[0] + c.f[1] * l[1] + c.f[2] * l[2]) /
+         len;  // repulsive: f on a points away from b
 }
 
 // rattler_contacts: a particle with fewer contacts (walls included) is a rattler; 2 by default (a
 // frictional sphere needs at least two to be held), 4 is the frictionless criterion (d + 1).
-inline StateMeasures measure_state(const std::vector<Particle> &particles, const std::vector<PairContact> &pairs,
-                                   const std::vector<WallContact> &walls, const Box &box, int rattler_contacts = 2) {
+inline StateMeasures measure_state(const std::vector<Particle> &particles,
+                                   const std::vector<PairContact> &pairs,
+                                   const std::vector<WallContact> &walls, const Box &box,
+                                   int rattler_contacts = 2) {
   if (particles.empty()) throw std::invalid_argument("state has no particles");
-  if (!(box.lx > 0 && box.ly > 0 && box.z_top > box.z_bottom)) throw std::invalid_argument("state box is degenerate");
+  if (!(box.lx > 0 && box.ly > 0 && box.z_top > box.z_bottom))
+    throw std::invalid_argument("state box is degenerate");
   StateMeasures m;
   const double area = box.lx * box.ly, V = area * (box.z_top - box.z_bottom);
   std::map<long, std::size_t> index;
   for (std::size_t i = 0; i < particles.size(); ++i) index[particles[i].id] = i;
   const auto at = [&](long id) {
     auto it = index.find(id);
-    if (it == index.end()) throw std::invalid_argument("contact refers to unknown particle id " + std::to_string(id));
+    if (it == index.end())
+      throw std::invalid_argument("contact refers to unknown particle id " + std::to_string(id));
     return it->second;
   };
-  std::vector<int> contacts(particles.size(), 0), pair_count(particles.size(), 0), wall_count(particles.size(), 0);
+  std::vector<int> contacts(particles.size(), 0), pair_count(particles.size(), 0),
+      wall_count(particles.size(), 0);
   std::vector<std::array<double, 3>> net(particles.size(), {0, 0, 0});
   double virial[3][3] = {{0}}, sum_N = 0, sum_work = 0;
   for (const PairContact &c : pairs) {
@@ -101,7 +112,7 @@ inline StateMeasures measure_state(const std::vector<Particle> &particles, const
   }
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m.sigma[i][j] = virial[i][j] / V;
-  m.sigma_wall_bottom = F_bottom / area;   // the bottom wall pushes up on the particles
+  m.sigma_wall_bottom = F_bottom / area;  // the bottom wall pushes up on the particles
   m.sigma_wall_top = -F_top / area;
   double V_solid = 0, sum_net = 0;
   long interior = 0;
@@ -129,7 +140,8 @@ inline StateMeasures measure_state(const std::vector<Particle> &particles, const
   m.kinetic_energy_ratio = sum_work > 0 ? m.kinetic_energy / sum_work : 0;
   m.unbalanced_force_ratio = m.mean_N > 0 ? (sum_net / n) / m.mean_N : 0;
 
-  // Rattlers: fewer than rattler_contacts contacts (walls included); removing one can make a neighbour one.
+  // Rattlers: fewer than rattler_contacts contacts (walls included); removing one can make a
+  // neighbour one.
   std::vector<char> rattler(particles.size(), 0);
   std::vector<int> live(contacts);
   for (bool changed = true; changed;) {

@@ -1,9 +1,10 @@
-// Manifests: what a saved state or a wave run was made from (TOML, PREFIX.manifest.toml), and the resume
-// rule built on them. A planner writes the inputs of a result it is about to make (PREFIX.inputs.toml);
-// the driver renames them to PREFIX.manifest.toml when the result is complete. A later run with the same
-// inputs keeps the result; with other inputs it is refused with the differences (or, when asked with
-// --replace, every file of the old result is removed first), so no file of an older run survives beside
-// a newer one and no old answer is returned for new inputs.
+// Manifests: what a saved state or a wave run was made from (TOML, PREFIX.manifest.toml), and the
+// resume rule built on them. A planner writes the inputs of a result it is about to make
+// (PREFIX.inputs.toml); the driver renames them to PREFIX.manifest.toml when the result is
+// complete. A later run with the same inputs keeps the result; with other inputs it is refused with
+// the differences (or, when asked with
+// --replace, every file of the old result is removed first), so no file of an older run survives
+// beside a newer one and no old answer is returned for new inputs.
 #ifndef LIGGGHTS_ROUGH_STUDY_MANIFEST_H
 #define LIGGGHTS_ROUGH_STUDY_MANIFEST_H
 
@@ -31,23 +32,28 @@ namespace study {
 
 // Keys that describe a result but are no input of it: never compared.
 inline bool informational(const std::string &key) {
-  return key == "manifest.created" || key == "manifest.made_by" || key == "manifest.study_file" || key.rfind("products.", 0) == 0 ||
+  return key == "manifest.created" || key == "manifest.made_by" || key == "manifest.study_file" ||
+         key.rfind("products.", 0) == 0 ||
          key.rfind("acceptance.", 0) == 0 ||  // derived from the inputs when the result is planned
          key == "state.prefix";
 }
 
 // key path -> value text, for comparison and messages (numbers at full precision).
-inline void flatten(const toml::table &t, const std::string &prefix, std::map<std::string, std::string> &out) {
+inline void flatten(const toml::table &t, const std::string &prefix,
+                    std::map<std::string, std::string> &out) {
   for (const auto &[k, v] : t) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (const toml::table *sub = v.as_table()) {
       flatten(*sub, key, out);
     } else if (const toml::array *a = v.as_array()) {
       std::string text = "[";
       for (const auto &e : *a) {
         if (text.size() > 1) text += ", ";
-        if (const auto d = e.value<double>()) text += exact_number(*d);
-        else if (const auto s = e.value<std::string>()) text += "\"" + *s + "\"";
+        if (const auto d = e.value<double>())
+          text += exact_number(*d);
+        else if (const auto s = e.value<std::string>())
+          text += "\"" + *s + "\"";
       }
       out[key] = text + "]";
     } else if (const auto s = v.value_exact<std::string>()) {
@@ -60,8 +66,10 @@ inline void flatten(const toml::table &t, const std::string &prefix, std::map<st
   }
 }
 
-// The differences of two manifests, one line each ("key: old -> new"); empty when the inputs are equal.
-inline std::vector<std::string> differences(const toml::table &old_one, const toml::table &new_one) {
+// The differences of two manifests, one line each ("key: old -> new"); empty when the inputs are
+// equal.
+inline std::vector<std::string> differences(const toml::table &old_one,
+                                            const toml::table &new_one) {
   std::map<std::string, std::string> a, b;
   flatten(old_one, "", a);
   flatten(new_one, "", b);
@@ -69,8 +77,10 @@ inline std::vector<std::string> differences(const toml::table &old_one, const to
   for (const auto &[k, v] : a) {
     if (informational(k)) continue;
     const auto it = b.find(k);
-    if (it == b.end()) out.push_back(k + ": " + v + " -> (not set)");
-    else if (it->second != v) out.push_back(k + ": " + v + " -> " + it->second);
+    if (it == b.end())
+      out.push_back(k + ": " + v + " -> (not set)");
+    else if (it->second != v)
+      out.push_back(k + ": " + v + " -> " + it->second);
   }
   for (const auto &[k, v] : b)
     if (!informational(k) && !a.count(k)) out.push_back(k + ": (not set) -> " + v);
@@ -95,17 +105,21 @@ inline std::string now_utc() {
   return buffer;
 }
 
-// The [manifest] table every manifest starts with. project_version is an input: a new version may make
-// other numbers from the same inputs.
+// The [manifest] table every manifest starts with. project_version is an input: a new version may
+// make other numbers from the same inputs.
 inline toml::table header(const std::string &kind, const std::string &made_by) {
-  return toml::table{{"kind", kind}, {"project_version", LIGGGHTS_ROUGH_VERSION}, {"made_by", made_by}, {"created", now_utc()}};
+  return toml::table{{"kind", kind},
+                     {"project_version", LIGGGHTS_ROUGH_VERSION},
+                     {"made_by", made_by},
+                     {"created", now_utc()}};
 }
 
 inline toml::table material_table(const rough::Material &m) {
   return toml::table{{"shear_modulus", m.G_p}, {"poisson_ratio", m.nu_p}, {"density", m.rho_p}};
 }
 inline toml::table law_table(const rough::Material &m) {
-  return toml::table{{"delta_1_coefficient", m.delta_1_coefficient}, {"delta_2_coefficient", m.delta_2_coefficient}};
+  return toml::table{{"delta_1_coefficient", m.delta_1_coefficient},
+                     {"delta_2_coefficient", m.delta_2_coefficient}};
 }
 
 // FNV-1a 64 of a file's bytes: identifies the state a wave started from (the same state made again
@@ -153,21 +167,26 @@ inline rough::Material read_material(const toml::table &t, const std::string &pa
 inline toml::table read_manifest(const std::string &prefix) {
   const std::string path = prefix + ".manifest.toml";
   if (!std::filesystem::exists(path))
-    throw Error(path + ": no manifest: " + prefix + " is not a finished result of this workflow (made before manifests, or unfinished)");
+    throw Error(
+        path + ": no manifest: " + prefix +
+        " is not a finished result of this workflow (made before manifests, or unfinished)");
   return parse_toml(path);
 }
 
-// The files of a result: PREFIX.<suffix> for the suffixes the decks and tools write, and VTK snapshots
-// PREFIX_<step>.vtu. Nothing else of the folder is touched (a user's PREFIX.txt is not ours).
+// The files of a result: PREFIX.<suffix> for the suffixes the decks and tools write, and VTK
+// snapshots PREFIX_<step>.vtu. Nothing else of the folder is touched (a user's PREFIX.txt is not
+// ours).
 inline const std::set<std::string> &result_suffixes() {
   static const std::set<std::string> s = {
       // states (decks/include/save_state.liggghts, packing-state, the planner)
-      "restart", "atoms.dump", "contacts.dump", "walls.txt", "summary.csv", "summary.tmp", "forces.csv", "undamped.txt", "strict.csv",
-      "geometry.liggghts", "log", "log.screen", "inputs.liggghts", "inputs.toml", "inputs.toml.part", "manifest.toml", "manifest.toml.part",
+      "restart", "atoms.dump", "contacts.dump", "walls.txt", "summary.csv", "summary.tmp",
+      "forces.csv", "undamped.txt", "strict.csv", "geometry.liggghts", "log", "log.screen",
+      "inputs.liggghts", "inputs.toml", "inputs.toml.part", "manifest.toml", "manifest.toml.part",
       // waves (decks/wave.liggghts, wave-plan, the postprocessors)
-      "wave.txt", "line.dump", "plan.liggghts", "critical.csv", "unstable.txt", "wall_bottom.stl", "wall_top.stl", "pvd", "velocity.csv",
-      "arrivals.csv", "signals.csv", "signals.png", "line.png", "line_traces.csv", "cutoff.csv", "spectrum.csv", "spectrum.png",
-      "energy.csv", "energy.png", "energy.txt", "energy_atoms.dump", "energy_pairs.dump", "energy_walls.dump"};
+      "wave.txt", "line.dump", "plan.liggghts", "critical.csv", "unstable.txt", "wall_bottom.stl",
+      "wall_top.stl", "pvd", "velocity.csv", "arrivals.csv", "signals.csv", "signals.png",
+      "line.png", "line_traces.csv", "cutoff.csv", "spectrum.csv", "spectrum.png", "energy.csv",
+      "energy.png", "energy.txt", "energy_atoms.dump", "energy_pairs.dump", "energy_walls.dump"};
   return s;
 }
 
@@ -183,7 +202,9 @@ inline std::vector<std::filesystem::path> result_files(const std::string &prefix
     const std::string name = e.path().filename().string();
     if (name.size() <= base.size() + 1 || name.compare(0, base.size(), base) != 0) continue;
     const std::string rest = name.substr(base.size());
-    if ((rest[0] == '.' && result_suffixes().count(rest.substr(1))) || std::regex_match(rest, snapshot)) out.push_back(e.path());
+    if ((rest[0] == '.' && result_suffixes().count(rest.substr(1))) ||
+        std::regex_match(rest, snapshot))
+      out.push_back(e.path());
   }
   return out;
 }
@@ -192,10 +213,11 @@ enum class Decision { keep, make };
 
 // The resume rule. `inputs` are what the result would be made from now.
 //   finished with the same inputs                 -> keep
-//   finished with other inputs                    -> refuse (differences listed), or with replace: remove, make
-//   unfinished run of this workflow (inputs only) -> remove its files, make
-//   files of the prefix without inputs/manifest   -> refuse (not ours), or with replace: remove, make
-inline Decision decide(const std::string &prefix, const toml::table &inputs, bool replace, const std::string &what) {
+//   finished with other inputs                    -> refuse (differences listed), or with replace:
+//   remove, make unfinished run of this workflow (inputs only) -> remove its files, make files of
+//   the prefix without inputs/manifest   -> refuse (not ours), or with replace: remove, make
+inline Decision decide(const std::string &prefix, const toml::table &inputs, bool replace,
+                       const std::string &what) {
   const std::string manifest = prefix + ".manifest.toml", unfinished = prefix + ".inputs.toml";
   const auto files = result_files(prefix);
   const auto clear = [&] {
@@ -205,9 +227,11 @@ inline Decision decide(const std::string &prefix, const toml::table &inputs, boo
     const auto diff = differences(parse_toml(manifest), inputs);
     if (diff.empty()) return Decision::keep;
     if (!replace) {
-      std::string text = prefix + ": a finished " + what + " made from other inputs is in the way (" + manifest + "):";
+      std::string text = prefix + ": a finished " + what +
+                         " made from other inputs is in the way (" + manifest + "):";
       for (const auto &d : diff) text += "\n  " + d;
-      throw Error(text + "\nchoose another output, or pass --replace to remove it and make it again");
+      throw Error(text +
+                  "\nchoose another output, or pass --replace to remove it and make it again");
     }
     clear();
     return Decision::make;
@@ -216,8 +240,10 @@ inline Decision decide(const std::string &prefix, const toml::table &inputs, boo
     clear();
     return Decision::make;
   }
-  throw Error(prefix + ": " + std::to_string(files.size()) + " file(s) of that name (e.g. " + files.front().filename().string() +
-              ") were not made by this workflow (no manifest); move them, choose another output, or pass --replace");
+  throw Error(prefix + ": " + std::to_string(files.size()) + " file(s) of that name (e.g. " +
+              files.front().filename().string() +
+              ") were not made by this workflow (no manifest); move them, choose another output, "
+              "or pass --replace");
 }
 
 }  // namespace study

@@ -1,6 +1,6 @@
 // Numbers as they appear in file names and manifests: the shortest text that reads back to the same
-// double, in exponent form without padding ("1e5", "5e-7", "0"), so that a name made from a study file
-// and one made from the command line agree.
+// double, in exponent form without padding ("1e5", "5e-7", "0"), so that a name made from a study
+// file and one made from the command line agree.
 #ifndef LIGGGHTS_ROUGH_STUDY_NAMES_H
 #define LIGGGHTS_ROUGH_STUDY_NAMES_H
 

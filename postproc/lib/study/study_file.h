@@ -1,7 +1,7 @@
-// The study file (studies/*.toml, read with toml++): everything a study is made from, checked before
-// anything runs. Every key is known (a typo is an error, never ignored), has a type and a range, and an
-// error names the file, the line and the key. Keys and their meaning: README.md ("The study file") and
-// studies/paper.toml, whose comments give the paper's source of every value.
+// The study file (studies/*.toml, read with toml++): everything a study is made from, checked
+// before anything runs. Every key is known (a typo is an error, never ignored), has a type and a
+// range, and an error names the file, the line and the key. Keys and their meaning: README.md ("The
+// study file") and studies/paper.toml, whose comments give the paper's source of every value.
 #ifndef LIGGGHTS_ROUGH_STUDY_FILE_H
 #define LIGGGHTS_ROUGH_STUDY_FILE_H
 
@@ -33,18 +33,18 @@ struct AutoOr {
 
 struct Study {
   std::string path;
-  rough::Material material;         // S_q unset: one study row per value of `roughness`
-  std::vector<double> roughness;    // particles.roughness [m]
-  bool walls_like_particles = true; // walls.roughness = "particles"
-  double wall_roughness = 0.0;      // walls.roughness as a number [m]
+  rough::Material material;          // S_q unset: one study row per value of `roughness`
+  std::vector<double> roughness;     // particles.roughness [m]
+  bool walls_like_particles = true;  // walls.roughness = "particles"
+  double wall_roughness = 0.0;       // walls.roughness as a number [m]
   double mu_preparation = 0.0, mu_wave = 0.0;
   std::vector<std::string> packings;
   std::array<int, 3> fcc_layers{};  // spheres per row in x and y, (001) layers in z
   long random_particles = 0;
   double random_aspect = 0.0;
   long random_seed = 0;
-  std::vector<double> stresses;     // stress.mean [Pa], rising
-  std::string wave_kind;            // "S" (transmitter moves in x) or "P" (in z)
+  std::vector<double> stresses;  // stress.mean [Pa], rising
+  std::string wave_kind;         // "S" (transmitter moves in x) or "P" (in z)
   double frequency = 0.0, double_amplitude = 0.0;
   std::string pulse = "cosine";
   int cycles = 3;
@@ -67,8 +67,8 @@ struct Study {
   }
 };
 
-// Seeds LIGGGHTS' random insertion accepts: primes above 10000, and none the cloud deck already uses
-// (decks/random_cloud.liggghts: sphere template and size distribution).
+// Seeds LIGGGHTS' random insertion accepts: primes above 10000, and none the cloud deck already
+// uses (decks/include/random_cloud.liggghts: sphere template and size distribution).
 constexpr long deck_seeds[] = {32452843, 49979687};
 inline bool is_prime(long n) {
   if (n < 2) return false;
@@ -83,8 +83,8 @@ inline std::string where(const std::string &file, const toml::node &n) {
   return file + ":" + std::to_string(n.source().begin.line);
 }
 
-// Every key a study file may hold (README, "The study file"); anything else is refused before any value
-// is read, so that a typo is reported as what it is.
+// Every key a study file may hold (README, "The study file"); anything else is refused before any
+// value is read, so that a typo is reported as what it is.
 inline const std::map<std::string, std::set<std::string>> &schema() {
   static const std::map<std::string, std::set<std::string>> keys = {
       {"material", {"shear_modulus", "poisson_ratio", "density"}},
@@ -94,7 +94,8 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"friction", {"preparation", "wave"}},
       {"samples", {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed"}},
       {"stress", {"mean"}},
-      {"wave", {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval"}},
+      {"wave",
+       {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval"}},
   };
   return keys;
 }
@@ -109,10 +110,15 @@ class Reader {
     if (!section) return nullptr;
     return section->get(key.substr(dot + 1));
   }
-  // The error of one key: the file and the line of the value (of its table when the key is missing).
-  [[noreturn]] void fail(const toml::node *n, const std::string &key, const std::string &what) const {
+  // The error of one key: the file and the line of the value (of its table when the key is
+  // missing).
+  [[noreturn]] void fail(const toml::node *n, const std::string &key,
+                         const std::string &what) const {
     const toml::node *table = root_.get(key.substr(0, key.find('.')));
-    throw Error((n ? where(file_, *n) : table ? where(file_, *table) : file_) + ": key '" + key + "': " + what);
+    throw Error((n       ? where(file_, *n)
+                 : table ? where(file_, *table)
+                         : file_) +
+                ": key '" + key + "': " + what);
   }
   const toml::node &require(const std::string &key, const char *type) {
     const toml::node *n = find(key);
@@ -128,11 +134,13 @@ class Reader {
     const toml::node &n = require(key, "a number");
     return in_range(n, key, as_number(n, key), lo, hi, range);
   }
-  double number_or(const std::string &key, double fallback, double lo, double hi, const std::string &range) {
+  double number_or(const std::string &key, double fallback, double lo, double hi,
+                   const std::string &range) {
     const toml::node *n = find(key);
     return n ? in_range(*n, key, as_number(*n, key), lo, hi, range) : fallback;
   }
-  double in_range(const toml::node &n, const std::string &key, double v, double lo, double hi, const std::string &range) const {
+  double in_range(const toml::node &n, const std::string &key, double v, double lo, double hi,
+                  const std::string &range) const {
     if (!std::isfinite(v) || v < lo || v > hi) fail(&n, key, readable(v) + " is outside " + range);
     return v;
   }
@@ -141,10 +149,14 @@ class Reader {
     if (!n) return fallback;
     const auto v = n->value_exact<int64_t>();
     if (!v) fail(n, key, "must be an integer, got " + type_name(*n));
-    if (*v < lo || *v > hi) fail(n, key, std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (*v < lo || *v > hi)
+      fail(n, key,
+           std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+               "]");
     return static_cast<long>(*v);
   }
-  std::string text(const std::string &key, const std::set<std::string> &allowed, bool required, const std::string &fallback) {
+  std::string text(const std::string &key, const std::set<std::string> &allowed, bool required,
+                   const std::string &fallback) {
     const toml::node *n = required ? &require(key, "a string") : find(key);
     if (!n) return fallback;
     const auto v = n->value_exact<std::string>();
@@ -161,7 +173,8 @@ class Reader {
     for (const auto &e : *a) out.push_back(&e);
     return out;
   }
-  AutoOr auto_or(const std::string &key, double lo, double hi, const std::string &range, bool required) {
+  AutoOr auto_or(const std::string &key, double lo, double hi, const std::string &range,
+                 bool required) {
     AutoOr out;
     const toml::node *n = required ? &require(key, "\"auto\" or a number") : find(key);
     if (!n) return out;
@@ -180,25 +193,36 @@ class Reader {
       const auto known = schema().find(s);
       if (known == schema().end()) {
         std::string tables;
-        for (const auto &k : schema()) tables += (tables.empty() ? "" : ", ") + ("[" + k.first + "]");
-        throw Error(where(file_, node) + ": unknown " + (t ? "table [" + s + "]" : "key '" + s + "' outside any table") + " (tables: " + tables + ")");
+        for (const auto &k : schema())
+          tables += (tables.empty() ? "" : ", ") + ("[" + k.first + "]");
+        throw Error(where(file_, node) + ": unknown " +
+                    (t ? "table [" + s + "]" : "key '" + s + "' outside any table") +
+                    " (tables: " + tables + ")");
       }
       if (!t) throw Error(where(file_, node) + ": '" + s + "' must be a table ([" + s + "])");
       for (const auto &[key, value] : *t) {
         if (!known->second.count(std::string(key.str())))
-          throw Error(where(file_, value) + ": unknown key '" + s + "." + std::string(key.str()) + "' (keys of [" + s + "]: " + list(known->second) + ")");
+          throw Error(where(file_, value) + ": unknown key '" + s + "." + std::string(key.str()) +
+                      "' (keys of [" + s + "]: " + list(known->second) + ")");
       }
     }
   }
   static std::string type_name(const toml::node &n) {
     switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a number";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date or time";
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a number";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::table:
+        return "a table";
+      default:
+        return "a date or time";
     }
   }
   static std::string list(const std::set<std::string> &s) {
@@ -219,7 +243,8 @@ inline toml::table parse_toml(const std::string &path) {
     return toml::parse_file(path);
   } catch (const toml::parse_error &e) {
     const auto line = e.source().begin.line;
-    throw Error(path + ":" + std::to_string(line) + ": not valid TOML: " + std::string(e.description()));
+    throw Error(path + ":" + std::to_string(line) +
+                ": not valid TOML: " + std::string(e.description()));
   }
 }
 
@@ -231,17 +256,22 @@ inline Study read_study(const std::string &path) {
   s.path = path;
   rough::Material &m = s.material;
   m.G_p = r.number("material.shear_modulus", 1e-300, 1e15, "(0, 1e15] Pa");
-  if (m.G_p <= 0) r.fail(r.find("material.shear_modulus"), "material.shear_modulus", "must be > 0 Pa");
+  if (m.G_p <= 0)
+    r.fail(r.find("material.shear_modulus"), "material.shear_modulus", "must be > 0 Pa");
   const toml::node &nu = r.require("material.poisson_ratio", "a number");
   m.nu_p = r.as_number(nu, "material.poisson_ratio");
-  if (!(m.nu_p > -1 && m.nu_p < 0.5)) r.fail(&nu, "material.poisson_ratio", readable(m.nu_p) + " is outside (-1, 0.5)");
+  if (!(m.nu_p > -1 && m.nu_p < 0.5))
+    r.fail(&nu, "material.poisson_ratio", readable(m.nu_p) + " is outside (-1, 0.5)");
   m.rho_p = r.number("material.density", 1e-300, 1e6, "(0, 1e6] kg/m^3");
   m.D = r.number("particles.diameter", 1e-300, 1e3, "(0, 1e3] m");
-  m.delta_1_coefficient = r.number_or("law.delta_1_coefficient", rough::default_delta_1_coefficient, 0, 1e3, "[0, 1e3]");
-  m.delta_2_coefficient = r.number_or("law.delta_2_coefficient", rough::default_delta_2_coefficient, 0, 1e3, "[0, 1e3]");
+  m.delta_1_coefficient = r.number_or("law.delta_1_coefficient", rough::default_delta_1_coefficient,
+                                      0, 1e3, "[0, 1e3]");
+  m.delta_2_coefficient = r.number_or("law.delta_2_coefficient", rough::default_delta_2_coefficient,
+                                      0, 1e3, "[0, 1e3]");
   const std::string S_q_range = "[0, D/10] m (an RMS roughness of the sphere's surface)";
   for (const toml::node *n : r.array("particles.roughness")) {
-    const double v = r.in_range(*n, "particles.roughness", r.as_number(*n, "particles.roughness"), 0, 0.1 * m.D, S_q_range);
+    const double v = r.in_range(*n, "particles.roughness", r.as_number(*n, "particles.roughness"),
+                                0, 0.1 * m.D, S_q_range);
     for (double w : s.roughness)
       if (w == v) r.fail(n, "particles.roughness", readable(v) + " m is listed twice");
     s.roughness.push_back(v);
@@ -249,10 +279,12 @@ inline Study read_study(const std::string &path) {
   {
     const toml::node &w = r.require("walls.roughness", "\"particles\" or a number in m");
     if (const auto t = w.value_exact<std::string>()) {
-      if (*t != "particles") r.fail(&w, "walls.roughness", "'" + *t + "' is neither \"particles\" nor a number in m");
+      if (*t != "particles")
+        r.fail(&w, "walls.roughness", "'" + *t + "' is neither \"particles\" nor a number in m");
     } else {
       s.walls_like_particles = false;
-      s.wall_roughness = r.in_range(w, "walls.roughness", r.as_number(w, "walls.roughness"), 0, 0.1 * m.D, S_q_range);
+      s.wall_roughness = r.in_range(w, "walls.roughness", r.as_number(w, "walls.roughness"), 0,
+                                    0.1 * m.D, S_q_range);
     }
   }
   s.mu_preparation = r.number("friction.preparation", 0, 10, "[0, 10]");
@@ -260,29 +292,39 @@ inline Study read_study(const std::string &path) {
 
   for (const toml::node *n : r.array("samples.packings")) {
     const auto v = n->value_exact<std::string>();
-    if (!v || (*v != "fcc" && *v != "rdp" && *v != "rlp")) r.fail(n, "samples.packings", "each entry must be \"fcc\", \"rdp\" or \"rlp\"");
+    if (!v || (*v != "fcc" && *v != "rdp" && *v != "rlp"))
+      r.fail(n, "samples.packings", "each entry must be \"fcc\", \"rdp\" or \"rlp\"");
     if (s.has_packing(*v)) r.fail(n, "samples.packings", "'" + *v + "' is listed twice");
     s.packings.push_back(*v);
   }
   if (s.has_packing("fcc")) {
     const auto layers = r.array("samples.fcc_layers");
-    if (layers.size() != 3) r.fail(layers[0], "samples.fcc_layers", "must be [spheres in x, spheres in y, layers in z]");
+    if (layers.size() != 3)
+      r.fail(layers[0], "samples.fcc_layers", "must be [spheres in x, spheres in y, layers in z]");
     for (int i = 0; i < 3; ++i) {
       const auto v = layers[i]->value_exact<int64_t>();
-      if (!v || *v < 2 || *v > 100000) r.fail(layers[i], "samples.fcc_layers", "each entry must be an integer in [2, 100000]");
+      if (!v || *v < 2 || *v > 100000)
+        r.fail(layers[i], "samples.fcc_layers", "each entry must be an integer in [2, 100000]");
       s.fcc_layers[i] = static_cast<int>(*v);
     }
     if (s.fcc_layers[0] != s.fcc_layers[1])
-      r.fail(layers[0], "samples.fcc_layers", "the lattice is square in x and y: the first two entries must be equal");
+      r.fail(layers[0], "samples.fcc_layers",
+             "the lattice is square in x and y: the first two entries must be equal");
   }
   if (s.has_random()) {
     s.random_particles = r.integer("samples.random_particles", 10, 100000000, true, 0);
-    s.random_aspect = r.number("samples.random_aspect", 0.5, 100, "[0.5, 100] (cloud length / width)");
+    s.random_aspect =
+        r.number("samples.random_aspect", 0.5, 100, "[0.5, 100] (cloud length / width)");
     s.random_seed = r.integer("samples.random_seed", 10001, 2147483647, false, 15485863);
     const toml::node *seed = r.find("samples.random_seed");
-    if (!is_prime(s.random_seed)) r.fail(seed, "samples.random_seed", std::to_string(s.random_seed) + " is not a prime (LIGGGHTS needs a prime above 10000)");
+    if (!is_prime(s.random_seed))
+      r.fail(
+          seed, "samples.random_seed",
+          std::to_string(s.random_seed) + " is not a prime (LIGGGHTS needs a prime above 10000)");
     for (long t : deck_seeds)
-      if (s.random_seed == t) r.fail(seed, "samples.random_seed", std::to_string(t) + " is used by decks/random_cloud.liggghts; choose another prime");
+      if (s.random_seed == t)
+        r.fail(seed, "samples.random_seed",
+               std::to_string(t) + " is used by decks/include/random_cloud.liggghts; choose another prime");
   }
 
   // A stress must leave the contacts in the small-strain range of the law: sigma' below G_p / 100.
@@ -290,10 +332,13 @@ inline Study read_study(const std::string &path) {
   double previous = s.has_random() ? 1e3 : 0.0;  // a random path starts at 1 kPa (paper) and rises
   for (const toml::node *n : r.array("stress.mean")) {
     const double v = r.as_number(*n, "stress.mean");
-    if (!(v > 0) || !(v <= 0.01 * m.G_p)) r.fail(n, "stress.mean", readable(v) + " Pa is outside " + stress_range);
+    if (!(v > 0) || !(v <= 0.01 * m.G_p))
+      r.fail(n, "stress.mean", readable(v) + " Pa is outside " + stress_range);
     if (!(v > previous))
-      r.fail(n, "stress.mean", "stresses must rise" + std::string(s.has_random() ? " from the random path's 1e3 Pa" : "") + ", got " +
-                                   readable(v) + " after " + readable(previous));
+      r.fail(n, "stress.mean",
+             "stresses must rise" +
+                 std::string(s.has_random() ? " from the random path's 1e3 Pa" : "") + ", got " +
+                 readable(v) + " after " + readable(previous));
     s.stresses.push_back(v);
     previous = v;
   }
@@ -301,14 +346,18 @@ inline Study read_study(const std::string &path) {
   s.wave_kind = r.text("wave.kind", {"S", "P"}, true, "");
   s.frequency = r.number("wave.frequency", 1, 1e9, "[1, 1e9] Hz");
   s.double_amplitude = r.number("wave.double_amplitude", 1e-15, 1e-3, "[1e-15, 1e-3] m");
-  if (s.double_amplitude > 1e-3 * m.D) r.fail(r.find("wave.double_amplitude"), "wave.double_amplitude", "above D/1000: not a small-strain wave");
+  if (s.double_amplitude > 1e-3 * m.D)
+    r.fail(r.find("wave.double_amplitude"), "wave.double_amplitude",
+           "above D/1000: not a small-strain wave");
   s.pulse = r.text("wave.pulse", {"cosine", "hann"}, false, "cosine");
   s.cycles = static_cast<int>(r.integer("wave.cycles", 1, 100, false, 3));
   s.time_step = r.auto_or("wave.time_step", 1e-14, 1e-3, "[1e-14, 1e-3] s", true);
-  // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20 steps).
+  // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20
+  // steps).
   if (!s.time_step.automatic && 1.0 / (s.frequency * s.time_step.value) < 20)
     r.fail(r.find("wave.time_step"), "wave.time_step",
-           readable(s.time_step.value) + " s resolves the period 1/f = " + readable(1.0 / s.frequency) +
+           readable(s.time_step.value) +
+               " s resolves the period 1/f = " + readable(1.0 / s.frequency) +
                " s with fewer than 20 steps: lower wave.time_step or wave.frequency");
   s.vtk_interval = r.auto_or("wave.vtk_interval", 0, 1, "[0, 1] s (0: no snapshots)", false);
   return s;

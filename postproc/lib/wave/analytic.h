@@ -1,6 +1,6 @@
-// Analytical small-strain stiffness of the paper's packings ("Yimsiri & Soga 2000 as adopted": homogeneous
-// contact forces, k_N from the rough law at the contact force, k_T = 2(1-nu)/(2-nu) k_N, Eq. 15).
-// Derivations: docs/wave_analytic.md. Pure functions over the rough law; SI units.
+// Analytical small-strain stiffness of the paper's packings ("Yimsiri & Soga 2000 as adopted":
+// homogeneous contact forces, k_N from the rough law at the contact force, k_T = 2(1-nu)/(2-nu)
+// k_N, Eq. 15). Derivations: docs/wave_analytic.md. Pure functions over the rough law; SI units.
 #ifndef LIGGGHTS_ROUGH_WAVE_ANALYTIC_H
 #define LIGGGHTS_ROUGH_WAVE_ANALYTIC_H
 
@@ -14,7 +14,8 @@
 
 namespace wave {
 
-// Spheres and walls of one material (contact_models/material.h): built from a study file or a manifest.
+// Spheres and walls of one material (contact_models/material.h): built from a study file or a
+// manifest.
 using Material = rough::Material;
 
 struct ContactStiffness {
@@ -22,7 +23,8 @@ struct ContactStiffness {
 };
 
 // Tangent k_N of the rough law at force N (Eqs. 5-7 differentiated), k_T from Eq. 15.
-inline ContactStiffness contact_at(const Material &m, const rough::Stages &s, double R_star, double N) {
+inline ContactStiffness contact_at(const Material &m, const rough::Stages &s, double R_star,
+                                   double N) {
   ContactStiffness c;
   c.N = N;
   c.delta = rough::overlap_at(s, m.E_star(), R_star, N);
@@ -31,17 +33,17 @@ inline ContactStiffness contact_at(const Material &m, const rough::Stages &s, do
   return c;
 }
 
-// The FCC lattice of the paper ([001] along z), linearised about its pre-stressed state: the per-sphere
-// stiffnesses of the layer chain (docs/wave_analytic.md, "FCC layer chain").
+// The FCC lattice of the paper ([001] along z), linearised about its pre-stressed state: the
+// per-sphere stiffnesses of the layer chain (docs/wave_analytic.md, "FCC layer chain").
 struct FccChain {
   packing::FccState geometry;
-  double m = 0, I = 0, r = 0;     // sphere mass, moment of inertia, contact arm (R)
-  double a = 0, c = 0;            // inter-layer contact normal (+-a, +-a, c)
-  double K_x = 0, K_z = 0;        // inter-layer translational stiffness per sphere, x and z motion [N/m]
-  double k_T_out = 0;             // one inter-layer contact's k_T [N/m]
-  double k_T_in = 0;              // one in-layer contact's k_T [N/m]
+  double m = 0, I = 0, r = 0;  // sphere mass, moment of inertia, contact arm (R)
+  double a = 0, c = 0;         // inter-layer contact normal (+-a, +-a, c)
+  double K_x = 0, K_z = 0;  // inter-layer translational stiffness per sphere, x and z motion [N/m]
+  double k_T_out = 0;       // one inter-layer contact's k_T [N/m]
+  double k_T_in = 0;        // one in-layer contact's k_T [N/m]
   double k_T_wall = 0, k_N_wall = 0;
-  double area = 0;                // sample area per sphere of a layer, d_xy^2 [m^2]
+  double area = 0;  // sample area per sphere of a layer, d_xy^2 [m^2]
   int layers = 0;
 };
 
@@ -65,14 +67,15 @@ inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int lay
   k.a = g.d_xy / (2.0 * g.d_out);
   k.c = g.h / g.d_out;
   const rough::Stages pair = m.stages_pair(), wall_law = m.stages_wall();
-  const ContactStiffness out = contact_at(m, pair, m.R_star_pair(), g.N_out), in_layer = contact_at(m, pair, m.R_star_pair(), g.N_in),
+  const ContactStiffness out = contact_at(m, pair, m.R_star_pair(), g.N_out),
+                         in_layer = contact_at(m, pair, m.R_star_pair(), g.N_in),
                          wall = contact_at(m, wall_law, m.R_star_wall(), g.N_wall);
   k.k_T_out = out.k_T;
   k.k_T_in = in_layer.k_T;
   k.k_T_wall = wall.k_T;
   k.k_N_wall = wall.k_N;
-  // 4 contacts to the next layer; the pre-stress N_out turns with the contact normal (geometric stiffness
-  // N/d per unit transverse relative displacement).
+  // 4 contacts to the next layer; the pre-stress N_out turns with the contact normal (geometric
+  // stiffness N/d per unit transverse relative displacement).
   const double geo = g.N_out / g.d_out;
   k.K_x = 4.0 * (out.k_N * k.a * k.a + (out.k_T + geo) * (1.0 - k.a * k.a));
   k.K_z = 4.0 * (out.k_N * k.c * k.c + (out.k_T + geo) * (1.0 - k.c * k.c));
@@ -80,8 +83,8 @@ inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int lay
   return k;
 }
 
-// Long-wave (static) shear modulus along [001] with the rotations in moment equilibrium, and the wave
-// velocities; rho_bulk = m / (d_xy^2 h).
+// Long-wave (static) shear modulus along [001] with the rotations in moment equilibrium, and the
+// wave velocities; rho_bulk = m / (d_xy^2 h).
 struct LongWave {
   double G = 0, M = 0, rho = 0, V_S = 0, V_P = 0, theta_per_gamma = 0;
 };
@@ -90,7 +93,8 @@ inline LongWave fcc_long_wave(const FccChain &k) {
   LongWave w;
   const double h = k.geometry.h;
   // uniform shear gamma: moment balance of a sphere, 2 x 4 inter-layer + 2 in-layer contacts
-  w.theta_per_gamma = 2.0 * k.k_T_out * k.c * h / (k.r * (4.0 * k.k_T_out * (k.a * k.a + k.c * k.c) + k.k_T_in));
+  w.theta_per_gamma =
+      2.0 * k.k_T_out * k.c * h / (k.r * (4.0 * k.k_T_out * (k.a * k.a + k.c * k.c) + k.k_T_in));
   const double F_per_gamma = k.K_x * h - 8.0 * k.k_T_out * k.r * k.c * w.theta_per_gamma;
   w.G = F_per_gamma / k.area;
   w.M = k.K_z * h / k.area;
@@ -100,14 +104,15 @@ inline LongWave fcc_long_wave(const FccChain &k) {
   return w;
 }
 
-// Random isotropic packing with homogeneous contact forces (Yimsiri & Soga 2000; docs/wave_analytic.md):
-// mean contact force N = pi D^2 sigma' / (C_N phi), G = C_N phi (2 k_N + 3 k_T) / (10 pi D),
-// K = C_N phi k_N / (3 pi D), phi = 1 / (1 + e), bulk density rho_p phi.
+// Random isotropic packing with homogeneous contact forces (Yimsiri & Soga 2000;
+// docs/wave_analytic.md): mean contact force N = pi D^2 sigma' / (C_N phi), G = C_N phi (2 k_N + 3
+// k_T) / (10 pi D), K = C_N phi k_N / (3 pi D), phi = 1 / (1 + e), bulk density rho_p phi.
 struct RandomAnalytic {
   double N = 0, k_N = 0, k_T = 0, G = 0, K = 0, rho = 0, V_S = 0, V_P = 0;
 };
 
-inline RandomAnalytic random_isotropic(const Material &m, double sigma, double void_ratio, double C_N) {
+inline RandomAnalytic random_isotropic(const Material &m, double sigma, double void_ratio,
+                                       double C_N) {
   m.check();
   if (!(sigma > 0) || !(void_ratio > 0) || !(C_N > 0))
     throw std::invalid_argument("random_isotropic: need sigma' > 0, e > 0 and C_N > 0");
@@ -126,7 +131,9 @@ inline RandomAnalytic random_isotropic(const Material &m, double sigma, double v
 }
 
 // Bulk density of a sample from its void ratio (G0 = rho_d V_S^2).
-inline double bulk_density(double rho_p, double void_ratio) { return rho_p / (1.0 + void_ratio); }
+inline double bulk_density(double rho_p, double void_ratio) {
+  return rho_p / (1.0 + void_ratio);
+}
 
 }  // namespace wave
 

@@ -1,6 +1,6 @@
-// Arrival picking for the wave velocities (paper: Figs. 5-6; rules in README, "Picking rules"). Every
-// rule either returns a time or says why it cannot (no clear arrival, multiple peaks, record too short):
-// it never guesses.
+// Arrival picking for the wave velocities (paper: Figs. 5-6; rules in README, "Picking rules").
+// Every rule either returns a time or says why it cannot (no clear arrival, multiple peaks, record
+// too short): it never guesses.
 #ifndef LIGGGHTS_ROUGH_WAVE_PICKING_H
 #define LIGGGHTS_ROUGH_WAVE_PICKING_H
 
@@ -19,7 +19,8 @@ struct Pick {
   std::string why;  // reason when !ok
 };
 
-// Vertex of the parabola through samples i-1, i, i+1 (uniform spacing): sub-sample peak time and value.
+// Vertex of the parabola through samples i-1, i, i+1 (uniform spacing): sub-sample peak time and
+// value.
 inline void refine_peak(const Series &s, std::size_t i, double &t, double &y) {
   const double a = s.y[i - 1], b = s.y[i], c = s.y[i + 1];
   const double den = a - 2 * b + c;
@@ -32,12 +33,12 @@ inline void refine_peak(const Series &s, std::size_t i, double &t, double &y) {
 }
 
 struct PeakRule {
-  double fraction = 0.5;           // a major peak reaches this fraction of the largest same-sign value
-  double ambiguity_ratio = 0.95;   // another peak this close in height ...
-  double ambiguity_window = 0.0;   // ... within this time of the first is "multiple peaks" [s]
-  double t_from = -HUGE_VAL;       // search window [s]
+  double fraction = 0.5;  // a major peak reaches this fraction of the largest same-sign value
+  double ambiguity_ratio = 0.95;  // another peak this close in height ...
+  double ambiguity_window = 0.0;  // ... within this time of the first is "multiple peaks" [s]
+  double t_from = -HUGE_VAL;      // search window [s]
   double t_to = HUGE_VAL;
-  double neighbourhood = 0.0;      // a peak is the largest value within this time on either side [s]
+  double neighbourhood = 0.0;  // a peak is the largest value within this time on either side [s]
 };
 
 // First local maximum of sign*y that reaches `fraction` of the largest sign*y after t_from.
@@ -51,7 +52,8 @@ inline Pick first_major_peak(const Series &s, int sign, const PeakRule &rule) {
   }
   double largest = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (s.t[i] >= rule.t_from && s.t[i] <= rule.t_to) largest = std::fmax(largest, sign == 0 ? std::fabs(s.y[i]) : sign * s.y[i]);
+    if (s.t[i] >= rule.t_from && s.t[i] <= rule.t_to)
+      largest = std::fmax(largest, sign == 0 ? std::fabs(s.y[i]) : sign * s.y[i]);
   if (!(largest > 0)) {
     p.why = sign == 0 ? "the signal is zero" : "no peak of the expected sign";
     return p;
@@ -63,18 +65,23 @@ inline Pick first_major_peak(const Series &s, int sign, const PeakRule &rule) {
     const int sg = sign != 0 ? sign : (s.y[i] >= 0 ? 1 : -1);
     const double a = sg * s.y[i - 1], b = sg * s.y[i], c = sg * s.y[i + 1];
     if (!(b >= threshold && b >= a && b > c)) continue;
-    // ripple on a broad peak is not a peak: the largest value within the neighbourhood on either side
+    // ripple on a broad peak is not a peak: the largest value within the neighbourhood on either
+    // side
     bool largest_nearby = true;
-    for (std::size_t j = i; j-- > 0 && s.t[i] - s.t[j] <= rule.neighbourhood && largest_nearby;) largest_nearby = sg * s.y[j] <= b;
-    for (std::size_t j = i + 1; j < n && s.t[j] - s.t[i] <= rule.neighbourhood && largest_nearby; ++j) largest_nearby = sg * s.y[j] <= b;
+    for (std::size_t j = i; j-- > 0 && s.t[i] - s.t[j] <= rule.neighbourhood && largest_nearby;)
+      largest_nearby = sg * s.y[j] <= b;
+    for (std::size_t j = i + 1; j < n && s.t[j] - s.t[i] <= rule.neighbourhood && largest_nearby;
+         ++j)
+      largest_nearby = sg * s.y[j] <= b;
     if (!largest_nearby) continue;
     if (i + 2 >= n) {
       p.why = "the first major peak is at the end of the record (record too short)";
       return p;
     }
     refine_peak(s, i, p.t, p.value);
-    // time of a broad or rippled top: centroid of the samples within 10 % of the peak around it (for a
-    // smooth symmetric peak this is the parabola's vertex; ripple on a flat top cannot move it much)
+    // time of a broad or rippled top: centroid of the samples within 10 % of the peak around it
+    // (for a smooth symmetric peak this is the parabola's vertex; ripple on a flat top cannot move
+    // it much)
     {
       std::size_t lo = i, hi = i;
       const double top = 0.9 * b;
@@ -97,7 +104,8 @@ inline Pick first_major_peak(const Series &s, int sign, const PeakRule &rule) {
         double dip = b;
         for (std::size_t q = i; q <= j; ++q) dip = std::fmin(dip, sg * s.y[q]);
         if (dip < rule.fraction * b) {
-          p.why = "multiple peaks of similar height (" + std::to_string(s.t[i]) + " s and " + std::to_string(s.t[j]) + " s)";
+          p.why = "multiple peaks of similar height (" + std::to_string(s.t[i]) + " s and " +
+                  std::to_string(s.t[j]) + " s)";
           return p;
         }
       }
@@ -111,15 +119,17 @@ inline Pick first_major_peak(const Series &s, int sign, const PeakRule &rule) {
 
 struct Velocity {
   bool ok = false;
-  double V = 0, time = 0, distance = 0, quality = 0;  // quality: R^2 of a fit, normalised correlation
-  double t_T = 0, t_R = 0;                            // P-P: the picked peak times [s]
+  double V = 0, time = 0, distance = 0,
+         quality = 0;       // quality: R^2 of a fit, normalised correlation
+  double t_T = 0, t_R = 0;  // P-P: the picked peak times [s]
   int points = 0;
   std::string why, detail;
 };
 
-// V_P-P: first peak of the transmitter stress (searched while the wall moves, up to 1.5 pulse durations:
-// later the reflections come back) to the first major peak of the same sign at the receiver, over the
-// wall distance. A receiver peak below 5 % of the transmitter peak is no clear arrival.
+// V_P-P: first peak of the transmitter stress (searched while the wall moves, up to 1.5 pulse
+// durations: later the reflections come back) to the first major peak of the same sign at the
+// receiver, over the wall distance. A receiver peak below 5 % of the transmitter peak is no clear
+// arrival.
 inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
   Velocity v;
   v.distance = r.length();
@@ -141,7 +151,8 @@ inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
     return v;
   }
   if (std::fabs(R.value) < 0.05 * std::fabs(T.value)) {
-    v.why = "no clear arrival at the receiver (peak " + std::to_string(R.value) + " Pa against " + std::to_string(T.value) + " Pa sent)";
+    v.why = "no clear arrival at the receiver (peak " + std::to_string(R.value) + " Pa against " +
+            std::to_string(T.value) + " Pa sent)";
     return v;
   }
   v.time = R.t - T.t;
@@ -163,11 +174,12 @@ struct Arrival {
   long id = 0;
 };
 
-// V_dL/dt: least-squares slope of z against the arrival time of the displacement maxima of the spheres on
-// the line between 10 % and 90 % of the wall distance (Fig. 5). Displacements follow X: positive first.
-// With a velocity guess V_guess > 0 (the P-P value), a sphere at height z is searched only until the
-// reflection from the receiver can reach it, T_pulse + (2 L - z) / V_guess.
-inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Arrival> &arrivals, double V_guess = 0) {
+// V_dL/dt: least-squares slope of z against the arrival time of the displacement maxima of the
+// spheres on the line between 10 % and 90 % of the wall distance (Fig. 5). Displacements follow X:
+// positive first. With a velocity guess V_guess > 0 (the P-P value), a sphere at height z is
+// searched only until the reflection from the receiver can reach it, T_pulse + (2 L - z) / V_guess.
+inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Arrival> &arrivals,
+                           double V_guess = 0) {
   Velocity v;
   PeakRule rule;
   rule.ambiguity_window = 0.5 / r.f;
@@ -193,7 +205,8 @@ inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Ar
     return v;
   }
   if (failed > candidates / 5) {
-    v.why = std::to_string(failed) + " of " + std::to_string(candidates) + " spheres without a clear maximum (" + first_failure + ")";
+    v.why = std::to_string(failed) + " of " + std::to_string(candidates) +
+            " spheres without a clear maximum (" + first_failure + ")";
     return v;
   }
   double st = 0, sz = 0, stt = 0, stz = 0, szz = 0;
@@ -215,7 +228,8 @@ inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Ar
   v.distance = r.length();
   v.time = v.distance / v.V;
   if (!(v.V > 0) || v.quality < 0.95) {
-    v.why = "arrivals do not move away from the transmitter along a line (R^2 " + std::to_string(v.quality) + ")";
+    v.why = "arrivals do not move away from the transmitter along a line (R^2 " +
+            std::to_string(v.quality) + ")";
     return v;
   }
   v.ok = true;
@@ -223,11 +237,13 @@ inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Ar
   return v;
 }
 
-// V_xc: lag of the largest cross-correlation of receiver and transmitter stresses, over the wall distance.
+// V_xc: lag of the largest cross-correlation of receiver and transmitter stresses, over the wall
+// distance.
 inline Velocity cross_correlation(const RunInfo &r, const WallSignals &w) {
   Velocity v;
   v.distance = r.length();
-  const std::vector<double> c = correlate(w.transmitter.y, w.receiver.y);  // c[k] = sum_i T[i] R[i + k]
+  const std::vector<double> c =
+      correlate(w.transmitter.y, w.receiver.y);  // c[k] = sum_i T[i] R[i + k]
   double nt = 0, nr = 0;
   for (double x : w.transmitter.y) nt += x * x;
   for (double x : w.receiver.y) nr += x * x;

@@ -1,10 +1,10 @@
 // Reads one wave run (decks/wave.liggghts or lattice-chain): PREFIX.wave.txt (what was run),
-// PREFIX.walls.txt (forces on both walls) and PREFIX.line.dump (displacements along the line), and turns
-// wall forces into the stress changes the paper plots (Figs. 6-7).
-//   Sign convention: both wall signals are the stress component sigma_z<d> of the sample at that wall,
-//   tension positive (d = x for S-waves, z for P-waves): sigma_T = dF_bottom / A, sigma_R = -dF_top / A with
-//   F the force on the wall from the spheres and d the change from the first record. A pulse that starts
-//   with positive X gives a negative first peak at both walls.
+// PREFIX.walls.txt (forces on both walls) and PREFIX.line.dump (displacements along the line), and
+// turns wall forces into the stress changes the paper plots (Figs. 6-7).
+//   Sign convention: both wall signals are the stress component sigma_z<d> of the sample at that
+//   wall, tension positive (d = x for S-waves, z for P-waves): sigma_T = dF_bottom / A, sigma_R =
+//   -dF_top / A with F the force on the wall from the spheres and d the change from the first
+//   record. A pulse that starts with positive X gives a negative first peak at both walls.
 #ifndef LIGGGHTS_ROUGH_WAVE_RUN_FILES_H
 #define LIGGGHTS_ROUGH_WAVE_RUN_FILES_H
 
@@ -23,7 +23,8 @@ namespace wave {
 
 struct RunInfo {
   std::string prefix, direction, pulse;
-  double area = 0, z_bottom = 0, z_top = 0, f = 0, A = 0, T_pulse = 0, dt = 0, t_end = 0, t_run = 0, S_q = 0;  // t_run: the true end
+  double area = 0, z_bottom = 0, z_top = 0, f = 0, A = 0, T_pulse = 0, dt = 0, t_end = 0, t_run = 0,
+         S_q = 0;  // t_run: the true end
   long step0 = 0;
   double length() const { return z_top - z_bottom; }  // transmitter-to-receiver wall distance
   bool shear() const { return direction == "x"; }
@@ -34,7 +35,9 @@ inline RunInfo read_info(const std::string &prefix) {
   RunInfo r;
   r.prefix = prefix;
   r.direction = f.text("direction");
-  if (r.direction != "x" && r.direction != "z") throw std::runtime_error(prefix + ".wave.txt: direction must be x or z, got '" + r.direction + "'");
+  if (r.direction != "x" && r.direction != "z")
+    throw std::runtime_error(prefix + ".wave.txt: direction must be x or z, got '" + r.direction +
+                             "'");
   r.pulse = f.text("pulse");
   r.area = f.number("area");
   r.z_bottom = f.number("z_bottom");
@@ -48,7 +51,8 @@ inline RunInfo read_info(const std::string &prefix) {
   r.S_q = f.number("S_q");
   r.step0 = static_cast<long>(f.number("step0"));
   if (!(r.area > 0) || !(r.z_top > r.z_bottom) || !(r.f > 0) || !(r.dt > 0))
-    throw std::runtime_error(prefix + ".wave.txt: needs area > 0, z_top > z_bottom, f > 0 and dt > 0");
+    throw std::runtime_error(prefix +
+                             ".wave.txt: needs area > 0, z_top > z_bottom, f > 0 and dt > 0");
   return r;
 }
 
@@ -66,7 +70,9 @@ inline WallSignals read_walls(const RunInfo &r) {
   WallSignals w;
   const double fb0 = rows[0][2 + c], ft0 = rows[0][5 + c];
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (i > 0 && !(rows[i][0] > rows[i - 1][0])) throw table::FormatError(path + ": times do not increase at data row " + std::to_string(i + 1));
+    if (i > 0 && !(rows[i][0] > rows[i - 1][0]))
+      throw table::FormatError(path + ": times do not increase at data row " +
+                               std::to_string(i + 1));
     w.input.t.push_back(rows[i][0]);
     w.input.y.push_back(rows[i][1]);
     w.transmitter.t.push_back(rows[i][0]);
@@ -77,7 +83,8 @@ inline WallSignals read_walls(const RunInfo &r) {
   w.record_dt = (rows.back()[0] - rows.front()[0]) / (rows.size() - 1);
   for (std::size_t i = 1; i < rows.size(); ++i)
     if (std::fabs(rows[i][0] - rows[i - 1][0] - w.record_dt) > 1e-3 * w.record_dt + 1e-15)
-      throw table::FormatError(path + ": records are not evenly spaced in time (row " + std::to_string(i + 1) + ")");
+      throw table::FormatError(path + ": records are not evenly spaced in time (row " +
+                               std::to_string(i + 1) + ")");
   return w;
 }
 
@@ -92,7 +99,9 @@ struct LineTraces {
 inline LineTraces read_line(const RunInfo &r) {
   const std::string path = r.prefix + ".line.dump";
   const auto frames = dump::read(path);
-  if (frames.size() < 8) throw dump::FormatError(path + ": " + std::to_string(frames.size()) + " frames, at least 8 needed");
+  if (frames.size() < 8)
+    throw dump::FormatError(path + ": " + std::to_string(frames.size()) +
+                            " frames, at least 8 needed");
   LineTraces L;
   const auto &f0 = frames.front();
   const int cid = f0.column("id"), cz = f0.column("z");
@@ -102,18 +111,22 @@ inline LineTraces read_line(const RunInfo &r) {
     L.id.push_back(static_cast<long>(a[cid]));
     L.z.push_back(a[cz]);
   }
-  if (L.id.empty()) throw dump::FormatError(path + ": the line holds no spheres (line position or radius?)");
+  if (L.id.empty())
+    throw dump::FormatError(path + ": the line holds no spheres (line position or radius?)");
   L.u.assign(L.id.size(), std::vector<double>(frames.size(), 0.0));
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const auto &f = frames[k];
     if (f.atoms.size() != L.id.size())
-      throw dump::FormatError(path + ": frame at step " + std::to_string(f.step) + " has " + std::to_string(f.atoms.size()) +
-                              " spheres, the first " + std::to_string(L.id.size()));
+      throw dump::FormatError(path + ": frame at step " + std::to_string(f.step) + " has " +
+                              std::to_string(f.atoms.size()) + " spheres, the first " +
+                              std::to_string(L.id.size()));
     L.t.push_back((f.step - r.step0) * r.dt);
     const int fid = f.column("id"), fu = f.column(r.shear() ? "c_disp[1]" : "c_disp[3]");
     for (const auto &a : f.atoms) {
       auto it = index.find(static_cast<long>(a[fid]));
-      if (it == index.end()) throw dump::FormatError(path + ": sphere " + std::to_string(a[cid]) + " is not in the first frame");
+      if (it == index.end())
+        throw dump::FormatError(path + ": sphere " + std::to_string(a[cid]) +
+                                " is not in the first frame");
       L.u[it->second][k] = a[fu];
     }
   }

@@ -1,5 +1,5 @@
-// A recorded signal y(t) (times increasing) and its value between records, shared by the readers of the
-// wave runs and the analyses that compare or integrate signals.
+// A recorded signal y(t) (times increasing) and its value between records, shared by the readers of
+// the wave runs and the analyses that compare or integrate signals.
 #ifndef LIGGGHTS_ROUGH_WAVE_SERIES_H
 #define LIGGGHTS_ROUGH_WAVE_SERIES_H
 
@@ -13,7 +13,8 @@ struct Series {
   std::vector<double> t, y;
 };
 
-// y at time `at` by linear interpolation between the neighbouring records; the nearest end outside them.
+// y at time `at` by linear interpolation between the neighbouring records; the nearest end outside
+// them.
 inline double value_at(const Series &s, double at) {
   if (s.t.empty()) throw std::invalid_argument("series: no records");
   if (at <= s.t.front()) return s.y.front();

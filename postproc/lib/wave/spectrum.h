@@ -1,5 +1,5 @@
-// Spectra of the wall signals with FFTW (Fig. 7): amplitude spectra, the gain factor |R(f)| / |T(f)|, the
-// cut-off frequency, and cross-correlation by FFT.
+// Spectra of the wall signals with FFTW (Fig. 7): amplitude spectra, the gain factor |R(f)| /
+// |T(f)|, the cut-off frequency, and cross-correlation by FFT.
 #ifndef LIGGGHTS_ROUGH_WAVE_SPECTRUM_H
 #define LIGGGHTS_ROUGH_WAVE_SPECTRUM_H
 
@@ -20,7 +20,8 @@ inline std::size_t next_power_of_two(std::size_t n) {
   return p;
 }
 
-// Discrete Fourier transform of a real signal zero-padded to n: X_k = sum_j y_j exp(-2 pi i j k / n).
+// Discrete Fourier transform of a real signal zero-padded to n: X_k = sum_j y_j exp(-2 pi i j k /
+// n).
 inline std::vector<std::complex<double>> real_fft(const std::vector<double> &y, std::size_t n) {
   if (n < y.size()) throw std::invalid_argument("real_fft: padding shorter than the signal");
   double *in = fftw_alloc_real(n);
@@ -39,7 +40,8 @@ inline std::vector<std::complex<double>> real_fft(const std::vector<double> &y, 
 // c[k] = sum_i a[i] b[i + k], k = 0 .. n-1 (b lags a by k samples), by FFT with zero padding.
 inline std::vector<double> correlate(const std::vector<double> &a, const std::vector<double> &b) {
   const std::size_t n = a.size();
-  if (b.size() != n || n == 0) throw std::invalid_argument("correlate: signals of equal, non-zero length needed");
+  if (b.size() != n || n == 0)
+    throw std::invalid_argument("correlate: signals of equal, non-zero length needed");
   const std::size_t m = next_power_of_two(2 * n);
   const auto A = real_fft(a, m), B = real_fft(b, m);
   fftw_complex *in = fftw_alloc_complex(m / 2 + 1);
@@ -59,14 +61,17 @@ inline std::vector<double> correlate(const std::vector<double> &a, const std::ve
   return c;
 }
 
-// The samples of s up to t_cut (zero after), the last `taper` fraction of [0, t_cut] under a cosine taper.
+// The samples of s up to t_cut (zero after), the last `taper` fraction of [0, t_cut] under a cosine
+// taper.
 template <class SeriesT>
 std::vector<double> windowed(const SeriesT &s, double t_cut, double taper) {
   std::vector<double> y(s.y.size(), 0.0);
   const double t0 = s.t.front(), t_taper = t_cut - taper * (t_cut - t0);
   for (std::size_t i = 0; i < y.size(); ++i) {
     if (s.t[i] > t_cut) break;
-    const double w = s.t[i] <= t_taper ? 1.0 : 0.5 * (1.0 + std::cos(M_PI * (s.t[i] - t_taper) / (t_cut - t_taper)));
+    const double w = s.t[i] <= t_taper
+                         ? 1.0
+                         : 0.5 * (1.0 + std::cos(M_PI * (s.t[i] - t_taper) / (t_cut - t_taper)));
     y[i] = w * s.y[i];
   }
   return y;
@@ -88,17 +93,20 @@ inline Spectrum amplitude_spectrum(const std::vector<double> &y, double dt, std:
 }
 
 // Gain factor and cut-off frequency (README, "Cut-off frequency"): the gain is computed where the
-// transmitted amplitude is at least `band` of its maximum; the pass-band level is the median gain over
-// [0.25 f0, 0.75 f0]; the cut-off is the lowest frequency above 0.5 f0 where the gain falls below
-// `threshold` times the pass-band level. Not resolved when that never happens inside the band.
+// transmitted amplitude is at least `band` of its maximum; the pass-band level is the median gain
+// over [0.25 f0, 0.75 f0]; the cut-off is the lowest frequency above 0.5 f0 where the gain falls
+// below `threshold` times the pass-band level. Not resolved when that never happens inside the
+// band.
 struct Gain {
-  std::vector<double> f, gain;  // gain < 0 where not computed (transmitted amplitude below the band)
+  std::vector<double> f,
+      gain;  // gain < 0 where not computed (transmitted amplitude below the band)
   double pass_band = 0, cutoff = 0, f_band_end = 0;
   bool resolved = false;
   std::string why;
 };
 
-inline Gain gain_factor(const Spectrum &T, const Spectrum &R, double f0, double band = 0.01, double threshold = 0.1) {
+inline Gain gain_factor(const Spectrum &T, const Spectrum &R, double f0, double band = 0.01,
+                        double threshold = 0.1) {
   Gain g;
   double Tmax = 0;
   for (double a : T.amplitude) Tmax = std::fmax(Tmax, a);
@@ -128,8 +136,8 @@ inline Gain gain_factor(const Spectrum &T, const Spectrum &R, double f0, double 
       return g;
     }
   }
-  g.why = "the gain stays above " + std::to_string(threshold) + " of its pass-band level up to " + std::to_string(g.f_band_end) +
-          " Hz, the end of the transmitted band";
+  g.why = "the gain stays above " + std::to_string(threshold) + " of its pass-band level up to " +
+          std::to_string(g.f_band_end) + " Hz, the end of the transmitted band";
   return g;
 }
 
