@@ -186,10 +186,12 @@ class RoughNormalModelCore : public NormalModelBase {
     std::vector<double> S_q(ntypes + 1, 0.0);
     for (int t = 1; t <= ntypes; ++t) {
       S_q[t] = fix->compute_vector(t - 1);
-      if (!(S_q[t] >= 0.0) || !std::isfinite(S_q[t])) {
+      // (at most 1 m: no sphere has a larger surface roughness, and S_q* = (S_q1^2 + S_q2^2)^0.5 of
+      // finite values near 1e154 would overflow)
+      if (!(S_q[t] >= 0.0) || !(S_q[t] <= 1.0)) {
         std::ostringstream msg;
         msg << "surfaceRoughness of type " << t << " is " << S_q[t]
-            << " m; it must be finite and >= 0 m";
+            << " m; it must be finite and >= 0 m (and at most 1 m)";
         error_all(msg.str());
       }
     }

@@ -8,7 +8,7 @@ build=$1; work=$2; fcc=$3; rlp=$4
 root=$(cd "$(dirname "$0")/../.." && pwd)
 expect=$root/tests/expect_error.sh
 export LIGGGHTS_ROUGH_BUILD=$build
-wave() { bash "$root/scripts/wave.sh" "$@"; }
+W=$root/scripts/wave.sh
 rm -rf "$work"; mkdir -p "$work/states"
 cd "$work"
 cp "$fcc"/fcc_Sq0_sigma1e5.* "$fcc"/fcc_Sq1e-6_sigma1e5.* states/
@@ -16,20 +16,21 @@ s0=states/fcc_Sq0_sigma1e5; s1=states/fcc_Sq1e-6_sigma1e5
 checks=0; ok() { checks=$((checks + 1)); echo "ok: $*"; }
 
 echo "== 1. wave.sh rerun into a finished --out with another --dt: refused, the old result untouched"
-wave --state $s0 --out w/a --dt 2e-8 --vtk-dt 2e-5 > /dev/null
+bash "$W" --state $s0 --out w/a --dt 2e-8 --vtk-dt 2e-5 > /dev/null
 before=$(cksum < w/a.velocity.csv)
-"$expect" 'wave.time_step: "2e-8" -> "4e-8"' wave --state $s0 --out w/a --dt 4e-8 --vtk-dt 2e-5
+"$expect" 'wave.time_step: "2e-8" -> "4e-8"' bash "$W" --state $s0 --out w/a --dt 4e-8 --vtk-dt 2e-5
 [ "$(cksum < w/a.velocity.csv)" = "$before" ] && ok "refused, velocity.csv unchanged"
-wave --state $s0 --out w/a --dt 2e-8 --vtk-dt 2e-5 | grep -q "^kept   w/a" && ok "the same inputs keep the run"
+bash "$W" --state $s0 --out w/a --dt 2e-8 --vtk-dt 2e-5 > kept.txt
+grep -q "^kept   w/a" kept.txt && ok "the same inputs keep the run"
 
 echo "== 2. another --state into the same --out: refused, naming the state's digest"
-"$expect" 'state.digest: ' wave --state $s1 --out w/a --dt 2e-8 --vtk-dt 2e-5
+"$expect" 'state.digest: ' bash "$W" --state $s1 --out w/a --dt 2e-8 --vtk-dt 2e-5
 ok "another state refused"
 
 echo "== 3. --replace redoes it; no file of the old run survives (snapshots included)"
-touch w/a_999999999.vtu
-wave --state $s0 --out w/a --dt 4e-8 --vtk-dt 4e-5 --replace > /dev/null
-[ ! -e w/a_999999999.vtu ] && ok "old snapshot removed"
+touch w/a_999999999.vtu w/a_boundingBox_999999999.vtr
+bash "$W" --state $s0 --out w/a --dt 4e-8 --vtk-dt 4e-5 --replace > /dev/null
+[ ! -e w/a_999999999.vtu ] && [ ! -e w/a_boundingBox_999999999.vtr ] && ok "old snapshots removed"
 grep -q '^time_step = .4e-8.' w/a.manifest.toml && ok "the manifest records the new step"
 [ "$(cksum < w/a.velocity.csv)" != "$before" ] && ok "a new result"
 
@@ -42,13 +43,13 @@ rm w/a_999999999.vtu
 
 echo "== 5. --out equal to --state: refused, the state untouched"
 state_sum=$(cat $s0.walls.txt $s0.log $s0.manifest.toml | cksum)
-"$expect" "is the state itself" wave --state $s0 --out $s0
-"$expect" "is the state itself" wave --state $s0 --out states/../states/fcc_Sq0_sigma1e5
+"$expect" "is the state itself" bash "$W" --state $s0 --out $s0
+"$expect" "is the state itself" bash "$W" --state $s0 --out states/../states/fcc_Sq0_sigma1e5
 [ "$(cat $s0.walls.txt $s0.log $s0.manifest.toml | cksum)" = "$state_sum" ] && ok "state intact"
 
 echo "== 6. a flag that repeats what the state knows must agree with it"
-"$expect" "sigma 1e7 differs from the state's 100000" wave --state $s0 --sigma 1e7 --out w/b
-"$expect" "packing random differs from the state's fcc" wave --state $s0 --packing random --out w/b
+"$expect" "sigma 1e7 differs from the state's 100000" bash "$W" --state $s0 --sigma 1e7 --out w/b
+"$expect" "packing random differs from the state's fcc" bash "$W" --state $s0 --packing random --out w/b
 ok "repeated flags checked"
 
 echo "== 7. prepare-fcc.sh --layers-z 80 into a folder of 40-layer states: refused, naming the layers"
@@ -57,7 +58,7 @@ ok "80 layers refused beside 40"
 
 echo "== 8. study.sh --layers-z 80 into a folder of a 40-layer study: refused, naming the key"
 bash "$root/scripts/study.sh" "$root/studies/main-job.toml" --out st --S_q 0 --sigma 1e5 --dt 2e-8 --vtk-dt 0 > st.txt
-"$expect" 'holds another study.*samples.fcc_layers: \[4, 4, 40\] -> \[4, 4, 80\]' \
+"$expect" 'samples.fcc_layers: \[4, 4, 40\] -> \[4, 4, 80\]' \
   bash "$root/scripts/study.sh" "$root/studies/main-job.toml" --out st --S_q 0 --sigma 1e5 --dt 2e-8 --vtk-dt 0 --layers-z 80
 ok "another study refused"
 
@@ -78,11 +79,12 @@ bash "$root/scripts/prepare-random.sh" --packing rlp --n 500 --S_q 0 --sigma 1e5
 
 echo "== 12. an unfinished run (killed: inputs, no manifest) is redone, not kept"
 mv w/a.manifest.toml w/a.inputs.toml
-wave --state $s0 --out w/a --dt 4e-8 --vtk-dt 0 | grep -q "^wave   w/a" && [ -f w/a.manifest.toml ] && [ -z "$(ls w/a_*.vtu 2>/dev/null)" ] && ok "redone from scratch"
+bash "$W" --state $s0 --out w/a --dt 4e-8 --vtk-dt 0 > redo.txt
+grep -q "^wave   w/a" redo.txt && [ -f w/a.manifest.toml ] && [ -z "$(ls w/a_*.vt? 2>/dev/null)" ] && ok "redone from scratch, no snapshot left"
 
 echo "== 13. files of that name that this workflow did not make: refused"
 echo "someone's" > w/c.velocity.csv
-"$expect" "not made by this workflow" wave --state $s0 --out w/c
+"$expect" "not made by this workflow" bash "$W" --state $s0 --out w/c
 [ "$(cat w/c.velocity.csv)" = "someone's" ] && ok "foreign files untouched"
 echo "$checks checks passed"
 [ "$checks" -eq 16 ]

@@ -15,7 +15,7 @@ LIGGGHTS_ROUGH_BUILD=$build bash "$root/scripts/wave.sh" --state "$state" --pack
 copy() { for s in wave.txt walls.txt energy_atoms.dump energy_pairs.dump energy_walls.dump; do cp "$good.$s" "$work/$1.$s"; done; }
 expect "no energy record" "$build/wave-energy" --run "$plain" --csv "$work/plain.csv"
 copy cut; head -c 300000 "$good.energy_pairs.dump" > "$work/cut.energy_pairs.dump"
-expect "truncated|fewer than" "$build/wave-energy" --run "$work/cut"
+expect "truncated|was cut|fewer than" "$build/wave-energy" --run "$work/cut"
 copy rough; sed -i 's/^S_q .*/S_q 1e-6/' "$work/rough.wave.txt"
 expect "differs from the rough law" "$build/wave-energy" --run "$work/rough"
 copy nomodulus; grep -v '^G_p' "$good.wave.txt" > "$work/nomodulus.wave.txt"

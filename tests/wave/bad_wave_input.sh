@@ -16,7 +16,7 @@ expect "not a finite number" "$build/wave-spectrum" --run "$work/garbage"
 copy nokey; grep -v '^area' "$good.wave.txt" > "$work/nokey.wave.txt"
 expect "no value for 'area'" "$build/wave-velocity" --run "$work/nokey"
 copy cutline; head -n 200 "$good.line.dump" > "$work/cutline.line.dump"
-expect "truncated|fewer than|frames" "$build/wave-velocity" --run "$work/cutline"
+expect "truncated|was cut|fewer than|frames" "$build/wave-velocity" --run "$work/cutline"
 expect "arguments were not expected" "$build/wave-velocity" --run "$good" --bogus 1
 expect "truncated|columns" "$build/wave-signal-difference" --reference "$good" --run "$work/truncated"
 expect "--run is required" "$build/wave-signal-difference" --reference "$good"

@@ -1,6 +1,8 @@
 // Reads LIGGGHTS/LAMMPS text dumps (`dump custom`, `write_dump ... custom`, `dump local`) into
 // plain structs: every frame's time step, box and ATOMS columns. A truncated or malformed file is
-// an error naming the file and line, never a silently shorter frame.
+// an error naming the file and line, never a silently shorter frame: every number is its whole token
+// (common/strict.h), every atom line holds exactly the header's columns, the declared count is read,
+// and a last line without its newline is a cut file.
 #ifndef LIGGGHTS_ROUGH_DUMP_READER_H
 #define LIGGGHTS_ROUGH_DUMP_READER_H
 
@@ -12,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "common/strict.h"
+
 namespace dump {
 
 struct FormatError : std::runtime_error {
@@ -19,6 +23,7 @@ struct FormatError : std::runtime_error {
 };
 
 struct Frame {
+  std::string source;  // file and line of the frame's ATOMS header, for messages
   long step = 0;
   double box[3][2] = {{0, 0}, {0, 0}, {0, 0}};
   std::vector<std::string> columns;
@@ -26,7 +31,11 @@ struct Frame {
 
   int column(const std::string &name) const {
     auto it = std::find(columns.begin(), columns.end(), name);
-    if (it == columns.end()) throw FormatError("dump has no column '" + name + "'");
+    if (it == columns.end()) {
+      std::string names;
+      for (const auto &c : columns) names += " " + c;
+      throw FormatError(source + ": dump has no column '" + name + "' (columns:" + names + ")");
+    }
     return static_cast<int>(it - columns.begin());
   }
 };
@@ -34,6 +43,11 @@ struct Frame {
 inline std::vector<Frame> read(const std::string &path) {
   std::ifstream in(path);
   if (!in) throw FormatError(path + ": cannot open file");
+  try {
+    strict::require_complete(path);
+  } catch (const std::runtime_error &e) {
+    throw FormatError(e.what());
+  }
   std::vector<Frame> frames;
   std::string line;
   long number = 0;
@@ -58,10 +72,8 @@ inline std::vector<Frame> read(const std::string &path) {
       throw FormatError(path + ":" + std::to_string(number) +
                         ": expected 'ITEM: TIMESTEP', found '" + line + "'");
     Frame f;
-    char *end = nullptr;
     const std::string step = next("a time step");
-    f.step = std::strtol(step.c_str(), &end, 10);
-    if (end == step.c_str())
+    if (!strict::parse_long(step, f.step))
       throw FormatError(path + ":" + std::to_string(number) + ": bad time step '" + step + "'");
     const std::string count_item = next("'ITEM: NUMBER OF ATOMS' or 'ITEM: NUMBER OF ENTRIES'");
     const bool local = count_item.rfind("ITEM: NUMBER OF ENTRIES", 0) == 0;  // dump local
@@ -69,29 +81,45 @@ inline std::vector<Frame> read(const std::string &path) {
       throw FormatError(path + ":" + std::to_string(number) +
                         ": expected 'ITEM: NUMBER OF ATOMS', found '" + count_item + "'");
     const std::string count_text = next("the number of atoms");
-    const long count = std::strtol(count_text.c_str(), &end, 10);
-    if (end == count_text.c_str() || count < 0)
+    long count = 0;
+    if (!strict::parse_long(count_text, count) || count < 0 || count > 1000000000L)
       throw FormatError(path + ":" + std::to_string(number) + ": bad atom count '" + count_text +
-                        "'");
+                        "' (an integer in [0, 1e9])");
     expect_item("BOX BOUNDS");
     for (int d = 0; d < 3; ++d) {
       std::istringstream b(next("box bounds"));
-      if (!(b >> f.box[d][0] >> f.box[d][1]))
-        throw FormatError(path + ":" + std::to_string(number) + ": bad box bounds");
+      std::string lo, hi, extra;
+      if (!(b >> lo >> hi) || (b >> extra) || !strict::parse_double(lo, f.box[d][0]) ||
+          !strict::parse_double(hi, f.box[d][1]) || !(f.box[d][1] >= f.box[d][0]))
+        throw FormatError(path + ":" + std::to_string(number) + ": bad box bounds (two finite numbers, lo <= hi)");
     }
     const std::string item = local ? "ENTRIES" : "ATOMS";
     std::istringstream header(expect_item(item).substr(6 + item.size()));
     for (std::string c; header >> c;) f.columns.push_back(c);
     if (f.columns.empty())
       throw FormatError(path + ":" + std::to_string(number) + ": ATOMS line names no columns");
-    f.atoms.reserve(count);
+    for (std::size_t a = 0; a < f.columns.size(); ++a)
+      for (std::size_t b = a + 1; b < f.columns.size(); ++b)
+        if (f.columns[a] == f.columns[b])
+          throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[a] + "' named twice");
+    f.source = path + ":" + std::to_string(number);
+    f.atoms.reserve(std::min(count, 1000000L));  // a wrong count fails below, not in the allocator
     for (long i = 0; i < count; ++i) {
       std::istringstream row(next("an atom line"));
       std::vector<double> values(f.columns.size());
-      for (double &v : values)
-        if (!(row >> v) || !std::isfinite(v))
-          throw FormatError(path + ":" + std::to_string(number) + ": atom line with fewer than " +
-                            std::to_string(f.columns.size()) + " finite numbers");
+      std::string token;
+      std::size_t k = 0;
+      for (; row >> token; ++k) {
+        if (k >= values.size())
+          throw FormatError(path + ":" + std::to_string(number) + ": more than the header's " +
+                            std::to_string(f.columns.size()) + " values on an atom line");
+        if (!strict::parse_double(token, values[k]))
+          throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[k] + "': '" + token +
+                            "' is not a finite number");
+      }
+      if (k != values.size())
+        throw FormatError(path + ":" + std::to_string(number) + ": atom line with " + std::to_string(k) + " of the header's " +
+                          std::to_string(f.columns.size()) + " finite numbers (truncated?)");
       f.atoms.push_back(std::move(values));
     }
     frames.push_back(std::move(f));

@@ -13,7 +13,7 @@
 namespace packing {
 
 struct FccInput {
-  double D = 2.54e-3;      // sphere diameter [m]
+  double D = 0.0;          // sphere diameter [m] (the material's)
   double E_star_pp = 0.0;  // E* sphere-sphere [Pa]
   double E_star_pw = 0.0;  // E* sphere-wall [Pa]
   rough::Stages pp, pw;    // law stages sphere-sphere and sphere-wall
@@ -40,6 +40,8 @@ inline FccState fcc_prestress(const FccInput &in) {
                                 std::to_string(in.sigma));
   if (in.layers_xy < 2 || in.layers_z < 2)
     throw std::invalid_argument("fcc: need at least 2 spheres per row and 2 layers");
+  if (!(in.D > 0.0) || !std::isfinite(in.D))
+    throw std::invalid_argument("fcc: the sphere diameter must be > 0 m, got " + std::to_string(in.D));
   const double R = in.D / 2, R_pp = in.D / 4;
   const double L = in.layers_z;
   FccState s;

@@ -28,32 +28,34 @@ inline SavedState read_saved_state(const std::string &prefix) {
                walls_txt.number("z_top")};
 
   const dump::Frame atoms = dump::read(prefix + ".atoms.dump").back();
-  const int id = atoms.column("id"), x = atoms.column("x"), vx = atoms.column("vx"),
-            r = atoms.column("radius"), m = atoms.column("mass");
-  for (const auto &row : atoms.atoms)
-    st.particles.push_back({static_cast<long>(row[id]),
-                            {row[x], row[x + 1], row[x + 2]},
-                            {row[vx], row[vx + 1], row[vx + 2]},
-                            row[r],
-                            row[m]});
+  // every column by its name: a dump with the columns in another order reads the same
+  const int id = atoms.column("id"), x = atoms.column("x"), y = atoms.column("y"), z = atoms.column("z"),
+            vx = atoms.column("vx"), vy = atoms.column("vy"), vz = atoms.column("vz"), r = atoms.column("radius"),
+            m = atoms.column("mass");
+  for (const auto &row : atoms.atoms) {
+    if (!(row[r] > 0) || !(row[m] > 0))
+      throw dump::FormatError(prefix + ".atoms.dump: sphere " + std::to_string(static_cast<long>(row[id])) +
+                              " has radius or mass <= 0");
+    st.particles.push_back({static_cast<long>(row[id]), {row[x], row[y], row[z]}, {row[vx], row[vy], row[vz]}, row[r], row[m]});
+  }
 
   const dump::Frame contacts = dump::read(prefix + ".contacts.dump").back();
+  // c_save_contacts[k], LIGGGHTS' order of `pair/gran/local id pos force delta`: x1 y1 z1 x2 y2 z2 id1 id2
+  // periodic fx fy fz delta (force on the first)
+  int k[13];
+  for (int i = 0; i < 13; ++i) k[i] = contacts.column("c_save_contacts[" + std::to_string(i + 1) + "]");
   if (contacts.columns.size() != 13)
-    throw dump::FormatError(prefix + ".contacts.dump: expected 13 columns (save_state.liggghts)");
+    throw dump::FormatError(prefix + ".contacts.dump: expected the 13 columns of save_state.liggghts");
   for (const auto &c : contacts.atoms)
-    st.pairs.push_back({static_cast<long>(c[6]),
-                        static_cast<long>(c[7]),
-                        {c[0], c[1], c[2]},
-                        {c[3], c[4], c[5]},
-                        {c[9], c[10], c[11]},
-                        c[12]});
+    st.pairs.push_back({static_cast<long>(c[k[6]]), static_cast<long>(c[k[7]]), {c[k[0]], c[k[1]], c[k[2]]},
+                        {c[k[3]], c[k[4]], c[k[5]]}, {c[k[9]], c[k[10]], c[k[11]]}, c[k[12]]});
 
   // Wall contacts: particles with a non-zero stored wall force; overlap from the wall heights.
-  const int fw = atoms.column("v_wall_fx");
+  const int fx = atoms.column("v_wall_fx"), fy = atoms.column("v_wall_fy"), fz = atoms.column("v_wall_fz");
   for (const auto &row : atoms.atoms) {
-    const double f[3] = {row[fw], row[fw + 1], row[fw + 2]};
+    const double f[3] = {row[fx], row[fy], row[fz]};
     if (f[0] == 0.0 && f[1] == 0.0 && f[2] == 0.0) continue;
-    const double gap = std::min(row[x + 2] - st.box.z_bottom, st.box.z_top - row[x + 2]);
+    const double gap = std::min(row[z] - st.box.z_bottom, st.box.z_top - row[z]);
     st.walls.push_back({static_cast<long>(row[id]), {f[0], f[1], f[2]}, row[r] - gap});
   }
   return st;

@@ -197,7 +197,7 @@ inline std::vector<std::filesystem::path> result_files(const std::string &prefix
   const std::string base = p.filename().string();
   std::vector<fs::path> out;
   if (!fs::is_directory(dir)) return out;
-  const std::regex snapshot("_[0-9]+\\.vtu");
+  const std::regex snapshot("(_boundingBox)?_[0-9]+\\.vt[ur]");  // LIGGGHTS writes both with custom/vtk
   for (const auto &e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (name.size() <= base.size() + 1 || name.compare(0, base.size(), base) != 0) continue;

@@ -1,0 +1,48 @@
+// The strict parsing every reader shares: a number is its whole token (no "1.5.5", "20abc", a sign
+// inside it or a NUL byte), finite where it enters, and a file whose last line has no newline was cut
+// while being written (a killed run, a full disk): it is refused, not read as complete.
+#ifndef LIGGGHTS_ROUGH_STRICT_H
+#define LIGGGHTS_ROUGH_STRICT_H
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+namespace strict {
+
+// A finite double spelled by the whole token.
+inline bool parse_double(const std::string &token, double &v) {
+  if (token.empty()) return false;
+  char *end = nullptr;
+  v = std::strtod(token.c_str(), &end);
+  return end == token.c_str() + token.size() && std::isfinite(v);
+}
+
+// An integer spelled by the whole token.
+inline bool parse_long(const std::string &token, long &v) {
+  if (token.empty()) return false;
+  char *end = nullptr;
+  errno = 0;
+  v = std::strtol(token.c_str(), &end, 10);
+  return end == token.c_str() + token.size() && errno == 0;
+}
+
+// The file ends with a newline (or is empty): otherwise its last line was cut.
+inline void require_complete(const std::string &path) {
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  if (!f) throw std::runtime_error(path + ": cannot open file");
+  const std::streamoff size = f.tellg();
+  if (size == 0) return;
+  f.seekg(size - 1);
+  char last = 0;
+  f.get(last);
+  if (last != '\n')
+    throw std::runtime_error(path + ": the last line has no newline: the file was cut while being written (a killed run?)");
+}
+
+}  // namespace strict
+
+#endif
