@@ -18,6 +18,7 @@ TANGENTIAL_MODEL(TANGENTIAL_ROUGH, rough, 40)
 #define TANGENTIAL_MODEL_ROUGH_H_
 
 #include <cmath>
+#include <string>
 
 #include "contact_models.h"
 #include "global_properties.h"
@@ -44,6 +45,15 @@ class TangentialModel<TANGENTIAL_ROUGH> : public TangentialModelBase {
   void connectToProperties(PropertyRegistry &registry) {
     registry.registerProperty("coeffFrict", &MODEL_PARAMS::createCoeffFrict);
     registry.connect("coeffFrict", coeffFrict_, "tangential_model rough");
+    const int ntypes = registry.max_type();
+    for (int i = 1; i <= ntypes; ++i)
+      for (int j = 1; j <= ntypes; ++j)
+        if (!(coeffFrict_[i][j] >= 0.0) || !(coeffFrict_[i][j] <= 1e3)) {
+          const std::string what = "tangential_model rough: coefficientFriction of types " + std::to_string(i) + "-" +
+                                   std::to_string(j) + " is " + std::to_string(coeffFrict_[i][j]) +
+                                   "; it must be a finite number >= 0 (Coulomb limit mu N)";
+          error->all(FLERR, what.c_str());
+        }
   }
 
   inline void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces,

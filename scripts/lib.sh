@@ -5,6 +5,17 @@ DECKS=$ROOT/decks
 
 die() { echo "$(basename "$0"): $*" >&2; exit 2; }
 
+# child COMMAND...: runs COMMAND so that it cannot outlive this script: it gets SIGTERM when the script
+# ends, whatever ended it (SIGKILL included; util-linux setpriv --pdeathsig).
+child() { setpriv --pdeathsig TERM -- "$@"; }
+
+# safe_path OPTION PATH: LIGGGHTS splits its input lines at spaces and reads quotes, '$', '&' and '#'
+# itself, so a path it is given must be plain; anything else is refused before a run starts.
+safe_path() {
+  [[ $2 =~ ^[A-Za-z0-9_./+=,:@%~-]+$ ]] ||
+    die "$1 '$2': paths with spaces, quotes or shell characters cannot be passed to LIGGGHTS (its input language splits them); use letters, digits and . _ - + / only"
+}
+
 # run_liggghts NP LOG DECK [-var ...]: serial for NP = 1, otherwise mpirun with LIGGGHTS' own domain
 # decomposition. Output goes to LOG.screen; on failure the LIGGGHTS error is shown and the script stops.
 run_liggghts() {
@@ -13,15 +24,12 @@ run_liggghts() {
   if [ "$np" -gt 1 ]; then
     cmd=(mpirun --allow-run-as-root --oversubscribe -np "$np" "${cmd[@]}")
   fi
-  if ! "${cmd[@]}" > "$log.screen" 2>&1; then
+  if ! child "${cmd[@]}" > "$log.screen" 2>&1; then
     echo "LIGGGHTS failed ($deck), see $log:" >&2
     grep -E "ERROR" "$log.screen" "$log" 2>/dev/null | head -3 >&2 || tail -5 "$log.screen" >&2
     exit 1
   fi
 }
-
-# is_number VALUE: a finite decimal or exponent number
-is_number() { [[ $1 =~ ^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$ ]]; }
 
 # csv_value FILE.csv COLUMN: that column of the first data row of a one-header CSV file
 csv_value() { awk -F, -v c="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i } NR == 2 && k { print $k }' "$1"; }

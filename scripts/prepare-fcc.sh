@@ -24,6 +24,7 @@ while [ $# -gt 0 ]; do
   shift 2
 done
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
+safe_path --out "$out"
 "$BUILD/study-plan" check "$study" > /dev/null || exit 2
 [ -n "$roughness" ] || roughness=$("$BUILD/study-plan" get "$study" particles.roughness)
 [ -n "$stresses" ] || stresses=$("$BUILD/study-plan" get "$study" stress.mean)

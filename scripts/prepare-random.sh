@@ -7,7 +7,8 @@
 # starts from the saved restart file).
 #   scripts/prepare-random.sh --packing rdp|rlp [--study studies/paper.toml] [--n N] [--S_q M]
 #                             [--sigma "1e5 ... 1e7"] [--out DIR] [--np 1] [--seed S] [--aspect A] [--replace]
-# The material, friction, sizes and stresses come from the study file (the flags override them); the
+# The material, friction, sizes and stresses come from the study file (the flags override them; S_q
+# defaults to the study's first roughness value: a path has one); the
 # planner (study-plan random-stage) computes each stage's numbers and writes its include and manifest.
 # --aspect is the cloud's length over its width (paper: about 10); the width is periodic.
 # A stage already made from the same inputs (and the same previous state) is kept; one made from other
@@ -36,15 +37,22 @@ done
 case $packing in rdp|rlp) ;; *) die "--packing must be rdp or rlp, got '$packing'" ;; esac
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
 "$BUILD/study-plan" check "$study" > /dev/null || exit 2
-[ -n "$S_q" ] || S_q=$("$BUILD/study-plan" get "$study" particles.roughness)
+[ -n "$S_q" ] || S_q=$("$BUILD/study-plan" get "$study" "particles.roughness[0]")  # one roughness per path: the study's first
 [ -n "$stresses" ] || stresses=$("$BUILD/study-plan" get "$study" stress.mean)
 [ -n "$out" ] || out=${packing}_Sq${S_q}
+safe_path --out "$out"
 
 # Progress within a stage: the servo's latest progress line (every 10 updates) from LIGGGHTS' screen
 # output, shown every 30 s when it changed.
+# The watcher ends with its script, whatever ended that (it checks every second; no sleep outlives it by
+# more than that second).
 watch_servo() {
-  local screen=$1 last=""
-  while sleep 30 < /dev/null > /dev/null 2>&1; do  # (sleep holds no pipe of the caller when killed)
+  local screen=$1 last="" script=$$ tick=0
+  while kill -0 "$script" 2> /dev/null; do
+    sleep 1 < /dev/null > /dev/null 2>&1  # (sleep holds no pipe of the caller when killed)
+    tick=$((tick + 1))
+    [ "$tick" -lt 30 ] && continue
+    tick=0
     local line; line=$(grep "^servo update" "$screen" 2>/dev/null | tail -1 | cut -c1-170 || true)
     [ -n "$line" ] && [ "$line" != "$last" ] && echo "    ... $line" && last=$line
   done

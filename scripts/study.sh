@@ -28,6 +28,7 @@ while [ $# -gt 0 ]; do
   shift 2
 done
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
+safe_path --out "$out"
 # the effective study (file + overrides) becomes $out/study.toml; a folder of another study is refused
 "$BUILD/study-plan" check "$study" --out "$out" "${overrides[@]}" || exit 2
 effective=$out/study.toml
@@ -37,9 +38,9 @@ started=$SECONDS
 while IFS= read -r -u 3 job; do
   eval "$job"   # packing, S_q, folder
   if [ "$packing" = fcc ]; then
-    bash "$ROOT/scripts/prepare-fcc.sh" --study "$effective" --out "$folder" --S_q "$S_q" --np "$np" "${replace[@]}" | sed 's/^/  /'
+    child bash "$ROOT/scripts/prepare-fcc.sh" --study "$effective" --out "$folder" --S_q "$S_q" --np "$np" "${replace[@]}" | sed 's/^/  /'
   else
-    bash "$ROOT/scripts/prepare-random.sh" --study "$effective" --packing "$packing" --S_q "$S_q" --out "$folder" --np "$np" "${replace[@]}" | sed 's/^/  /'
+    child bash "$ROOT/scripts/prepare-random.sh" --study "$effective" --packing "$packing" --S_q "$S_q" --out "$folder" --np "$np" "${replace[@]}" | sed 's/^/  /'
   fi
   [ "${PIPESTATUS[0]}" -eq 0 ] || exit 1
 done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind preparation)
@@ -49,7 +50,7 @@ while IFS= read -r -u 3 job; do
   eval "$job"   # packing, S_q, sigma, state, wave
   count=$((count + 1))
   echo "[$count/$total] $packing S_q = $S_q m, sigma' = $sigma Pa ($((SECONDS - started)) s elapsed)"
-  bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --np "$np" "${replace[@]}" | sed 's/^/  /'
+  child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --np "$np" "${replace[@]}" | sed 's/^/  /'
   [ "${PIPESTATUS[0]}" -eq 0 ] || exit 1
 done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind wave)
 

@@ -33,6 +33,7 @@ done
 [ -n "$state" ] || die "--state is required (see --help)"
 [ -n "$out" ] || die "--out is required (see --help)"
 [[ $np =~ ^[0-9]+$ ]] && [ "$np" -ge 1 ] || die "--np must be a positive integer, got '$np'"
+safe_path --state "$state"; safe_path --out "$out"
 [ -f "$state.restart" ] || die "--state: no saved state $state.restart (prepare it first)"
 decision=$("$BUILD/study-plan" wave --state "$state" --out "$out" "${plan_args[@]}") || exit 2
 if [ "$decision" = keep ]; then echo "kept   $out"; exit 0; fi

@@ -94,3 +94,7 @@ foreach(sigma 1e3 1e5)
     ${RLP_DIR}/rlp_sigma${sigma}.summary.csv ${RLP_MPI}/rlp_sigma${sigma}.summary.csv 0.05 0.055)
   set_tests_properties(preparation.rlp_small_mpi_like_serial_sigma${sigma} PROPERTIES FIXTURES_REQUIRED "rlp_small;rlp_small_mpi" LABELS preparation)
 endforeach()
+
+# No child outlives its script (LIGGGHTS and the progress watcher after SIGKILL of the driver).
+add_test(NAME bad_input.kill_cleanup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../bad_input/kill_cleanup.sh ${CMAKE_BINARY_DIR} ${WORK}/bad_input.kill)
+set_tests_properties(bad_input.kill_cleanup PROPERTIES LABELS bad_input)

@@ -75,3 +75,7 @@ set_tests_properties(bad_input.wave_energy PROPERTIES FIXTURES_REQUIRED pwave LA
 # The paper's roughness result on a random dense packing of 2,000 spheres (rdp_roughness.sh).
 add_test(NAME wave.rdp_2000_roughness COMMAND ${WAVE_TESTS}/rdp_roughness.sh ${B} ${WAVE_WORK}/rdp_study)
 set_tests_properties(wave.rdp_2000_roughness PROPERTIES LABELS wave TIMEOUT 7200)
+
+# Wave records cut short or corrupt, and paths LIGGGHTS cannot take.
+add_test(NAME bad_input.wave_records COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../bad_input/wave_records.sh ${B} ${WAVE_WORK}/bad_records ${PWAVE}/p)
+set_tests_properties(bad_input.wave_records PROPERTIES FIXTURES_REQUIRED pwave LABELS bad_input)

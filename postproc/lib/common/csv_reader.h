@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/strict.h"
+
 namespace csv {
 
 struct FormatError : std::runtime_error {
@@ -32,9 +34,17 @@ class Table {
   explicit Table(const std::string &path) : path_(path) {
     std::ifstream in(path);
     if (!in) throw FormatError(path + ": cannot open file");
+    try {
+      strict::require_complete(path);
+    } catch (const std::runtime_error &e) {
+      throw FormatError(e.what());
+    }
     std::string line;
     if (!std::getline(in, line)) throw FormatError(path + ": empty file");
     header_ = split(line);
+    for (std::size_t a = 0; a < header_.size(); ++a)
+      for (std::size_t b = a + 1; b < header_.size(); ++b)
+        if (header_[a] == header_[b]) throw FormatError(path + ": column '" + header_[a] + "' named twice in the header");
     while (std::getline(in, line)) {
       if (line.empty()) continue;
       rows_.push_back(split(line));
@@ -52,13 +62,14 @@ class Table {
     throw FormatError(path_ + ": no column '" + name + "'");
   }
   std::string text(std::size_t row, const std::string &name) const {
-    return rows_.at(row)[column(name)];
+    if (row >= rows_.size())
+      throw FormatError(path_ + ": no data row " + std::to_string(row + 1) + " (" + std::to_string(rows_.size()) + " rows)");
+    return rows_[row][column(name)];
   }
   double number(std::size_t row, const std::string &name) const {
     const std::string t = text(row, name);
-    char *end = nullptr;
-    const double v = std::strtod(t.c_str(), &end);
-    if (t.empty() || *end != '\0' || !std::isfinite(v))
+    double v = 0;
+    if (!strict::parse_double(t, v))
       throw FormatError(path_ + ": row " + std::to_string(row + 1) + ", column '" + name +
                         "' is not a finite number: '" + t + "'");
     return v;

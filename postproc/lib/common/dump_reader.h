@@ -114,7 +114,7 @@ inline std::vector<Frame> read(const std::string &path) {
           throw FormatError(path + ":" + std::to_string(number) + ": more than the header's " +
                             std::to_string(f.columns.size()) + " values on an atom line");
         if (!strict::parse_double(token, values[k]))
-          throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[k] + "': '" + token +
+          throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[k] + "': '" + strict::printable(token) +
                             "' is not a finite number");
       }
       if (k != values.size())

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "common/strict.h"
+
 namespace keyvalue {
 
 struct FormatError : std::runtime_error {
@@ -24,14 +26,21 @@ class File {
   explicit File(const std::string &path) : path_(path) {
     std::ifstream in(path);
     if (!in) throw FormatError(path + ": cannot open file");
+    try {
+      strict::require_complete(path);
+    } catch (const std::runtime_error &e) {
+      throw FormatError(e.what());
+    }
     std::string line;
-    while (std::getline(in, line)) {
+    for (long number = 1; std::getline(in, line); ++number) {
       std::istringstream words(line);
       std::string key;
       if (!(words >> key) || key[0] == '#') continue;
       std::vector<std::string> values;
       for (std::string w; words >> w;) values.push_back(w);
-      entries_[key] = values;
+      // a key written twice is a file of two runs (or a duplicated line): which value is meant?
+      if (!entries_.emplace(key, values).second && entries_[key] != values)
+        throw FormatError(path + ":" + std::to_string(number) + ": key '" + key + "' given twice with different values");
     }
   }
   bool has(const std::string &key) const { return entries_.count(key) > 0; }
@@ -44,9 +53,8 @@ class File {
   }
   double number(const std::string &key, std::size_t index = 0) const {
     const std::string t = text(key, index);
-    char *end = nullptr;
-    const double v = std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || *end != '\0' || !std::isfinite(v))
+    double v = 0;
+    if (!strict::parse_double(t, v))
       throw FormatError(path_ + ": value of '" + key + "' is not a finite number: '" + t + "'");
     return v;
   }

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -30,8 +31,18 @@ inline bool parse_long(const std::string &token, long &v) {
   return end == token.c_str() + token.size() && errno == 0;
 }
 
-// The file ends with a newline (or is empty): otherwise its last line was cut.
+// A token as a message can show it: control bytes (a NUL, binary junk) as '?'.
+inline std::string printable(const std::string &token) {
+  std::string out = token.substr(0, 40);
+  for (char &c : out)
+    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+  return out;
+}
+
+// The file ends with a newline (or is empty): otherwise its last line was cut. (A pipe cannot be
+// checked this way and is read as it comes.)
 inline void require_complete(const std::string &path) {
+  if (!std::filesystem::is_regular_file(path)) return;
   std::ifstream f(path, std::ios::binary | std::ios::ate);
   if (!f) throw std::runtime_error(path + ": cannot open file");
   const std::streamoff size = f.tellg();

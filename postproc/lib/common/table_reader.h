@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/strict.h"
+
 namespace table {
 
 struct FormatError : std::runtime_error {
@@ -22,6 +24,11 @@ inline std::vector<std::vector<double>> read(const std::string &path, std::size_
                                              std::size_t min_rows = 1) {
   std::ifstream in(path);
   if (!in) throw FormatError(path + ": cannot open file");
+  try {
+    strict::require_complete(path);
+  } catch (const std::runtime_error &e) {
+    throw FormatError(e.what());
+  }
   std::vector<std::vector<double>> rows;
   std::string line;
   std::size_t number = 0;
@@ -33,10 +40,9 @@ inline std::vector<std::vector<double>> read(const std::string &path, std::size_
     std::vector<double> row;
     std::string field;
     while (fields >> field) {
-      char *end = nullptr;
-      const double v = std::strtod(field.c_str(), &end);
-      if (end == field.c_str() || *end != '\0' || !std::isfinite(v))
-        throw FormatError(path + ":" + std::to_string(number) + ": '" + field +
+      double v = 0;
+      if (!strict::parse_double(field, v))
+        throw FormatError(path + ":" + std::to_string(number) + ": '" + strict::printable(field) +
                           "' is not a finite number");
       row.push_back(v);
     }

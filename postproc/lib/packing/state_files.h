@@ -46,9 +46,13 @@ inline SavedState read_saved_state(const std::string &prefix) {
   for (int i = 0; i < 13; ++i) k[i] = contacts.column("c_save_contacts[" + std::to_string(i + 1) + "]");
   if (contacts.columns.size() != 13)
     throw dump::FormatError(prefix + ".contacts.dump: expected the 13 columns of save_state.liggghts");
-  for (const auto &c : contacts.atoms)
+  for (const auto &c : contacts.atoms) {
+    if (c[k[0]] == c[k[3]] && c[k[1]] == c[k[4]] && c[k[2]] == c[k[5]])
+      throw dump::FormatError(prefix + ".contacts.dump: contact " + std::to_string(static_cast<long>(c[k[6]])) + "-" +
+                              std::to_string(static_cast<long>(c[k[7]])) + " has coincident centres (no contact normal)");
     st.pairs.push_back({static_cast<long>(c[k[6]]), static_cast<long>(c[k[7]]), {c[k[0]], c[k[1]], c[k[2]]},
                         {c[k[3]], c[k[4]], c[k[5]]}, {c[k[9]], c[k[10]], c[k[11]]}, c[k[12]]});
+  }
 
   // Wall contacts: particles with a non-zero stored wall force; overlap from the wall heights.
   const int fx = atoms.column("v_wall_fx"), fy = atoms.column("v_wall_fy"), fz = atoms.column("v_wall_fz");

@@ -81,6 +81,15 @@ inline WallSignals read_walls(const RunInfo &r) {
     w.receiver.y.push_back(-(rows[i][5 + c] - ft0) / r.area);
   }
   w.record_dt = (rows.back()[0] - rows.front()[0]) / (rows.size() - 1);
+  // the record declares its extent (PREFIX.wave.txt: t_run, or t_end of older records): a record that
+  // stops short of it is a cut run (killed, disk full), not a shorter wave
+  if (rows.back()[0] < r.t_run - 1.5 * w.record_dt)
+    throw table::FormatError(path + ": the record ends at t = " + std::to_string(rows.back()[0]) + " s, before the run's end " +
+                             std::to_string(r.t_run) + " s (" + r.prefix + ".wave.txt): a cut run (killed?); run it again");
+  for (const auto &row : rows)
+    for (double v : row)
+      if (!(std::fabs(v) < 1e100))
+        throw table::FormatError(path + ": a value of " + std::to_string(v) + " (a force or displacement beyond any wave): corrupt record");
   for (std::size_t i = 1; i < rows.size(); ++i)
     if (std::fabs(rows[i][0] - rows[i - 1][0] - w.record_dt) > 1e-3 * w.record_dt + 1e-15)
       throw table::FormatError(path + ": records are not evenly spaced in time (row " +
@@ -113,6 +122,10 @@ inline LineTraces read_line(const RunInfo &r) {
   }
   if (L.id.empty())
     throw dump::FormatError(path + ": the line holds no spheres (line position or radius?)");
+  const double line_dt = (frames.back().step - f0.step) * r.dt / (frames.size() - 1);
+  if ((frames.back().step - r.step0) * r.dt < r.t_run - 1.5 * line_dt)
+    throw dump::FormatError(path + ": the last frame is at t = " + std::to_string((frames.back().step - r.step0) * r.dt) +
+                            " s, before the run's end " + std::to_string(r.t_run) + " s: a cut run (killed?); run it again");
   L.u.assign(L.id.size(), std::vector<double>(frames.size(), 0.0));
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const auto &f = frames[k];
