@@ -32,13 +32,7 @@ inline std::vector<std::string> split(const std::string &line) {
 class Table {
  public:
   explicit Table(const std::string &path) : path_(path) {
-    std::ifstream in(path);
-    if (!in) throw FormatError(path + ": cannot open file");
-    try {
-      strict::require_complete(path);
-    } catch (const std::runtime_error &e) {
-      throw FormatError(e.what());
-    }
+    std::ifstream in = strict::open_complete<FormatError>(path);
     std::string line;
     if (!std::getline(in, line)) throw FormatError(path + ": empty file");
     header_ = split(line);

@@ -41,13 +41,7 @@ struct Frame {
 };
 
 inline std::vector<Frame> read(const std::string &path) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path + ": cannot open file");
-  try {
-    strict::require_complete(path);
-  } catch (const std::runtime_error &e) {
-    throw FormatError(e.what());
-  }
+  std::ifstream in = strict::open_complete<FormatError>(path);
   std::vector<Frame> frames;
   std::string line;
   long number = 0;

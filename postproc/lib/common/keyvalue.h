@@ -24,13 +24,7 @@ struct FormatError : std::runtime_error {
 class File {
  public:
   explicit File(const std::string &path) : path_(path) {
-    std::ifstream in(path);
-    if (!in) throw FormatError(path + ": cannot open file");
-    try {
-      strict::require_complete(path);
-    } catch (const std::runtime_error &e) {
-      throw FormatError(e.what());
-    }
+    std::ifstream in = strict::open_complete<FormatError>(path);
     std::string line;
     for (long number = 1; std::getline(in, line); ++number) {
       std::istringstream words(line);

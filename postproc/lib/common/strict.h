@@ -54,6 +54,19 @@ inline void require_complete(const std::string &path) {
     throw std::runtime_error(path + ": the last line has no newline: the file was cut while being written (a killed run?)");
 }
 
+// Opens a file of a reader whose errors are of type Error: missing and cut files are refused.
+template <class Error>
+std::ifstream open_complete(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open file");
+  try {
+    require_complete(path);
+  } catch (const std::runtime_error &e) {
+    throw Error(e.what());
+  }
+  return in;
+}
+
 }  // namespace strict
 
 #endif

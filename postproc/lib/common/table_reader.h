@@ -22,13 +22,7 @@ struct FormatError : std::runtime_error {
 
 inline std::vector<std::vector<double>> read(const std::string &path, std::size_t columns,
                                              std::size_t min_rows = 1) {
-  std::ifstream in(path);
-  if (!in) throw FormatError(path + ": cannot open file");
-  try {
-    strict::require_complete(path);
-  } catch (const std::runtime_error &e) {
-    throw FormatError(e.what());
-  }
+  std::ifstream in = strict::open_complete<FormatError>(path);
   std::vector<std::vector<double>> rows;
   std::string line;
   std::size_t number = 0;
