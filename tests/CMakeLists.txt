@@ -121,3 +121,4 @@ add_subdirectory(wave)
 add_subdirectory(study_file)
 
 add_subdirectory(stability)
+add_subdirectory(fuzz)

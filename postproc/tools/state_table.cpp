@@ -47,9 +47,9 @@ int main(int argc, char **argv) {
       const toml::table manifest = study::read_manifest(prefix);
       const csv::Table t(f.string());
       Row r;
-      r.packing = manifest["sample"]["packing"].value_or<std::string>("?");
+      r.packing = study::state_packing(manifest, prefix + ".manifest.toml");
       r.S_q = manifest["particles"]["roughness"].value_or(0.0);
-      r.sigma = manifest["stress"]["mean"].value_or(0.0);
+      r.sigma = study::state_stress(manifest, prefix + ".manifest.toml");
       r.mean_stress =
           (t.number(0, "sigma_xx") + t.number(0, "sigma_yy") + t.number(0, "sigma_zz")) / 3;
       r.e = t.number(0, "void_ratio");

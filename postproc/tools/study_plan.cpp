@@ -491,8 +491,8 @@ int wave(const WaveOptions &o) {
   if (state["manifest"]["kind"].value_or<std::string>("") != "state")
     throw study::Error(state_manifest + ": not the manifest of a state");
   const rough::Material m = study::read_material(state, state_manifest);
-  const std::string packing = state["sample"]["packing"].value_or<std::string>("");
-  const double sigma = state["stress"]["mean"].value_or(0.0);
+  const std::string packing = study::state_packing(state, state_manifest);
+  const double sigma = study::state_stress(state, state_manifest);
   // What the state knows is not asked again; a flag that repeats it must agree.
   const auto agree = [&](const std::string &flag, const std::string &given, double known) {
     if (given.empty()) return;

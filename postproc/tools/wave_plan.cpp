@@ -74,6 +74,11 @@ Plan plan_run(const std::string &state, const rough::Material &m, const std::str
   const double H = out.z_top - out.z_bottom;
   out.t_end =
       wave::simulated_time(p.duration(), H, wave::lower_speed_bound(out.V, packing == "fcc"));
+  if (!(out.t_end > 0 && out.t_end < 10))
+    throw std::runtime_error(state + ": the planned simulated time " + study::readable(out.t_end) +
+                             " s is outside (0, 10) s (walls at " + study::readable(out.z_bottom) + " and " +
+                             study::readable(out.z_top) + " m in " + state + ".walls.txt, V " + study::readable(out.V) + " m/s)");
+  if (!(H < 1e3)) throw std::runtime_error(state + ".walls.txt: a wall distance of " + std::to_string(H) + " m is no sample");
   out.line_radius = 0.5 * m.D;
   return out;
 }
@@ -97,8 +102,8 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   const std::string state = inputs["state"]["prefix"].value_or<std::string>("");
   const toml::table state_manifest = study::read_manifest(state);
   const rough::Material m = study::read_material(state_manifest, state + ".manifest.toml");
-  const std::string packing = state_manifest["sample"]["packing"].value_or<std::string>("");
-  const double sigma = state_manifest["stress"]["mean"].value_or(0.0);
+  const std::string packing = study::state_packing(state_manifest, state + ".manifest.toml");
+  const double sigma = study::state_stress(state_manifest, state + ".manifest.toml");
   const auto w = inputs["wave"];
   const auto need = [&](const char *key) {
     const auto v = w[key].value<double>();
@@ -218,8 +223,8 @@ int main(int argc, char **argv) {
     const toml::table manifest = study::read_manifest(state);
     const rough::Material m = study::read_material(manifest, state + ".manifest.toml");
     const std::string kind =
-        manifest["sample"]["packing"].value_or<std::string>("") == "fcc" ? "fcc" : "random";
-    const double state_sigma = manifest["stress"]["mean"].value_or(0.0);
+        study::state_packing(manifest, state + ".manifest.toml") == "fcc" ? "fcc" : "random";
+    const double state_sigma = study::state_stress(manifest, state + ".manifest.toml");
     if (sigma >= 0) study::agree("--sigma", sigma, state_sigma, state + ".manifest.toml");
     if (S_q >= 0) study::agree("--S_q", S_q, m.S_q, state + ".manifest.toml");
     if (!packing.empty() && packing != kind)

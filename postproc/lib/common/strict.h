@@ -14,12 +14,13 @@
 
 namespace strict {
 
-// A finite double spelled by the whole token.
+// A finite double spelled by the whole token, of magnitude below 1e100: no quantity of this workflow's
+// files comes near that in SI units (positions, forces, energies, times), so a larger one is corrupt.
 inline bool parse_double(const std::string &token, double &v) {
   if (token.empty()) return false;
   char *end = nullptr;
   v = std::strtod(token.c_str(), &end);
-  return end == token.c_str() + token.size() && std::isfinite(v);
+  return end == token.c_str() + token.size() && std::fabs(v) < 1e100;
 }
 
 // An integer spelled by the whole token.

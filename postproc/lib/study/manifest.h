@@ -164,6 +164,18 @@ inline rough::Material read_material(const toml::table &t, const std::string &pa
   return m;
 }
 
+// The packing and the stress a state's manifest records (both required).
+inline std::string state_packing(const toml::table &t, const std::string &path) {
+  const std::string p = t["sample"]["packing"].value_or<std::string>("");
+  if (p != "fcc" && p != "rdp" && p != "rlp") throw Error(path + ": manifest has no sample.packing fcc, rdp or rlp (got '" + p + "')");
+  return p;
+}
+inline double state_stress(const toml::table &t, const std::string &path) {
+  const auto v = t["stress"]["mean"].value<double>();
+  if (!v || !(*v > 0 && *v < 1e12)) throw Error(path + ": manifest has no stress.mean in (0, 1e12) Pa");
+  return *v;
+}
+
 inline toml::table read_manifest(const std::string &prefix) {
   const std::string path = prefix + ".manifest.toml";
   if (!std::filesystem::exists(path))

@@ -26,6 +26,13 @@ struct RunInfo {
   double area = 0, z_bottom = 0, z_top = 0, f = 0, A = 0, T_pulse = 0, dt = 0, t_end = 0, t_run = 0,
          S_q = 0;  // t_run: the true end
   long step0 = 0;
+  // what the deck ran: its steps and the output intervals in steps (0: not recorded, older runs)
+  long steps_run = 0, record_every = 0, line_every = 0;
+  // the step of the last output of an interval: LIGGGHTS writes on multiples of it (absolute steps)
+  double last_output_time(long every) const {
+    const long last = (step0 + steps_run) / every * every;
+    return (last - step0) * dt;
+  }
   double length() const { return z_top - z_bottom; }  // transmitter-to-receiver wall distance
   bool shear() const { return direction == "x"; }
 };
@@ -49,10 +56,22 @@ inline RunInfo read_info(const std::string &prefix) {
   r.t_end = f.number("t_end");
   r.t_run = f.has("t_run") ? f.number("t_run") : r.t_end;
   r.S_q = f.number("S_q");
-  r.step0 = static_cast<long>(f.number("step0"));
-  if (!(r.area > 0) || !(r.z_top > r.z_bottom) || !(r.f > 0) || !(r.dt > 0))
-    throw std::runtime_error(prefix +
-                             ".wave.txt: needs area > 0, z_top > z_bottom, f > 0 and dt > 0");
+  const double step0 = f.number("step0");
+  if (!(step0 >= 0 && step0 < 1e15)) throw std::runtime_error(prefix + ".wave.txt: step0 must be a step number in [0, 1e15)");
+  r.step0 = static_cast<long>(step0);
+  for (auto [key, into] : {std::pair<const char *, long *>{"steps_run", &r.steps_run}, {"record_every", &r.record_every}, {"line_every", &r.line_every}}) {
+    if (!f.has(key)) continue;
+    const double v = f.number(key);
+    if (!(v >= 1 && v < 1e13 && v == std::floor(v))) throw std::runtime_error(prefix + ".wave.txt: " + key + " must be a whole number of steps >= 1");
+    *into = static_cast<long>(v);
+  }
+  // plausible values only (SI): a corrupt number must not pass as another wave
+  const bool ok = r.area > 0 && r.area < 1e6 && std::fabs(r.z_bottom) < 1e3 && std::fabs(r.z_top) < 1e3 && r.z_top > r.z_bottom &&
+                  r.f > 0 && r.f <= 1e9 && std::fabs(r.A) < 1 && r.T_pulse > 0 && r.T_pulse < 10 && r.dt > 0 && r.dt < 1 &&
+                  r.t_end > 0 && r.t_end <= 10 && r.t_run > 0 && r.t_run <= 20 && r.step0 >= 0 && r.S_q >= 0 && r.S_q <= 1;
+  if (!ok)
+    throw std::runtime_error(prefix + ".wave.txt: needs area in (0, 1e6) m^2, walls within 1e3 m with z_top > z_bottom, f in (0, 1e9] Hz, "
+                             "|A| < 1 m, T_pulse in (0, 10) s, dt in (0, 1) s, t_end in (0, 10] s, step0 >= 0 and S_q in [0, 1] m");
   return r;
 }
 
@@ -83,9 +102,11 @@ inline WallSignals read_walls(const RunInfo &r) {
   w.record_dt = (rows.back()[0] - rows.front()[0]) / (rows.size() - 1);
   // the record declares its extent (PREFIX.wave.txt: t_run, or t_end of older records): a record that
   // stops short of it is a cut run (killed, disk full), not a shorter wave
-  if (rows.back()[0] < r.t_run - 1.5 * w.record_dt)
+  const double expected_end = r.steps_run > 0 && r.record_every > 0 ? r.last_output_time(r.record_every) : r.t_run;
+  const double allowed = r.steps_run > 0 && r.record_every > 0 ? 0.5 * w.record_dt : 1.5 * w.record_dt;
+  if (rows.back()[0] < expected_end - allowed)
     throw table::FormatError(path + ": the record ends at t = " + std::to_string(rows.back()[0]) + " s, before the run's end " +
-                             std::to_string(r.t_run) + " s (" + r.prefix + ".wave.txt): a cut run (killed?); run it again");
+                             std::to_string(expected_end) + " s (" + r.prefix + ".wave.txt): a cut run (killed?); run it again");
   for (const auto &row : rows)
     for (double v : row)
       if (!(std::fabs(v) < 1e100))
@@ -122,10 +143,15 @@ inline LineTraces read_line(const RunInfo &r) {
   }
   if (L.id.empty())
     throw dump::FormatError(path + ": the line holds no spheres (line position or radius?)");
+  for (const auto &f : frames)
+    for (const auto &a : f.atoms)
+      for (double v : a)
+        if (!(std::fabs(v) < 1e100)) throw dump::FormatError(f.source + ": a value of " + std::to_string(v) + " on the line: a corrupt record");
   const double line_dt = (frames.back().step - f0.step) * r.dt / (frames.size() - 1);
-  if ((frames.back().step - r.step0) * r.dt < r.t_run - 1.5 * line_dt)
+  const double line_end = r.steps_run > 0 && r.line_every > 0 ? r.last_output_time(r.line_every) : r.t_run;
+  if ((frames.back().step - r.step0) * r.dt < line_end - (r.steps_run > 0 && r.line_every > 0 ? 0.5 : 1.5) * line_dt)
     throw dump::FormatError(path + ": the last frame is at t = " + std::to_string((frames.back().step - r.step0) * r.dt) +
-                            " s, before the run's end " + std::to_string(r.t_run) + " s: a cut run (killed?); run it again");
+                            " s, before the run's end " + std::to_string(line_end) + " s: a cut run (killed?); run it again");
   L.u.assign(L.id.size(), std::vector<double>(frames.size(), 0.0));
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const auto &f = frames[k];
