@@ -60,10 +60,10 @@ int run(const Options &o) {
              line_every = std::max(1L, std::lround(line_dt / dt));
   // keep the run finite: at most 2e8 steps and 1e7 records (the estimate in the message)
   if (t_end / dt > 2e8)
-    throw tool::UsageError("--dt " + std::to_string(dt) + " s over " + std::to_string(t_end) +
-                           " s is " + std::to_string(t_end / dt) + " steps (more than 2e8)");
+    throw tool::UsageError("--dt " + study::readable(dt) + " s over " + study::readable(t_end) +
+                           " s is " + study::readable(t_end / dt) + " steps (more than 2e8)");
   if (t_end / std::fmin(record_dt, line_dt) > 1e7)
-    throw tool::UsageError("--t-end " + std::to_string(t_end) +
+    throw tool::UsageError("--t-end " + study::readable(t_end) +
                            " s would write more than 1e7 records (about " +
                            std::to_string(static_cast<long>(t_end / line_dt * layers * 60 / 1e6)) +
                            " MB); lower --t-end or raise --record-dt/--line-dt");

@@ -22,7 +22,7 @@ head -n $(( per * (frames / 2) )) "$run.line.dump" > "$work/cut.line.dump"
 "$expect" "cut.line.dump: the last frame is at t = .* before the run's end" "$build/wave-velocity" --run "$work/cut" --no-plot
 echo "-- one wall force of 1e308"
 awk 'NR == 100 { $6 = "1e308" } { print }' "$run.walls.txt" > "$work/huge.walls.txt"
-"$expect" "huge.walls.txt: a value of .* corrupt record" "$build/wave-velocity" --run "$work/huge" --no-plot
+"$expect" "huge.walls.txt:100: .1e308. is not a finite number below 1e100" "$build/wave-velocity" --run "$work/huge" --no-plot
 echo "-- paths with spaces or quotes are refused before LIGGGHTS sees them"
 "$expect" "--out 'a b/x': paths with spaces" env LIGGGHTS_ROUGH_BUILD="$build" bash "$root/scripts/wave.sh" --state "$(dirname "$run")/fcc_Sq0_sigma1e5" --out "a b/x"
 "$expect" "--out 'it.s/x'|--out 'it's/x': paths with spaces" env LIGGGHTS_ROUGH_BUILD="$build" bash "$root/scripts/prepare-fcc.sh" --out "it's/x"

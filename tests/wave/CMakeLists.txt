@@ -79,3 +79,5 @@ set_tests_properties(wave.rdp_2000_roughness PROPERTIES LABELS wave TIMEOUT 7200
 # Wave records cut short or corrupt, and paths LIGGGHTS cannot take.
 add_test(NAME bad_input.wave_records COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../bad_input/wave_records.sh ${B} ${WAVE_WORK}/bad_records ${PWAVE}/p)
 set_tests_properties(bad_input.wave_records PROPERTIES FIXTURES_REQUIRED pwave LABELS bad_input)
+add_test(NAME bad_input.examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../bad_input/examples.sh ${B} ${WAVE_WORK}/bad_examples ${PWAVE}/p)
+set_tests_properties(bad_input.examples PROPERTIES FIXTURES_REQUIRED pwave LABELS bad_input)

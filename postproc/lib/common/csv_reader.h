@@ -65,7 +65,7 @@ class Table {
     double v = 0;
     if (!strict::parse_double(t, v))
       throw FormatError(path_ + ": row " + std::to_string(row + 1) + ", column '" + name +
-                        "' is not a finite number: '" + t + "'");
+                        "' is not a finite number below 1e100: '" + strict::printable(t) + "'");
     return v;
   }
 

@@ -109,7 +109,7 @@ inline std::vector<Frame> read(const std::string &path) {
                             std::to_string(f.columns.size()) + " values on an atom line");
         if (!strict::parse_double(token, values[k]))
           throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[k] + "': '" + strict::printable(token) +
-                            "' is not a finite number");
+                            "' is not a finite number below 1e100");
       }
       if (k != values.size())
         throw FormatError(path + ":" + std::to_string(number) + ": atom line with " + std::to_string(k) + " of the header's " +

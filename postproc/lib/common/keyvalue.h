@@ -49,7 +49,7 @@ class File {
     const std::string t = text(key, index);
     double v = 0;
     if (!strict::parse_double(t, v))
-      throw FormatError(path_ + ": value of '" + key + "' is not a finite number: '" + t + "'");
+      throw FormatError(path_ + ": value of '" + key + "' is not a finite number below 1e100: '" + strict::printable(t) + "'");
     return v;
   }
 

@@ -37,7 +37,7 @@ inline std::vector<std::vector<double>> read(const std::string &path, std::size_
       double v = 0;
       if (!strict::parse_double(field, v))
         throw FormatError(path + ":" + std::to_string(number) + ": '" + strict::printable(field) +
-                          "' is not a finite number");
+                          "' is not a finite number below 1e100");
       row.push_back(v);
     }
     if (row.size() != columns)
