@@ -33,17 +33,8 @@ inline SavedState read_saved_state(const std::string &prefix) {
     throw keyvalue::FormatError(prefix + ".walls.txt: box lx, ly in (0, 1e3) m and z_bottom < z_top within 1e3 m needed, got lx " +
                                 std::to_string(st.box.lx) + ", ly " + std::to_string(st.box.ly) + ", z " + std::to_string(st.box.z_bottom) +
                                 " .. " + std::to_string(st.box.z_top));
-  // Every value of the dumps: a position, velocity, force or overlap beyond 1e100 in SI units is no state.
-  const auto plausible = [&](const dump::Frame &f, const std::string &file) {
-    for (std::size_t i = 0; i < f.atoms.size(); ++i)
-      for (std::size_t c = 0; c < f.columns.size(); ++c)
-        if (!(std::fabs(f.atoms[i][c]) < 1e100))
-          throw dump::FormatError(prefix + file + ": entry " + std::to_string(i + 1) + ", column '" + f.columns[c] + "' is " +
-                                  std::to_string(f.atoms[i][c]) + ": a corrupt file");
-  };
 
   const dump::Frame atoms = dump::read(prefix + ".atoms.dump").back();
-  plausible(atoms, ".atoms.dump");
   // every column by its name: a dump with the columns in another order reads the same
   const int id = atoms.column("id"), x = atoms.column("x"), y = atoms.column("y"), z = atoms.column("z"),
             vx = atoms.column("vx"), vy = atoms.column("vy"), vz = atoms.column("vz"), r = atoms.column("radius"),
@@ -60,7 +51,6 @@ inline SavedState read_saved_state(const std::string &prefix) {
   }
 
   const dump::Frame contacts = dump::read(prefix + ".contacts.dump").back();
-  plausible(contacts, ".contacts.dump");
   // c_save_contacts[k], LIGGGHTS' order of `pair/gran/local id pos force delta`: x1 y1 z1 x2 y2 z2 id1 id2
   // periodic fx fy fz delta (force on the first)
   int k[13];

@@ -107,10 +107,6 @@ inline WallSignals read_walls(const RunInfo &r) {
   if (rows.back()[0] < expected_end - allowed)
     throw table::FormatError(path + ": the record ends at t = " + std::to_string(rows.back()[0]) + " s, before the run's end " +
                              std::to_string(expected_end) + " s (" + r.prefix + ".wave.txt): a cut run (killed?); run it again");
-  for (const auto &row : rows)
-    for (double v : row)
-      if (!(std::fabs(v) < 1e100))
-        throw table::FormatError(path + ": a value of " + std::to_string(v) + " (a force or displacement beyond any wave): corrupt record");
   for (std::size_t i = 1; i < rows.size(); ++i)
     if (std::fabs(rows[i][0] - rows[i - 1][0] - w.record_dt) > 1e-3 * w.record_dt + 1e-15)
       throw table::FormatError(path + ": records are not evenly spaced in time (row " +
@@ -143,10 +139,6 @@ inline LineTraces read_line(const RunInfo &r) {
   }
   if (L.id.empty())
     throw dump::FormatError(path + ": the line holds no spheres (line position or radius?)");
-  for (const auto &f : frames)
-    for (const auto &a : f.atoms)
-      for (double v : a)
-        if (!(std::fabs(v) < 1e100)) throw dump::FormatError(f.source + ": a value of " + std::to_string(v) + " on the line: a corrupt record");
   const double line_dt = (frames.back().step - f0.step) * r.dt / (frames.size() - 1);
   const double line_end = r.steps_run > 0 && r.line_every > 0 ? r.last_output_time(r.line_every) : r.t_run;
   if ((frames.back().step - r.step0) * r.dt < line_end - (r.steps_run > 0 && r.line_every > 0 ? 0.5 : 1.5) * line_dt)
