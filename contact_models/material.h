@@ -67,6 +67,7 @@ struct Material {
                         delta_2_coefficient);
   }
 
+  // A number in a message: six significant digits, as a person writes it ("0.5", "2.5e+10").
   static std::string number(double v) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.6g", v);

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "material.h"
+
 namespace study {
 
 inline std::string short_number(double v) {
@@ -31,11 +33,7 @@ inline std::string short_number(double v) {
 }
 
 // A number in a message: six significant digits, as a person writes it ("0.5", "2.5e+10").
-inline std::string readable(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
-}
+inline std::string readable(double v) { return rough::Material::number(v); }  // one formatting rule
 
 // Full precision for include files and manifests (reads back exactly).
 inline std::string exact_number(double v) {
