@@ -26,7 +26,10 @@ NORMAL_MODEL(ROUGH_CAVARRETTA, rough / cavarretta, 41)
 #ifndef NORMAL_MODEL_ROUGH_H_
 #define NORMAL_MODEL_ROUGH_H_
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +38,7 @@ NORMAL_MODEL(ROUGH_CAVARRETTA, rough / cavarretta, 41)
 #include "error.h"
 #include "fix_property_global.h"
 #include "global_properties.h"
+#include "input.h"
 #include "modify.h"
 #include "normal_model_base.h"
 #include "rough_law.h"
@@ -59,6 +63,7 @@ class RoughNormalModelCore : public NormalModelBase {
   }
 
   void registerSettings(Settings &settings) {
+    check_setting_text("normalDampingRatio");
     settings.registerDoubleSetting("normalDampingRatio", damping_ratio_, 0.0);
   }
 
@@ -198,13 +203,48 @@ class RoughNormalModelCore : public NormalModelBase {
     return S_q;
   }
 
+  // LIGGGHTS' DoubleSetting reads its value with atof and takes the next argument whether or not
+  // there is one, so 'abc' would be 0, '0.3xyz' 0.3 and a missing value whatever lies past the
+  // argument list. registerSettings runs before that parse, while the input's arguments are those
+  // of the command that names the model (pair_style gran or fix wall/gran), so the text is checked
+  // here, whole, first.
+  void check_setting_text(const char *name) {
+    for (int k = 0; k < input->narg; ++k) {
+      if (std::strcmp(input->arg[k], name) != 0) continue;
+      if (k + 1 >= input->narg)
+        error_all(std::string(name) + " has no value (give a finite number >= 0, e.g. '" + name +
+                  " 0.3')");
+      const char *text = input->arg[k + 1];
+      char *end = nullptr;
+      errno = 0;
+      const double v = std::strtod(text, &end);
+      if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+        error_all(std::string(name) + " '" + text +
+                  "' is not a number (give a finite number >= 0, e.g. '" + name + " 0.3')");
+    }
+  }
+
+  // A property given with another style than 'scalar' (e.g. one value per type) is not found by
+  // the scalar lookup and would be ignored in silence: it is refused instead.
+  void refuse_other_styles(const char *name) {
+    // (find_fix_property matches 'peratomtype' as 'vector' and 'peratomtypepair' as 'matrix')
+    const char *styles[][2] = {{"vector", "vector or peratomtype"},
+                               {"matrix", "matrix or peratomtypepair"}};
+    for (const auto &style : styles)
+      if (find_global(name, style[0]))
+        error_all(std::string(name) + " must be one value for all types: 'fix ID all " +
+                  "property/global " + name + " scalar VALUE' (given as " + style[1] + ")");
+  }
+
   double optional_scalar(const char *name, double fallback) {
     FixPropertyGlobal *fix = find_global(name, "scalar");
+    if (!fix) refuse_other_styles(name);
     return fix ? fix->compute_scalar() : fallback;
   }
 
   double required_scalar(const char *name, const char *meaning) {
     FixPropertyGlobal *fix = find_global(name, "scalar");
+    if (!fix) refuse_other_styles(name);
     if (!fix)
       error_all(std::string("missing 'fix ID all property/global ") + name +
                 " scalar VALUE': " + meaning);

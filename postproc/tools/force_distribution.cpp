@@ -60,6 +60,14 @@ int run(const Options &o) {
   std::string plots;
   for (std::size_t s = 0; s < states.size(); ++s) {
     const csv::Table rows(states[s] + ".forces.csv");
+    // forces.csv has no row count of its own; packing-state writes one row per sphere-sphere
+    // contact and their number into the summary beside it, so a deleted or repeated row shows.
+    const csv::Table summary(states[s] + ".summary.csv");
+    const double pair_contacts = summary.number(0, "pair_contacts");
+    if (static_cast<double>(rows.rows()) != pair_contacts)
+      throw csv::FormatError(states[s] + ".forces.csv: " + std::to_string(rows.rows()) +
+                             " contacts, but " + states[s] + ".summary.csv (pair_contacts) says " +
+                             rough::Material::number(pair_contacts));
     std::vector<double> N;
     for (std::size_t i = 0; i < rows.rows(); ++i)
       if (rows.number(i, "N") > 0) N.push_back(rows.number(i, "N"));

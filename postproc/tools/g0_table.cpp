@@ -45,13 +45,54 @@ std::string cell(double v, const char *fmt = "%.6g") {
   return b;
 }
 
+bool same_value(double a, double b) {
+  return std::fabs(a - b) <= 1e-9 * std::fabs(b);
+}
+
+// A results table without a row count cannot show a deleted or duplicated row by itself: each
+// (packing, S_q, sigma') must be one of the study's waves, once, and with a study every wave must
+// be there (study-plan collect writes all of them or none).
+void check_rows(const csv::Table &t, const std::vector<Row> &rows, const study::Study *study) {
+  const auto where = [&](std::size_t i) {
+    return t.path() + ": row " + std::to_string(i + 1) + " (" + rows[i].packing +
+           ", S_q = " + rough::Material::number(rows[i].S_q) +
+           " m, sigma' = " + rough::Material::number(rows[i].sigma) + " Pa)";
+  };
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k)
+      if (rows[k].packing == rows[i].packing && same_value(rows[i].S_q, rows[k].S_q) &&
+          same_value(rows[i].sigma, rows[k].sigma))
+        throw csv::FormatError(where(i) + " repeats row " + std::to_string(k + 1));
+    if (!study) continue;
+    const auto in = [](const std::vector<double> &v, double x) {
+      return std::any_of(v.begin(), v.end(), [&](double y) { return same_value(x, y); });
+    };
+    if (!study->has_packing(rows[i].packing) || !in(study->roughness, rows[i].S_q) ||
+        !in(study->stresses, rows[i].sigma))
+      throw csv::FormatError(where(i) + " is not a wave of the study " + study->path +
+                             " (samples.packings, particles.roughness, stress.mean)");
+    const int layers = rows[i].packing == "fcc" ? study->fcc_layers[2] : 0;
+    if (rows[i].layers != layers)
+      throw csv::FormatError(where(i) + ", column 'layers' is " + std::to_string(rows[i].layers) +
+                             "; the study " + study->path + " has " + std::to_string(layers));
+  }
+  if (!study) return;
+  const std::size_t expected =
+      study->packings.size() * study->roughness.size() * study->stresses.size();
+  if (rows.size() != expected)
+    throw csv::FormatError(t.path() + ": " + std::to_string(rows.size()) + " rows, but the study " +
+                           study->path + " has " + std::to_string(expected) +
+                           " waves (packings x roughness x stresses); a row is missing");
+}
+
 int run(const Options &o) {
   const std::string results = o.results;
   const std::string beside = std::filesystem::path(results).parent_path().string() + "/study.toml";
+  const std::string study_path = !o.study.empty()                  ? o.study
+                                 : std::filesystem::exists(beside) ? beside
+                                                                   : std::string();
   const study::Study study_file =
-      study::read_study(!o.study.empty()                  ? o.study
-                        : std::filesystem::exists(beside) ? beside
-                                                          : study::paper_study());
+      study::read_study(study_path.empty() ? study::paper_study() : study_path);
   const csv::Table t(results);
   const std::string out = o.out;
   std::vector<Row> rows;
@@ -83,6 +124,8 @@ int run(const Options &o) {
     }
     rows.push_back(r);
   }
+  // Without a study (the paper's material only) the rows cannot be held against its waves.
+  check_rows(t, rows, study_path.empty() ? nullptr : &study_file);
   std::sort(rows.begin(), rows.end(), [](const Row &x, const Row &y) {
     return std::tie(x.packing, x.S_q, x.sigma) < std::tie(y.packing, y.S_q, y.sigma);
   });

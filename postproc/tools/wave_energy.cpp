@@ -1,9 +1,9 @@
 // wave-energy: the energy balance of one wave run recorded with energy_dt > 0
-// (decks/include/wave_energy_1.liggghts): kinetic + elastic energy of the spheres, less their value at the
-// start, less the work of the transmitter wall (wave/energy_balance.h, docs/energy_balance.md), as
-// a fraction of the energy the wall put in. The contact forces in the record are checked against
-// the rough law at the recorded overlaps, so a record of another material, roughness or column
-// layout is refused rather than balanced wrongly.
+// (decks/include/wave_energy_1.liggghts): kinetic + elastic energy of the spheres, less their value
+// at the start, less the work of the transmitter wall (wave/energy_balance.h,
+// docs/energy_balance.md), as a fraction of the energy the wall put in. The contact forces in the
+// record are checked against the rough law at the recorded overlaps, so a record of another
+// material, roughness or column layout is refused rather than balanced wrongly.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -87,7 +87,7 @@ int run(const Options &o) {
   law.tangential_ratio = m.k_T_ratio();
 
   // work of the transmitter along its motion
-  const auto rows = table::read(prefix + ".walls.txt", 8, 2);
+  const auto rows = wave::read_wall_rows(info);
   const int c = info.shear() ? 0 : 2;
   std::vector<wave::WallRecord> records;
   for (const auto &r : rows) records.push_back({r[0], r[1], r[2 + c]});

@@ -26,3 +26,27 @@ echo "-- a figure's path is never handed to a shell"
 cp "$run.wave.txt" p.wave.txt; cp "$run.walls.txt" p.walls.txt; cp "$run.line.dump" p.line.dump
 "$build/wave-velocity" --run p --out "y'; touch INJECTED; echo '" > /dev/null || true
 [ ! -e INJECTED ] && echo "no file INJECTED: the path was not run as a command"
+echo "-- rows of a results table held against the study's waves (a table without a row count)"
+# study.toml of the main job: fcc x S_q {0, 1e-6} x sigma' {1e5, 1e6}, 40 layers; the values are
+# plausible numbers, only the rows' identities matter here.
+cp "$root/studies/main-job.toml" study.toml
+{
+  echo "packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz"
+  for S_q in 0 1e-06; do for sigma in 100000 1e+06; do
+    echo "fcc,$S_q,$sigma,40,0.350021,12,300,301,300,150000"
+  done; done
+} > results.csv
+"$build/g0-table" --results results.csv --out g0 --no-plot > /dev/null
+echo "the complete table is read against the study.toml beside it"
+sed '3d' results.csv > deleted.csv
+"$expect" "deleted.csv: 3 rows, but the study .*study.toml has 4 waves.*a row is missing" "$build/g0-table" --results deleted.csv --study study.toml --out g0 --no-plot
+sed '3p' results.csv > duplicated.csv
+"$expect" "duplicated.csv: row 3 \(fcc, S_q = 0 m, sigma' = 1e\+06 Pa\) repeats row 2" "$build/g0-table" --results duplicated.csv --study study.toml --out g0 --no-plot
+sed '3s/^fcc,0,1e+06/fcc,0,2e+06/' results.csv > foreign.csv
+"$expect" "row 2 \(fcc, S_q = 0 m, sigma' = 2e\+06 Pa\) is not a wave of the study" "$build/g0-table" --results foreign.csv --study study.toml --out g0 --no-plot
+sed '2s/,40,/,200,/' results.csv > layers.csv
+"$expect" "row 1 .*column 'layers' is 200; the study .* has 40" "$build/g0-table" --results layers.csv --study study.toml --out g0 --no-plot
+echo "-- a contact-force table with a row deleted (its count is in the state's summary)"
+for f in forces.csv summary.csv manifest.toml; do cp "$state.$f" "fd.$f"; done
+sed -i '5d' fd.forces.csv
+"$expect" "fd.forces.csv: [0-9]+ contacts, but fd.summary.csv \(pair_contacts\) says" "$build/force-distribution" --states fd --labels fcc --S_q 1e-6 --out fd --no-plot

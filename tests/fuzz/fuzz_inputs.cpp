@@ -154,7 +154,7 @@ std::string corrupt(std::string &text, std::mt19937_64 &rng) {
     default: {  // a line of binary junk
       const auto [b, e] = line_span(at(starts.size()));
       (void)e;
-      text.insert(b, std::string("\x7f\x45\x4c\x46\x02\x01\x00\xff junk\n", 17));
+      text.insert(b, std::string("\x7f\x45\x4c\x46\x02\x01\x00\xff junk\n", 14));
       return "a junk line inserted at byte " + std::to_string(b);
     }
   }
@@ -173,6 +173,10 @@ int main(int argc, char **argv) {
   app.add_option("--state", state, "prefix of a saved FCC state with its manifest")->required();
   app.add_option("--wave", wave, "prefix of a wave run with VTK snapshots")->required();
   app.add_option("--study", study, "a study file")->required();
+  std::string energy, finished;
+  app.add_option("--energy", energy, "prefix of a wave run with an energy record")->required();
+  app.add_option("--finished", finished, "folder of a finished study (results.csv, study.toml)")
+      ->required();
   app.add_option("--seed", seed, "random seed");
   app.add_option("--per-case", per_case, "corruptions per case");
   app.add_option("--limit", limit, "seconds before a run counts as a hang");
@@ -184,7 +188,7 @@ int main(int argc, char **argv) {
   fs::create_directories(base);
   // the inputs, under short names
   std::vector<std::string> files;
-  for (const char *s : {".atoms.dump", ".contacts.dump", ".walls.txt", ".summary.csv", ".manifest.toml"}) {
+  for (const char *s : {".atoms.dump", ".contacts.dump", ".walls.txt", ".summary.csv", ".manifest.toml", ".forces.csv"}) {
     fs::copy_file(state + s, base / ("s" + std::string(s)));
     files.push_back("s" + std::string(s));
   }
@@ -203,6 +207,10 @@ int main(int argc, char **argv) {
   }
   if (snapshots.empty()) throw std::runtime_error(wave + ": no VTK snapshots");
   fs::copy_file(study, base / "study.toml");
+  for (const char *s : {".wave.txt", ".walls.txt", ".energy_atoms.dump", ".energy_pairs.dump", ".energy_walls.dump"})
+    fs::copy_file(energy + s, base / ("e" + std::string(s)));
+  fs::copy_file(finished + "/results.csv", base / "results.csv");
+  fs::copy_file(finished + "/study.toml", base / "finished.toml");
   fs::copy_file(wave + ".wave.txt", base / "r.wave.txt");  // the reference of the signal difference
   fs::copy_file(wave + ".walls.txt", base / "r.walls.txt");
 
@@ -216,6 +224,9 @@ int main(int argc, char **argv) {
       {"wave-signal-difference", {"w.wave.txt", "w.walls.txt"}, {b + "wave-signal-difference", "--reference", "r", "--run", "w"}, {"stdout"}},
       {"vtk-series", {"w.wave.txt", snapshots.front(), snapshots.back()}, {b + "vtk-series", "--run", "w"}, {"w.pvd"}},
       {"study-plan check", {"study.toml"}, {b + "study-plan", "check", "study.toml"}, {"stdout"}},
+      {"wave-energy", {"e.wave.txt", "e.walls.txt", "e.energy_atoms.dump", "e.energy_pairs.dump", "e.energy_walls.dump"}, {b + "wave-energy", "--run", "e", "--csv", "balance.csv"}, {"stdout", "balance.csv"}},
+      {"force-distribution", {"s.forces.csv", "s.summary.csv", "s.manifest.toml"}, {b + "force-distribution", "--states", "s", "--labels", "fcc", "--S_q", "5e-7 1e-6", "--out", "fd", "--no-plot"}, {"fd.csv", "fd.fractions.csv"}},
+      {"g0-table", {"results.csv", "finished.toml"}, {b + "g0-table", "--results", "results.csv", "--study", "finished.toml", "--out", "g0", "--no-plot"}, {"g0.csv", "g0.fits.csv"}},
   };
 
   std::mt19937_64 rng(seed);

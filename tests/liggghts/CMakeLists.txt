@@ -60,8 +60,17 @@ bad_input(unknown_tangential_model "ERROR: Invalid model specified" -var tangent
 bad_input(rough_tangential_with_hertz "combination 'model hertz tangential rough.*is not available.*tangent normal stiffness" -var normal hertz)
 bad_input(unregistered_combination "combination 'model rough tangential rough cohesion off rolling_friction cdt surface default' is not available" -var extra_models "rolling_friction cdt")
 bad_input(negative_damping "normalDampingRatio must be a finite number >= 0" -var model_settings "normalDampingRatio -1")
+bad_input(damping_not_a_number "normalDampingRatio 'abc' is not a number" -var model_settings "normalDampingRatio abc")
+bad_input(damping_with_trailing_text "normalDampingRatio '0.3xyz' is not a number" -var model_settings "normalDampingRatio 0.3xyz")
+bad_input(damping_without_value "normalDampingRatio has no value" -var model_settings "normalDampingRatio")
+bad_input(per_type_delta_1_coefficient "roughnessDelta1Coefficient must be one value for all types.*given as vector or peratomtype" -var coefficient_fix roughnessDelta1Coefficient -var coefficient_style peratomtype -var coefficient_values "0.8 0.9")
+bad_input(per_type_pair_delta_2_coefficient "roughnessDelta2Coefficient must be one value for all types.*given as matrix or peratomtypepair" -var coefficient_fix roughnessDelta2Coefficient -var coefficient_style peratomtypepair -var coefficient_values "2 1.2 1.2 1.2 1.2")
 bad_input(cavarretta_without_delta_2 "rough/cavarretta: missing 'fix ID all property/global cavarrettaDelta2" -var normal rough/cavarretta)
 bad_input(negative_cavarretta_delta_2 "cavarrettaDelta2 must be >= 0" -var normal rough/cavarretta -var cavarretta_fix cavarrettaDelta2 -var cavarretta_delta_2 -1e-6)
 # The deck itself is valid: the good case must run (so the bad cases fail for their own reason).
 add_test(NAME bad_input.valid_reference_runs COMMAND ${IN_DIR} ${WORK}/bad_input.valid ${LIGGGHTS_ROUGH} -in ${VALIDATION} -log none -var material ${PAPER_MATERIAL})
 set_tests_properties(bad_input.valid_reference_runs PROPERTIES LABELS "liggghts;bad_input" PASS_REGULAR_EXPRESSION "normal force on sphere 2: 0.1427")
+# ... and with the settings the checks above read given correctly (a number after normalDampingRatio,
+# the coefficient as a scalar): at rest the damping adds nothing and 0.82 is the default k1.
+add_test(NAME bad_input.valid_settings_run COMMAND ${IN_DIR} ${WORK}/bad_input.valid_settings ${LIGGGHTS_ROUGH} -in ${VALIDATION} -log none -var material ${PAPER_MATERIAL} -var model_settings "normalDampingRatio 0.3" -var coefficient_fix roughnessDelta1Coefficient)
+set_tests_properties(bad_input.valid_settings_run PROPERTIES LABELS "liggghts;bad_input" PASS_REGULAR_EXPRESSION "normal force on sphere 2: 0.1427")

@@ -38,7 +38,8 @@ class Table {
     header_ = split(line);
     for (std::size_t a = 0; a < header_.size(); ++a)
       for (std::size_t b = a + 1; b < header_.size(); ++b)
-        if (header_[a] == header_[b]) throw FormatError(path + ": column '" + header_[a] + "' named twice in the header");
+        if (header_[a] == header_[b])
+          throw FormatError(path + ": column '" + header_[a] + "' named twice in the header");
     while (std::getline(in, line)) {
       if (line.empty()) continue;
       rows_.push_back(split(line));
@@ -50,6 +51,7 @@ class Table {
     if (rows_.empty()) throw FormatError(path + ": no data rows");
   }
   std::size_t rows() const { return rows_.size(); }
+  const std::string &path() const { return path_; }
   std::size_t column(const std::string &name) const {
     for (std::size_t c = 0; c < header_.size(); ++c)
       if (header_[c] == name) return c;
@@ -57,7 +59,8 @@ class Table {
   }
   std::string text(std::size_t row, const std::string &name) const {
     if (row >= rows_.size())
-      throw FormatError(path_ + ": no data row " + std::to_string(row + 1) + " (" + std::to_string(rows_.size()) + " rows)");
+      throw FormatError(path_ + ": no data row " + std::to_string(row + 1) + " (" +
+                        std::to_string(rows_.size()) + " rows)");
     return rows_[row][column(name)];
   }
   double number(std::size_t row, const std::string &name) const {

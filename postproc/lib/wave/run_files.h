@@ -82,35 +82,44 @@ struct WallSignals {
   double record_dt = 0;
 };
 
-inline WallSignals read_walls(const RunInfo &r) {
+// The rows of PREFIX.walls.txt (t, X, F_bottom xyz, F_top xyz), checked: times rise evenly (a
+// deleted or repeated row shows as a gap) and reach the run's declared end (PREFIX.wave.txt: t_run,
+// or t_end of older records), so a record that stops short is a cut run (killed, disk full), not a
+// shorter wave.
+inline std::vector<std::vector<double>> read_wall_rows(const RunInfo &r) {
   const std::string path = r.prefix + ".walls.txt";
   const auto rows = table::read(path, 8, 16);
-  const int c = r.shear() ? 0 : 2;  // force component along the motion
-  WallSignals w;
-  const double fb0 = rows[0][2 + c], ft0 = rows[0][5 + c];
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (i > 0 && !(rows[i][0] > rows[i - 1][0]))
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (!(rows[i][0] > rows[i - 1][0]))
       throw table::FormatError(path + ": times do not increase at data row " +
                                std::to_string(i + 1));
-    w.input.t.push_back(rows[i][0]);
-    w.input.y.push_back(rows[i][1]);
-    w.transmitter.t.push_back(rows[i][0]);
-    w.transmitter.y.push_back((rows[i][2 + c] - fb0) / r.area);
-    w.receiver.t.push_back(rows[i][0]);
-    w.receiver.y.push_back(-(rows[i][5 + c] - ft0) / r.area);
-  }
-  w.record_dt = (rows.back()[0] - rows.front()[0]) / (rows.size() - 1);
-  // the record declares its extent (PREFIX.wave.txt: t_run, or t_end of older records): a record that
-  // stops short of it is a cut run (killed, disk full), not a shorter wave
+  const double record_dt = (rows.back()[0] - rows.front()[0]) / (rows.size() - 1);
   const double expected_end = r.steps_run > 0 && r.record_every > 0 ? r.last_output_time(r.record_every) : r.t_run;
-  const double allowed = r.steps_run > 0 && r.record_every > 0 ? 0.5 * w.record_dt : 1.5 * w.record_dt;
+  const double allowed = r.steps_run > 0 && r.record_every > 0 ? 0.5 * record_dt : 1.5 * record_dt;
   if (rows.back()[0] < expected_end - allowed)
     throw table::FormatError(path + ": the record ends at t = " + std::to_string(rows.back()[0]) + " s, before the run's end " +
                              std::to_string(expected_end) + " s (" + r.prefix + ".wave.txt): a cut run (killed?); run it again");
   for (std::size_t i = 1; i < rows.size(); ++i)
-    if (std::fabs(rows[i][0] - rows[i - 1][0] - w.record_dt) > 1e-3 * w.record_dt + 1e-15)
+    if (std::fabs(rows[i][0] - rows[i - 1][0] - record_dt) > 1e-3 * record_dt + 1e-15)
       throw table::FormatError(path + ": records are not evenly spaced in time (row " +
                                std::to_string(i + 1) + ")");
+  return rows;
+}
+
+inline WallSignals read_walls(const RunInfo &r) {
+  const auto rows = read_wall_rows(r);
+  const int c = r.shear() ? 0 : 2;  // force component along the motion
+  WallSignals w;
+  const double fb0 = rows[0][2 + c], ft0 = rows[0][5 + c];
+  for (const auto &row : rows) {
+    w.input.t.push_back(row[0]);
+    w.input.y.push_back(row[1]);
+    w.transmitter.t.push_back(row[0]);
+    w.transmitter.y.push_back((row[2 + c] - fb0) / r.area);
+    w.receiver.t.push_back(row[0]);
+    w.receiver.y.push_back(-(row[5 + c] - ft0) / r.area);
+  }
+  w.record_dt = (rows.back()[0] - rows.front()[0]) / (rows.size() - 1);
   return w;
 }
 
