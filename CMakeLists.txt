@@ -49,7 +49,8 @@ target_compile_definitions(liggghts_rough_lib INTERFACE
 # One executable per postproc/tools/<name>.cpp, named after it (underscores as dashes). Figures: gnuplot
 # at run time (PNG), never through a shell.
 foreach(tool rough-law compare-dumps packing-state wave-velocity wave-spectrum lattice-chain wave-plan
-             force-distribution g0-table wave-signal-difference wave-energy study-plan velocity-compare state-table)
+             force-distribution g0-table wave-signal-difference wave-energy study-plan velocity-compare state-table
+             paper-figures study-conclusions)
   string(REPLACE "-" "_" source ${tool})
   add_executable(${tool} postproc/tools/${source}.cpp)
   target_link_libraries(${tool} PRIVATE liggghts_rough_lib)

@@ -16,6 +16,18 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
   echo "mu = $(get friction.wave) during the wave; no damping."
   echo "Picking rules and the analytical model: README.md (Picking rules) and docs/wave_analytic.md."
   echo
+  echo "## The paper's conclusions, held against this study"
+  echo
+  echo "Criteria: postproc/tools/study_conclusions.cpp (the thresholds are stated there)."
+  echo
+  cat "$dir/conclusions.md"
+  echo
+  cat "$dir/figures.md"
+  echo
+  echo "## States (paper Tables 1-2): e, C_N, C_N without rattlers, 12-contact fraction"
+  echo
+  cat "$dir/states.md"
+  echo
   echo "## V_S, G0, n and cut-off frequency against sigma' and S_q (paper Tables 1-2, Fig. 8)"
   echo
   cat "$dir/g0.md"
@@ -26,7 +38,7 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
   echo
   echo "![G0 against sigma'](g0.png)"
   echo
-  echo "## Contact normal forces at the lowest stress (paper Fig. 9)"
+  echo "## Contact normal forces at the lowest stress, smooth states (paper Fig. 9)"
   echo
   echo '```'
   cat "$dir/forces.txt"

@@ -60,5 +60,12 @@ done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind wave)
 eval "$("$BUILD/study-plan" jobs "$effective" --out "$out" --kind forces)"   # states, labels
 "$BUILD/force-distribution" --states "$states" --labels "$labels" --S_q "$("$BUILD/study-plan" get "$effective" particles.roughness)" \
   --out "$out/forces" > "$out/forces.txt"
+# the paper's figures (Figs. 2, 3, 5-7), its Tables 1-2 over every state, and its conclusions held
+# against this study
+"$BUILD/paper-figures" --study "$effective" --dir "$out" > "$out/figures.txt"
+folders=()
+while IFS= read -r -u 3 job; do eval "$job"; folders+=("$folder"); done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind preparation)
+"$BUILD/state-table" "${folders[@]}" --out "$out/states" > /dev/null
+"$BUILD/study-conclusions" --dir "$out" > "$out/conclusions.txt"
 bash "$ROOT/scripts/study-report.sh" "$out"
 echo "study: $((SECONDS - started)) s; report $out/report.md"

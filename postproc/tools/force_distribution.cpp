@@ -58,6 +58,7 @@ int run(const Options &o) {
   std::fprintf(f, "label,N,cumulative_fraction\n");
   std::fprintf(g, "label,contacts,mean_N,S_q,N_T1,fraction_above_N_T1\n");
   std::string plots;
+  double N_min = HUGE_VAL, N_max = 0;
   for (std::size_t s = 0; s < states.size(); ++s) {
     const csv::Table rows(states[s] + ".forces.csv");
     // forces.csv has no row count of its own; packing-state writes one row per sphere-sphere
@@ -77,20 +78,29 @@ int run(const Options &o) {
     for (double x : N) mean += x / N.size();
     for (std::size_t i = 0; i < N.size(); ++i)
       std::fprintf(f, "%s,%.9g,%.9g\n", labels[s].c_str(), N[i], (i + 1.0) / N.size());
-    // the figure reads each state's rows from OUT.csv
-    plots += std::string(plots.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") +
-             " using 2:(strcol(1) eq " + plot::quoted(labels[s]) +
-             " ? $3 : NaN) with steps lw 2 title " + plot::quoted(labels[s]);
+    N_min = std::min(N_min, N.front());
+    N_max = std::max(N_max, N.back());
+    std::string title = labels[s];
     for (std::size_t k = 0; k < roughness.size(); ++k) {
       const double above =
           static_cast<double>(N.end() - std::upper_bound(N.begin(), N.end(), N_T1[k])) / N.size();
+      char b[96];
+      std::snprintf(b, sizeof b, "%s %.1f %% above N_{T1}(%.2g {/Symbol m}m)", k ? "," : ":",
+                    100 * above, 1e6 * roughness[k]);
+      title += b;
       std::fprintf(g, "%s,%zu,%.9g,%.9g,%.9g,%.9g\n", labels[s].c_str(), N.size(), mean,
                    roughness[k], N_T1[k], above);
       std::printf(
           "%s: %zu contacts, mean N %.4g N; S_q %.3g m: N_T1 %.4g N, %.2f %% of contacts above\n",
           labels[s].c_str(), N.size(), mean, roughness[k], N_T1[k], 100 * above);
     }
+    // the figure reads each state's rows from OUT.csv; the fractions above N_T1 in the legend
+    plots += std::string(plots.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") +
+             " using 2:(strcol(1) eq " + plot::quoted(labels[s]) +
+             " ? $3 : NaN) with steps lw 2 title " + plot::quoted(title);
   }
+  // every N_T1 marker inside the axis, whatever the forces' range
+  for (double x : N_T1) N_min = std::min(N_min, x), N_max = std::max(N_max, x);
   std::fclose(f);
   std::fclose(g);
   std::string marks;
@@ -105,7 +115,9 @@ int run(const Options &o) {
   }
   if (!o.no_plot)
     plot::png(out + ".png",
-              "set logscale x\nset xlabel 'contact normal force N [N]'\nset ylabel 'cumulative "
+              "set logscale x\nset xrange [" + rough::Material::number(N_min / 2) + ":" +
+                  rough::Material::number(2 * N_max) +
+                  "]\nset xlabel 'contact normal force N [N]'\nset ylabel 'cumulative "
               "fraction'\n"
               "set title 'Contact normal forces (paper Fig. 9)'\nset key bottom right\n" +
                   marks + plots);

@@ -139,7 +139,7 @@ int run(const Options &o) {
   if (!fits_md) throw std::runtime_error("cannot write " + out + ".fits.md");
   std::fprintf(fits_md,
                "| packing | S_q [m] | points | n (DEM) | n (analytic) |\n|---|---|---|---|---|\n");
-  std::string plots;
+  std::map<std::string, std::string> panels;  // packing -> gnuplot plot command
   int style = 1;
   for (auto &g : groups) {
     auto &v = g.second;
@@ -171,13 +171,22 @@ int run(const Options &o) {
     // value in MPa)
     const std::string pick =
         "(strcol(1) eq '" + g.first.first + "' && strcol(2) eq '" + cell(g.first.second) + "' ? $";
-    plots += std::string(plots.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") +
+    // Fig. 8: a panel per packing, the fitted n of each curve in the legend
+    std::string &panel = panels[g.first.first];
+    if (panel.empty()) style = 1;
+    panel += std::string(panel.empty() ? "plot " : ", ") + plot::quoted(out + ".csv") +
              " using ($3/1e3):" + pick + "11 : NaN) with linespoints lw 2 pt 7 lc " +
-             std::to_string(style) + " title '" + g.first.first +
-             " S_q=" + cell(1e6 * g.first.second) + " um DEM', '' using ($3/1e3):" + pick +
-             "12 : NaN) with lines dt 2 lc " + std::to_string(style) + " title 'analytic'";
+             std::to_string(style) + " title 'S_q = " + cell(1e6 * g.first.second) +
+             " {/Symbol m}m, DEM (n = " + cell(n, "%.3f") + ")', '' using ($3/1e3):" + pick +
+             "12 : NaN) with lines lw 2 dt 2 lc " + std::to_string(style) + " title 'analytic (n = " +
+             cell(na, "%.3f") + ")'";
     ++style;
   }
+  std::string plots = "set multiplot layout 1," + std::to_string(panels.size()) +
+                      " title 'G_0 against confining stress (paper Fig. 8; DEM: V_{S,P-P}; dashed: "
+                      "analytical model)'\n";
+  for (const auto &[packing, panel] : panels) plots += "set title '" + packing + "'\n" + panel + "\n";
+  plots += "unset multiplot";
   std::fclose(fits);
   std::fclose(fits_md);
   FILE *f = std::fopen((out + ".csv").c_str(), "w");
@@ -220,12 +229,10 @@ int run(const Options &o) {
   std::fclose(md);
   if (!o.no_plot)
     plot::png(out + ".png",
-              "set logscale xy\nset xlabel \"mean confining stress sigma' [kPa]\"\nset ylabel 'G_0 "
-              "[MPa]'\n"
-              "set title 'G_0 against confining stress (paper Fig. 8; DEM: V_{S,P-P}; dashed: "
-              "analytical model)'\nset key top left\n" +
+              "set logscale xy\nset xlabel \"mean confining stress {/Symbol s}' [kPa]\"\nset ylabel 'G_0 "
+              "[MPa]'\nset key top left font ',9'\n" +
                   plots,
-              900, 700);
+              100 + 550 * static_cast<int>(panels.size()), 600);
   std::printf("g0-table: %zu rows, %zu packing/roughness groups: %s.csv, %s.fits.csv, %s.md\n",
               rows.size(), groups.size(), out.c_str(), out.c_str(), out.c_str());
   return 0;

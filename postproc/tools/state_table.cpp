@@ -1,8 +1,8 @@
 // state-table: the saved states of a folder (PREFIX.summary.csv of packing-state,
 // PREFIX.manifest.toml) as one CSV and a Markdown table like the paper's Tables 1-2: void ratio e
 // and mean coordination number C_N (rattlers included, and without them) against sigma' and S_q,
-// with the 12-contact fraction and the unbalanced-force ratio. Writes DIR/states.csv and
-// DIR/states.md and prints the table.
+// with the 12-contact fraction and the unbalanced-force ratio. Writes OUT.csv and OUT.md (one
+// folder: DIR/states.csv and DIR/states.md) and prints the table.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -20,11 +20,13 @@ namespace fs = std::filesystem;
 int main(int argc, char **argv) {
   CLI::App app{"state-table: the saved states of a folder as a table like the paper's Tables 1-2"};
   app.name("state-table");
-  std::string dir;
-  app.add_option("dir", dir,
-                 "folder of saved states (PREFIX.summary.csv with PREFIX.manifest.toml)")
+  std::vector<std::string> dirs;
+  std::string out;
+  app.add_option("dir", dirs,
+                 "folders of saved states (PREFIX.summary.csv with PREFIX.manifest.toml)")
       ->required()
       ->check(CLI::ExistingDirectory);
+  app.add_option("--out", out, "output prefix (default: DIR/states for one folder)");
   return tool::run(app, argc, argv, [&] {
     struct Row {
       std::string packing;
@@ -33,15 +35,21 @@ int main(int argc, char **argv) {
       double mean_stress, e, C_N, C_N_free, f12, unbalanced;
     };
     std::vector<Row> rows;
+    if (out.empty() && dirs.size() > 1)
+      throw tool::UsageError("--out is needed with more than one folder");
+    if (out.empty()) out = dirs.front() + "/states";
     std::vector<fs::path> files;
-    for (const auto &entry : fs::directory_iterator(dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name.size() > 12 && name.compare(name.size() - 12, 12, ".summary.csv") == 0)
-        files.push_back(entry.path());
+    for (const auto &dir : dirs) {
+      const std::size_t before = files.size();
+      for (const auto &entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (name.size() > 12 && name.compare(name.size() - 12, 12, ".summary.csv") == 0)
+          files.push_back(entry.path());
+      }
+      if (files.size() == before)
+        throw std::runtime_error(dir + ": no *.summary.csv (a folder of saved states?)");
     }
     std::sort(files.begin(), files.end());
-    if (files.empty())
-      throw std::runtime_error(dir + ": no *.summary.csv (a folder of saved states?)");
     for (const auto &f : files) {
       const std::string prefix = f.string().substr(0, f.string().size() - 12);
       const toml::table manifest = study::read_manifest(prefix);
@@ -65,7 +73,7 @@ int main(int argc, char **argv) {
     std::sort(rows.begin(), rows.end(), [](const Row &a, const Row &b) {
       return std::tie(a.packing, a.S_q, a.sigma) < std::tie(b.packing, b.S_q, b.sigma);
     });
-    std::ofstream csv(dir + "/states.csv"), md(dir + "/states.md");
+    std::ofstream csv(out + ".csv"), md(out + ".md");
     csv << rows.front().csv_header << "\n";
     for (const auto &r : rows) csv << r.csv_line << "\n";
     std::string table =
@@ -81,7 +89,7 @@ int main(int argc, char **argv) {
       table += line;
     }
     md << table;
-    if (!csv || !md) throw std::runtime_error("cannot write " + dir + "/states.csv or states.md");
+    if (!csv || !md) throw std::runtime_error("cannot write " + out + ".csv or " + out + ".md");
     std::fputs(table.c_str(), stdout);
     return 0;
   });

@@ -20,6 +20,7 @@
 #include "material.h"
 #include "packing/fcc_prestress.h"
 #include "rough_law.h"
+#include "study/jobs.h"
 #include "study/manifest.h"
 #include "study/names.h"
 #include "study/study_file.h"
@@ -599,27 +600,8 @@ int finish(const std::string &prefix) {
   return 0;
 }
 
-// The names of a study's states and waves (the one place they are made).
-struct Job {
-  std::string packing, S_q, sigma, state, wave, folder;
-};
-std::vector<Job> jobs_of(const study::Study &s, const std::string &out) {
-  std::vector<Job> jobs;
-  for (const auto &p : s.packings)
-    for (double q : s.roughness)
-      for (double sigma : s.stresses) {
-        Job j;
-        j.packing = p;
-        j.S_q = short_number(q);
-        j.sigma = short_number(sigma);
-        j.folder = p == "fcc" ? out + "/states/fcc" : out + "/states/" + p + "_Sq" + j.S_q;
-        j.state = p == "fcc" ? j.folder + "/fcc_Sq" + j.S_q + "_sigma" + j.sigma
-                             : j.folder + "/" + p + "_sigma" + j.sigma;
-        j.wave = out + "/waves/" + p + "_Sq" + j.S_q + "_sigma" + j.sigma;
-        jobs.push_back(j);
-      }
-  return jobs;
-}
+using study::Job;
+using study::jobs_of;
 
 // jobs: the study's work as shell assignments, one job a line (scripts/study.sh evals each line):
 //   --kind preparation  packing, S_q, folder (one per packing and S_q)

@@ -25,13 +25,15 @@ foreach(S_q 0 1e-6)
   endforeach()
 endforeach()
 
-# The paper's qualitative results on the lattice, one test each (check_qualitative.sh says which is which).
-set(names 0 vs_falls_with_roughness relative_fall_larger_at_low_stress n_larger_for_rough cutoff_falls_with_roughness)
-foreach(check 1 2 3 4)
-  list(GET names ${check} name)
-  add_test(NAME wave.fcc_study.${name} COMMAND ${WAVE_TESTS}/check_qualitative.sh ${STUDY} ${check})
-  set_tests_properties(wave.fcc_study.${name} PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
-  list(APPEND checks wave.fcc_study.${name})
+# The paper's conclusions on the lattice, one test each (study-conclusions states each criterion):
+# V_S and the cut-off fall with roughness, the falls fade with stress, n rises with roughness and
+# approaches the smooth value as sigma' rises, e hardly moves, P-P within 3 % of dL/dt, DEM within 5 % of
+# the analytical model.
+foreach(id vs_falls_with_roughness g0_fall_fades cutoff_falls cutoff_difference_fades n_rises_with_roughness
+           n_approaches_smooth e_changes_little pp_within_3_percent fcc_matches_analytic)
+  add_test(NAME wave.fcc_study.${id} COMMAND ${B}/study-conclusions --dir ${STUDY} --out ${WAVE_WORK}/fcc_conclusions_${id}.md --expect ${id})
+  set_tests_properties(wave.fcc_study.${id} PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
+  list(APPEND checks wave.fcc_study.${id})
 endforeach()
 # The report carries the table and its figures.
 add_test(NAME wave.fcc_study.report COMMAND ${WAVE_TESTS}/report_complete.sh ${STUDY})

@@ -1,0 +1,41 @@
+// The names of a study's states and waves, the one place they are made: study-plan hands them to
+// the drivers, and the report's tools find the records under the same names.
+#ifndef LIGGGHTS_ROUGH_STUDY_JOBS_H
+#define LIGGGHTS_ROUGH_STUDY_JOBS_H
+
+#include <string>
+#include <vector>
+
+#include "study/names.h"
+#include "study/study_file.h"
+
+namespace study {
+
+struct Job {
+  std::string packing, S_q, sigma, state, wave, folder;  // S_q, sigma: short_number text
+  double S_q_m = 0, sigma_Pa = 0;
+};
+
+inline std::vector<Job> jobs_of(const Study &s, const std::string &out) {
+  std::vector<Job> jobs;
+  for (const auto &p : s.packings)
+    for (double q : s.roughness)
+      for (double sigma : s.stresses) {
+        Job j;
+        j.packing = p;
+        j.S_q = short_number(q);
+        j.sigma = short_number(sigma);
+        j.S_q_m = q;
+        j.sigma_Pa = sigma;
+        j.folder = p == "fcc" ? out + "/states/fcc" : out + "/states/" + p + "_Sq" + j.S_q;
+        j.state = p == "fcc" ? j.folder + "/fcc_Sq" + j.S_q + "_sigma" + j.sigma
+                             : j.folder + "/" + p + "_sigma" + j.sigma;
+        j.wave = out + "/waves/" + p + "_Sq" + j.S_q + "_sigma" + j.sigma;
+        jobs.push_back(j);
+      }
+  return jobs;
+}
+
+}  // namespace study
+
+#endif
