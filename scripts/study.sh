@@ -33,26 +33,21 @@ safe_path --out "$out"
 "$BUILD/study-plan" check "$study" --out "$out" "${overrides[@]}" || exit 2
 effective=$out/study.toml
 "$BUILD/study-plan" check "$effective"
-started=$SECONDS
+echo "study started $(date +%T)"
 
+# each preparation, then the waves through its states (study-plan jobs --kind run)
 while IFS= read -r -u 3 job; do
-  eval "$job"   # packing, S_q, folder
-  if [ "$packing" = fcc ]; then
-    child bash "$ROOT/scripts/prepare-fcc.sh" --study "$effective" --out "$folder" --S_q "$S_q" --np "$np" "${replace[@]}" | sed 's/^/  /'
+  eval "$job"   # step, packing, S_q, folder | number, total, sigma, state, wave
+  if [ "$step" = prepare ] && [ "$packing" = fcc ]; then
+    child bash "$ROOT/scripts/prepare-fcc.sh" --study "$effective" --out "$folder" --S_q "$S_q" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
+  elif [ "$step" = prepare ]; then
+    child bash "$ROOT/scripts/prepare-random.sh" --study "$effective" --packing "$packing" --S_q "$S_q" --out "$folder" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
   else
-    child bash "$ROOT/scripts/prepare-random.sh" --study "$effective" --packing "$packing" --S_q "$S_q" --out "$folder" --np "$np" "${replace[@]}" | sed 's/^/  /'
+    echo "[$number/$total] $packing S_q = $S_q m, sigma' = $sigma Pa ($(date +%T))"
+    child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
   fi
   [ "${PIPESTATUS[0]}" -eq 0 ] || exit 1
-done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind preparation)
-
-count=0; total=$("$BUILD/study-plan" jobs "$effective" --out "$out" --kind wave | wc -l)
-while IFS= read -r -u 3 job; do
-  eval "$job"   # packing, S_q, sigma, state, wave
-  count=$((count + 1))
-  echo "[$count/$total] $packing S_q = $S_q m, sigma' = $sigma Pa ($((SECONDS - started)) s elapsed)"
-  child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --np "$np" "${replace[@]}" | sed 's/^/  /'
-  [ "${PIPESTATUS[0]}" -eq 0 ] || exit 1
-done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind wave)
+done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind run)
 
 "$BUILD/study-plan" collect "$effective" --out "$out"
 "$BUILD/g0-table" --results "$out/results.csv" --study "$effective" --out "$out/g0"
@@ -68,4 +63,4 @@ while IFS= read -r -u 3 job; do eval "$job"; folders+=("$folder"); done 3< <("$B
 "$BUILD/state-table" "${folders[@]}" --out "$out/states" > /dev/null
 "$BUILD/study-conclusions" --dir "$out" > "$out/conclusions.txt"
 bash "$ROOT/scripts/study-report.sh" "$out"
-echo "study: $((SECONDS - started)) s; report $out/report.md"
+echo "study finished $(date +%T); report $out/report.md"

@@ -350,7 +350,7 @@ std::vector<Conclusion> conclude(const Study &s) {
     if (s.packings.count("rdp") && s.packings.count("rlp") && smallest_rough > 0 && !s.above.empty()) {
       c.verdict = fraction("rlp") > fraction("rdp") ? Verdict::holds : Verdict::fails;
       c.numbers = "rdp " + percent(fraction("rdp")) + ", rlp " + percent(fraction("rlp"));
-    } else {
+    } else if (!(s.packings.count("rdp") && s.packings.count("rlp"))) {
       c.numbers = "needs rdp and rlp";
     }
   }

@@ -607,6 +607,9 @@ using study::jobs_of;
 //   --kind preparation  packing, S_q, folder (one per packing and S_q)
 //   --kind wave         packing, S_q, sigma, state, wave
 //   --kind forces       states and labels of the smooth states at the lowest stress (Fig. 9)
+//   --kind run          the order study.sh runs them in: each preparation (step=prepare) followed by
+//                       the waves through its states (step=wave, with number= and total= of all
+//                       waves), so a long study has finished records early
 int jobs(const std::string &path, const std::string &out, const std::string &kind) {
   const study::Study s = study::read_study(path);
   const auto all = jobs_of(s, out);
@@ -619,6 +622,18 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
     for (const auto &j : all)
       std::printf("packing=%s S_q=%s sigma=%s state=%s wave=%s\n", j.packing.c_str(), j.S_q.c_str(),
                   j.sigma.c_str(), shell_quote(j.state).c_str(), shell_quote(j.wave).c_str());
+  } else if (kind == "run") {
+    std::size_t number = 0;
+    for (const auto &p : all) {
+      if (p.sigma != short_number(s.stresses.front())) continue;
+      std::printf("step=prepare packing=%s S_q=%s folder=%s\n", p.packing.c_str(), p.S_q.c_str(),
+                  shell_quote(p.folder).c_str());
+      for (const auto &j : all)
+        if (j.packing == p.packing && j.S_q == p.S_q)
+          std::printf("step=wave number=%zu total=%zu packing=%s S_q=%s sigma=%s state=%s wave=%s\n",
+                      ++number, all.size(), j.packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
+                      shell_quote(j.state).c_str(), shell_quote(j.wave).c_str());
+    }
   } else if (kind == "forces") {
     std::string states, labels;
     for (const auto &j : all)
@@ -629,7 +644,7 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
       }
     std::printf("states=%s labels=%s\n", shell_quote(states).c_str(), shell_quote(labels).c_str());
   } else {
-    throw study::Error("jobs: --kind must be preparation, wave or forces, got '" + kind + "'");
+    throw study::Error("jobs: --kind must be preparation, wave, run or forces, got '" + kind + "'");
   }
   return 0;
 }
@@ -768,7 +783,7 @@ int main(int argc, char **argv) {
       "jobs", "the states and waves of a study as shell assignments, one per line");
   jb->add_option("study", jobs_study, "study file")->required();
   jb->add_option("--out", jobs_out, "study folder")->required();
-  jb->add_option("--kind", jobs_kind, "preparation, wave or forces")->required();
+  jb->add_option("--kind", jobs_kind, "preparation, wave, run or forces")->required();
   CLI::App *col = app.add_subcommand(
       "collect", "write DIR/results.csv from the study's finished states and waves");
   col->add_option("study", jobs_study, "study file")->required();
