@@ -100,7 +100,8 @@ class Study {
     for (std::size_t i = 0; i < fits.rows(); ++i)
       n_fit[{fits.text(i, "packing"), fits.number(i, "S_q")}] = optional(fits, i, "n_fit");
     const std::string fractions = dir + "/forces.fractions.csv";
-    if (std::filesystem::exists(fractions)) {
+    // (force-distribution writes no rows when every S_q is 0: no N_T1 to hold the forces against)
+    if (*roughness.rbegin() > 0 && std::filesystem::exists(fractions)) {
       const csv::Table f(fractions);
       for (std::size_t i = 0; i < f.rows(); ++i)
         above[{f.text(i, "label"), f.number(i, "S_q")}] = f.number(i, "fraction_above_N_T1");

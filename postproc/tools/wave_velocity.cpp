@@ -63,7 +63,12 @@ void write_line(const std::string &out, const wave::LineTraces &L,
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return L.z[a] < L.z[b]; });
-  const double scale = 2 * 2.54 / (2 * r.A);  // mm of plot per m of displacement
+  // (records without D: the spacing of the two lowest spheres of the line, about a diameter; it only
+  // scales the plot)
+  const double D = r.D > 0              ? r.D
+                   : order.size() >= 2 ? L.z[order[1]] - L.z[order[0]]
+                                       : r.length() / 10;
+  const double scale = 2 * 1e3 * D / (2 * r.A);  // mm of plot per m of displacement
   std::fprintf(g, "t_ms");
   for (std::size_t k : order) std::fprintf(g, ",z%ld", L.id[k]);
   std::fprintf(g, "\n");

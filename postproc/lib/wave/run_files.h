@@ -25,6 +25,7 @@ struct RunInfo {
   std::string prefix, direction, pulse;
   double area = 0, z_bottom = 0, z_top = 0, f = 0, A = 0, T_pulse = 0, dt = 0, t_end = 0, t_run = 0,
          S_q = 0;  // t_run: the true end
+  double D = 0;    // sphere diameter [m] (0: a record written before it was recorded)
   long step0 = 0;
   // what the deck ran: its steps and the output intervals in steps (0: not recorded, older runs)
   long steps_run = 0, record_every = 0, line_every = 0;
@@ -56,6 +57,7 @@ inline RunInfo read_info(const std::string &prefix) {
   r.t_end = f.number("t_end");
   r.t_run = f.has("t_run") ? f.number("t_run") : r.t_end;
   r.S_q = f.number("S_q");
+  if (f.has("D")) r.D = f.number("D");
   const double step0 = f.number("step0");
   if (!(step0 >= 0 && step0 < 1e15)) throw std::runtime_error(prefix + ".wave.txt: step0 must be a step number in [0, 1e15)");
   r.step0 = static_cast<long>(step0);
@@ -68,7 +70,7 @@ inline RunInfo read_info(const std::string &prefix) {
   // plausible values only (SI): a corrupt number must not pass as another wave
   const bool ok = r.area > 0 && r.area < 1e6 && std::fabs(r.z_bottom) < 1e3 && std::fabs(r.z_top) < 1e3 && r.z_top > r.z_bottom &&
                   r.f > 0 && r.f <= 1e9 && std::fabs(r.A) < 1 && r.T_pulse > 0 && r.T_pulse < 10 && r.dt > 0 && r.dt < 1 &&
-                  r.t_end > 0 && r.t_end <= 10 && r.t_run > 0 && r.t_run <= 20 && r.step0 >= 0 && r.S_q >= 0 && r.S_q <= 1;
+                  r.t_end > 0 && r.t_end <= 10 && r.t_run > 0 && r.t_run <= 20 && r.step0 >= 0 && r.S_q >= 0 && r.S_q <= 1 && r.D >= 0 && r.D < 1e3;
   if (!ok)
     throw std::runtime_error(prefix + ".wave.txt: needs area in (0, 1e6) m^2, walls within 1e3 m with z_top > z_bottom, f in (0, 1e9] Hz, "
                              "|A| < 1 m, T_pulse in (0, 10) s, dt in (0, 1) s, t_end in (0, 10] s, step0 >= 0 and S_q in [0, 1] m");
