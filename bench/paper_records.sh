@@ -3,7 +3,7 @@
 # docs/paper/records/ so that they can be committed while the run goes on: per state its summary and
 # manifest, per wave its velocities, cut-off, manifest and wave description (a few kB each; the
 # states and wave records themselves stay in runs/, tens of MB each). A part counts as finished when
-# its manifest exists (the drivers write it last).
+# its manifest exists (the drivers write it last). times.md: where the wall time went (run-times).
 #   bench/paper_records.sh [--run runs/paper-scale]
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
@@ -22,4 +22,5 @@ while IFS= read -r -u 3 job; do
   fi
 done 3< <("$BUILD/study-plan" jobs "$run/study.toml" --out "$run" --kind wave)
 cp "$run.log" "$to/paper-scale.log"
+"$BUILD/run-times" --study "$run/study.toml" --dir "$run" --out "$to/times" > /dev/null
 echo "records of $(ls "$to/waves" | grep -c 'manifest.toml$') finished waves in $to"
