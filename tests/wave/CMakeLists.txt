@@ -5,11 +5,11 @@ set(WAVE_WORK ${WORK}/wave)
 set(WAVE_TESTS ${CMAKE_CURRENT_SOURCE_DIR})
 set(B ${CMAKE_BINARY_DIR})
 
-# The FCC part of the study at reduced length (80 layers, about 57 D): S_q = 0 and 1 um at 0.1, 0.2 and
+# The FCC part of the study at reduced length (80 layers, about 57 D): S_q = 0, 0.5 and 1 um at 0.1, 0.2 and
 # 1 MPa, through the study driver itself (preparation, waves, postprocessing, report). Time step 2e-8 s:
 # V_S changed by 1e-6 relative between 1e-8 and 2e-8 s on the 40-layer lattice (README, time step).
 set(STUDY ${WAVE_WORK}/fcc_study)
-set(STUDY_ARGS --packings fcc --S_q "0 1e-6" --sigma "1e5 2e5 1e6" --layers-z 80 --dt 2e-8 --vtk-dt 0)
+set(STUDY_ARGS --packings fcc --S_q "0 5e-7 1e-6" --sigma "1e5 2e5 1e6" --layers-z 80 --dt 2e-8 --vtk-dt 0)
 add_test(NAME wave.fcc_study.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../run_fresh.sh ${B} ${STUDY} study.sh ${STUDY_ARGS})
 set_tests_properties(wave.fcc_study.run PROPERTIES FIXTURES_SETUP fcc_study LABELS wave TIMEOUT 3600)
 
@@ -28,9 +28,9 @@ endforeach()
 # The paper's conclusions on the lattice, one test each (study-conclusions states each criterion):
 # V_S and the cut-off fall with roughness, the falls fade with stress, n rises with roughness and
 # approaches the smooth value as sigma' rises, e hardly moves, P-P within 3 % of dL/dt, DEM within 5 % of
-# the analytical model.
+# the analytical model, every contact below N_T1 at 0.1 MPa (Fig. 9).
 foreach(id vs_falls_with_roughness g0_fall_fades cutoff_falls cutoff_difference_fades n_rises_with_roughness
-           n_approaches_smooth e_changes_little pp_within_3_percent fcc_matches_analytic)
+           n_approaches_smooth e_changes_little pp_within_3_percent fcc_matches_analytic fcc_below_N_T1)
   add_test(NAME wave.fcc_study.${id} COMMAND ${B}/study-conclusions --dir ${STUDY} --out ${WAVE_WORK}/fcc_conclusions_${id}.md --expect ${id})
   set_tests_properties(wave.fcc_study.${id} PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
   list(APPEND checks wave.fcc_study.${id})
@@ -39,7 +39,7 @@ endforeach()
 add_test(NAME wave.fcc_study.report COMMAND ${WAVE_TESTS}/report_complete.sh ${STUDY})
 set_tests_properties(wave.fcc_study.report PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
 # Resuming: a second call keeps every finished wave (after the checks that read the first call's files).
-add_test(NAME wave.fcc_study.resume COMMAND ${WAVE_TESTS}/study_resume.sh ${B} ${STUDY} 6 ${STUDY_ARGS})
+add_test(NAME wave.fcc_study.resume COMMAND ${WAVE_TESTS}/study_resume.sh ${B} ${STUDY} 9 ${STUDY_ARGS})
 set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;${checks}")
 
 # P-wave (not in the paper) with the VTK series: 40 layers, against the chain; the .pvd indexes every
