@@ -16,6 +16,7 @@
 
 #include "common/tool.h"
 #include "common/csv_reader.h"
+#include "common/format.h"
 #include "common/plot.h"
 #include "study/material_source.h"
 #include "wave/analytic.h"
@@ -34,16 +35,7 @@ struct Row {
   double G0 = NAN, G0_analytic = NAN, V_analytic = NAN, n_local = NAN;
 };
 
-double optional(const csv::Table &t, std::size_t i, const std::string &c) {
-  return t.text(i, c).empty() ? NAN : t.number(i, c);
-}
-
-std::string cell(double v, const char *fmt = "%.6g") {
-  if (!std::isfinite(v)) return "";
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
+using format::cell;
 
 bool same_value(double a, double b) {
   return std::fabs(a - b) <= 1e-9 * std::fabs(b);
@@ -107,10 +99,10 @@ int run(const Options &o) {
     r.layers = static_cast<int>(t.number(i, "layers"));
     r.e = t.number(i, "void_ratio");
     r.C_N = t.number(i, "C_N");
-    r.V_pp = optional(t, i, "V_pp");
-    r.V_dl = optional(t, i, "V_dl");
-    r.V_xc = optional(t, i, "V_xc");
-    r.cutoff = optional(t, i, "cutoff_Hz");
+    r.V_pp = t.number_or_nan(i, "V_pp");
+    r.V_dl = t.number_or_nan(i, "V_dl");
+    r.V_xc = t.number_or_nan(i, "V_xc");
+    r.cutoff = t.number_or_nan(i, "cutoff_Hz");
     const rough::Material m = study_file.material_for(r.S_q);
     r.G0 = wave::bulk_density(m.rho_p, r.e) * r.V_pp * r.V_pp;  // the paper's Fig. 8 uses V_S,P-P
     if (r.packing == "fcc") {

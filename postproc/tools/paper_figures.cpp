@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "common/csv_reader.h"
+#include "common/format.h"
 #include "common/plot.h"
 #include "common/tool.h"
 #include "rough_law.h"
@@ -38,11 +39,6 @@ FILE *open_out(const std::string &path) {
   return f;
 }
 
-std::string cell(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f", v);
-  return b;
-}
 std::string um(double S_q) { return rough::Material::number(1e6 * S_q); }
 std::string MPa(double sigma) { return rough::Material::number(1e-6 * sigma); }
 
@@ -177,7 +173,7 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
     std::string V = "no answer";
     for (std::size_t r = 0; r < velocity.rows(); ++r)
       if (velocity.text(r, "method") == "dl-dt" && velocity.text(r, "status") == "ok")
-        V = cell(velocity.number(r, "V_m_per_s")) + " m/s";
+        V = format::cell(velocity.number(r, "V_m_per_s"), "%.1f") + " m/s";
     t_max = std::max(t_max, traces.number(traces.rows() - 1, "t_ms"));
     const std::size_t columns = traces.columns();
     panels += "set title '" + packing + ", S_q = " + um(q) + " {/Symbol m}m, " + MPa(j.sigma_Pa) +

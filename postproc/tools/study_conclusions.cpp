@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "common/csv_reader.h"
+#include "common/format.h"
 #include "common/tool.h"
 #include "material.h"
 
@@ -53,15 +54,7 @@ struct Row {
          n_local = NAN, cutoff = NAN;
 };
 
-double optional(const csv::Table &t, std::size_t i, const std::string &c) {
-  return t.text(i, c).empty() ? NAN : t.number(i, c);
-}
-
-std::string num(double v, const char *fmt = "%.3g") {
-  char b[48];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
+std::string num(double v, const char *fmt = "%.3g") { return format::cell(v, fmt); }
 std::string percent(double v) { return num(100 * v, "%.2f") + " %"; }
 std::string where(const Row &r) {
   return r.packing + " S_q " + num(1e6 * r.S_q) + " um, " + num(1e-6 * r.sigma) + " MPa";
@@ -85,12 +78,12 @@ class Study {
       r.S_q = t.number(i, "S_q");
       r.sigma = t.number(i, "sigma");
       r.e = t.number(i, "void_ratio");
-      r.V_pp = optional(t, i, "V_pp");
-      r.V_dl = optional(t, i, "V_dl");
-      r.G0 = optional(t, i, "G0_MPa");
-      r.G0_analytic = optional(t, i, "G0_analytic_MPa");
-      r.n_local = optional(t, i, "n_local");
-      r.cutoff = optional(t, i, "cutoff_kHz");
+      r.V_pp = t.number_or_nan(i, "V_pp");
+      r.V_dl = t.number_or_nan(i, "V_dl");
+      r.G0 = t.number_or_nan(i, "G0_MPa");
+      r.G0_analytic = t.number_or_nan(i, "G0_analytic_MPa");
+      r.n_local = t.number_or_nan(i, "n_local");
+      r.cutoff = t.number_or_nan(i, "cutoff_kHz");
       rows.push_back(r);
       packings.insert(r.packing);
       roughness.insert(r.S_q);
@@ -98,7 +91,7 @@ class Study {
     }
     const csv::Table fits(dir + "/g0.fits.csv");
     for (std::size_t i = 0; i < fits.rows(); ++i)
-      n_fit[{fits.text(i, "packing"), fits.number(i, "S_q")}] = optional(fits, i, "n_fit");
+      n_fit[{fits.text(i, "packing"), fits.number(i, "S_q")}] = fits.number_or_nan(i, "n_fit");
     const std::string fractions = dir + "/forces.fractions.csv";
     // (force-distribution writes no rows when every S_q is 0: no N_T1 to hold the forces against)
     if (*roughness.rbegin() > 0 && std::filesystem::exists(fractions)) {

@@ -64,6 +64,10 @@ class Table {
                         std::to_string(rows_.size()) + " rows)");
     return rows_[row][column(name)];
   }
+  // an empty cell is a value the writer had no answer for (NaN); any other text must be a number
+  double number_or_nan(std::size_t row, const std::string &name) const {
+    return text(row, name).empty() ? NAN : number(row, name);
+  }
   double number(std::size_t row, const std::string &name) const {
     const std::string t = text(row, name);
     double v = 0;
