@@ -301,6 +301,18 @@ inline double overlap_at(const Stages &s, double E_star, double R_star, double N
   return s.delta_T1 * std::pow(n / s.n_T1, 1.0 / s.c);                              // Eq. 5
 }
 
+// Fig. 2: the law's a_rough / a_smooth at the roughness index alpha = S_q* / delta_smooth (Eq. 13),
+// with a = (R* delta)^0.5 at the same normal force N for both and delta_smooth from Eq. 1; compared
+// with Yimsiri & Soga's Eq. 14. (The law is scale-free in delta / S_q*, so any N, E*, R* give the
+// same ratio.)
+inline double contact_radius_ratio(double alpha, double delta_1_coefficient,
+                                   double delta_2_coefficient, double E_star, double R_star,
+                                   double N) {
+  const double delta_smooth = std::pow(0.75 * N / (E_star * std::sqrt(R_star)), 2.0 / 3.0);
+  const Stages s = paper_stages(alpha * delta_smooth, delta_1_coefficient, delta_2_coefficient);
+  return std::sqrt(overlap_at(s, E_star, R_star, N) / delta_smooth);
+}
+
 // Elastic energy W = integral of N d(delta) from 0 [J], stage by stage (docs/rough_law.md).
 inline double elastic_energy(const Stages &s, double E_star, double R_star, double delta) {
   if (!(delta > 0.0)) return 0.0;

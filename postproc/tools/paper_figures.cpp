@@ -1,12 +1,15 @@
-// paper-figures: the paper's figures of the contact law and of the waves for any study, drawn as the
-// paper draws them, each from a table written beside it:
-//   fig2  a_rough / a_smooth against the roughness index alpha (Eqs. 13-14): the law beside Yimsiri &
+// paper-figures: the paper's figures of the contact law and of the waves for any study, drawn as
+// the paper draws them, each from a table written beside it:
+//   fig2  a_rough / a_smooth against the roughness index alpha (Eqs. 13-14): the law beside Yimsiri
+//   &
 //         Soga's relation (the law is universal in alpha for given delta_1/S_q* and delta_2/S_q*);
-//   fig3  N against delta and k_N against N for each S_q of the study (sphere-sphere contacts of its
+//   fig3  N against delta and k_N against N for each S_q of the study (sphere-sphere contacts of
+//   its
 //         material, Eqs. 1-12), the stage boundaries N_T1, N_T2 (Eqs. 3-4) marked;
 //   fig5  displacement traces along the line of the smooth and the roughest state of one packing at
 //         the lowest stress, side by side (RDP as in the paper when the study has it);
-//   fig6  received stress for each S_q at 0.1, 0.3 and 1 MPa (those of the study's stresses), a panel
+//   fig6  received stress for each S_q at 0.1, 0.3 and 1 MPa (those of the study's stresses), a
+//   panel
 //         per packing;
 //   fig7  gain factors for each S_q at 0.1 and 1 MPa, a panel per packing, cut-offs marked.
 // The wave records are the study's own (study/jobs.h), read through the strict CSV reader. Writes
@@ -39,41 +42,46 @@ FILE *open_out(const std::string &path) {
   return f;
 }
 
-std::string um(double S_q) { return rough::Material::number(1e6 * S_q); }
-std::string MPa(double sigma) { return rough::Material::number(1e-6 * sigma); }
+std::string um(double S_q) {
+  return rough::Material::number(1e6 * S_q);
+}
+std::string MPa(double sigma) {
+  return rough::Material::number(1e-6 * sigma);
+}
 
-// Fig. 2 over alpha in [0.01, 10]: the worst relative difference of the law from Eq. 14 on [0.01, 5]
-// (the range the unit test holds) is printed.
+// Fig. 2 over alpha in [0.01, 10]: the worst relative difference of the law from Eq. 14 on [0.01,
+// 5] (the range the unit test holds) is printed.
 std::string figure_2(const study::Study &s, const std::string &dir, bool plots) {
   const rough::Material &m = s.material;
-  const double E_star = m.E_star(), R_star = m.R_star_pair(), N = 1.0;
-  const double delta_smooth = std::pow(0.75 * N / (E_star * std::sqrt(R_star)), 2.0 / 3.0);  // Eq. 1
   FILE *f = open_out(dir + "/fig2.csv");
   std::fprintf(f, "alpha,a_ratio_law,a_ratio_yimsiri_soga\n");
   double worst = 0, worst_alpha = 0;
   for (int i = 0; i <= 200; ++i) {
     const double alpha = 0.01 * std::pow(1e3, i / 200.0);
-    const rough::Stages st = rough::paper_stages(alpha * delta_smooth, m.delta_1_coefficient,
-                                                 m.delta_2_coefficient);  // Eq. 13
-    const double law = std::sqrt(rough::overlap_at(st, E_star, R_star, N) / delta_smooth);
+    const double law = rough::contact_radius_ratio(
+        alpha, m.delta_1_coefficient, m.delta_2_coefficient, m.E_star(), m.R_star_pair(), 1.0);
     const double ys = rough::yimsiri_soga_radius_ratio(alpha);  // Eq. 14
-    if (alpha <= 5 && std::fabs(law - ys) / ys > worst) worst = std::fabs(law - ys) / ys, worst_alpha = alpha;
+    if (alpha <= 5 && std::fabs(law - ys) / ys > worst)
+      worst = std::fabs(law - ys) / ys, worst_alpha = alpha;
     std::fprintf(f, "%.6g,%.9g,%.9g\n", alpha, law, ys);
   }
   std::fclose(f);
   if (plots)
-    plot::png(dir + "/fig2.png",
-              "set logscale x\nset xlabel 'roughness index {/Symbol a} = S_q^* / {/Symbol d}_{smooth}'\n"
-              "set ylabel 'a_{rough} / a_{smooth}'\nset key top left\n"
-              "set title 'Contact radius ratio (paper Fig. 2; {/Symbol d}_1 = " +
-                  rough::Material::number(m.delta_1_coefficient) + " S_q^*, {/Symbol d}_2 = " +
-                  rough::Material::number(m.delta_2_coefficient) + " S_q^*)'\nplot " +
-                  plot::quoted(dir + "/fig2.csv") +
-                  " using 1:2 with lines lw 2 title 'this law (Eqs. 5-7)', '' using 1:3 with lines lw 2 dt 2 "
-                  "title 'Yimsiri and Soga (Eq. 14)'",
-              800, 550);
+    plot::png(
+        dir + "/fig2.png",
+        "set logscale x\nset xlabel 'roughness index {/Symbol a} = S_q^* / {/Symbol d}_{smooth}'\n"
+        "set ylabel 'a_{rough} / a_{smooth}'\nset key top left\n"
+        "set title 'Contact radius ratio (paper Fig. 2; {/Symbol d}_1 = " +
+            rough::Material::number(m.delta_1_coefficient) +
+            " S_q^*, {/Symbol d}_2 = " + rough::Material::number(m.delta_2_coefficient) +
+            " S_q^*)'\nplot " + plot::quoted(dir + "/fig2.csv") +
+            " using 1:2 with lines lw 2 title 'this law (Eqs. 5-7)', '' using 1:3 with lines lw 2 "
+            "dt 2 "
+            "title 'Yimsiri and Soga (Eq. 14)'",
+        800, 550);
   char b[200];
-  std::snprintf(b, sizeof b, "largest difference from Eq. 14 for alpha in [0.01, 5]: %.2f %% (alpha = %.3g)",
+  std::snprintf(b, sizeof b,
+                "largest difference from Eq. 14 for alpha in [0.01, 5]: %.2f %% (alpha = %.3g)",
                 100 * worst, worst_alpha);
   return b;
 }
@@ -111,37 +119,45 @@ std::string figure_3(const study::Study &s, const std::string &dir, bool plots) 
     }
     if (q > 0) {
       const double N_T1 = rough::N_T1(st, E_star, R_star), N_T2 = 100 * N_T1;  // Eqs. 3-4
-      std::fprintf(g, "%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", q, N_T1, N_T2, st.delta_T1, st.delta_T2,
-                   rough::normal_contact(st, E_star, R_star, st.delta_T1).k_N,
+      std::fprintf(g, "%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", q, N_T1, N_T2, st.delta_T1,
+                   st.delta_T2, rough::normal_contact(st, E_star, R_star, st.delta_T1).k_N,
                    rough::normal_contact(st, E_star, R_star, st.delta_T2).k_N);
     }
     const std::string pick = "(strcol(1) eq '" + rough::Material::number(q) + "' ? $";
     const std::string title = "'S_q = " + um(q) + " {/Symbol m}m'";
     plots_N += std::string(plots_N.empty() ? "plot " : ", ") + plot::quoted(dir + "/fig3.csv") +
-               " using ($2*1e6):" + pick + "3 : NaN) with lines lw 2 lc " + std::to_string(style) + " title " + title;
+               " using ($2*1e6):" + pick + "3 : NaN) with lines lw 2 lc " + std::to_string(style) +
+               " title " + title;
     plots_k += std::string(plots_k.empty() ? "plot " : ", ") + plot::quoted(dir + "/fig3.csv") +
-               " using 3:" + pick + "4 : NaN) with lines lw 2 lc " + std::to_string(style) + " title " + title;
+               " using 3:" + pick + "4 : NaN) with lines lw 2 lc " + std::to_string(style) +
+               " title " + title;
     ++style;
   }
   std::fclose(f);
   std::fclose(g);
   if (S_max > 0) {
     const std::string b = plot::quoted(dir + "/fig3_boundaries.csv");
-    plots_N += ", " + b + " using ($4*1e6):2 with points pt 7 lc rgb 'black' title 'N_{T1}', '' using ($5*1e6):3 with points pt 5 lc rgb 'black' title 'N_{T2}'";
-    plots_k += ", " + b + " using 2:6 with points pt 7 lc rgb 'black' title 'N_{T1}', '' using 3:7 with points pt 5 lc rgb 'black' title 'N_{T2}'";
+    plots_N += ", " + b +
+               " using ($4*1e6):2 with points pt 7 lc rgb 'black' title 'N_{T1}', '' using "
+               "($5*1e6):3 with points pt 5 lc rgb 'black' title 'N_{T2}'";
+    plots_k += ", " + b +
+               " using 2:6 with points pt 7 lc rgb 'black' title 'N_{T1}', '' using 3:7 with "
+               "points pt 5 lc rgb 'black' title 'N_{T2}'";
   }
   if (plots)
     plot::png(dir + "/fig3.png",
               "set multiplot layout 1,2 title 'Normal contact law, sphere-sphere (paper Fig. 3)'\n"
               "set logscale xy\nset key top left\nset xlabel 'overlap {/Symbol d} [{/Symbol m}m]'\n"
-              "set ylabel 'N [N]'\nset datafile separator ','\n" + plots_N +
-                  "\nset xlabel 'N [N]'\nset ylabel 'k_N [N/m]'\n" + plots_k + "\nunset multiplot",
+              "set ylabel 'N [N]'\nset datafile separator ','\n" +
+                  plots_N + "\nset xlabel 'N [N]'\nset ylabel 'k_N [N/m]'\n" + plots_k +
+                  "\nunset multiplot",
               1200, 550);
   return "stage boundaries: fig3_boundaries.csv";
 }
 
 // The study's stresses closest to the paper's choices (exactly those when the study has them).
-std::vector<double> pick_stresses(const std::vector<double> &stresses, const std::vector<double> &wanted) {
+std::vector<double> pick_stresses(const std::vector<double> &stresses,
+                                  const std::vector<double> &wanted) {
   std::vector<double> out;
   for (double w : wanted) {
     double best = stresses.front();
@@ -152,15 +168,15 @@ std::vector<double> pick_stresses(const std::vector<double> &stresses, const std
   return out;
 }
 
-const study::Job &job_at(const std::vector<study::Job> &jobs, const std::string &packing, double S_q,
-                         double sigma) {
+const study::Job &job_at(const std::vector<study::Job> &jobs, const std::string &packing,
+                         double S_q, double sigma) {
   for (const auto &j : jobs)
     if (j.packing == packing && j.S_q_m == S_q && j.sigma_Pa == sigma) return j;
   throw std::runtime_error("no wave for " + packing + " S_q " + rough::Material::number(S_q));
 }
 
-std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs, const std::string &dir,
-                     bool plots) {
+std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
+                     const std::string &dir, bool plots) {
   const std::string packing = s.has_packing("rdp") ? "rdp" : s.packings.front();
   const double smooth = *std::min_element(s.roughness.begin(), s.roughness.end());
   const double rough_most = *std::max_element(s.roughness.begin(), s.roughness.end());
@@ -178,13 +194,17 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
     const std::size_t columns = traces.columns();
     panels += "set title '" + packing + ", S_q = " + um(q) + " {/Symbol m}m, " + MPa(j.sigma_Pa) +
               " MPa: V_{S,dL/dt} = " + V + "'\nplot for [i=2:" + std::to_string(columns) + "] " +
-              plot::quoted(j.wave + ".line_traces.csv") + " using 1:i with lines lc rgb '#606060' notitle, " +
-              plot::quoted(j.wave + ".arrivals.csv") + " using 3:2 with points pt 7 ps 0.5 lc rgb 'blue' title 'maxima'\n";
+              plot::quoted(j.wave + ".line_traces.csv") +
+              " using 1:i with lines lc rgb '#606060' notitle, " +
+              plot::quoted(j.wave + ".arrivals.csv") +
+              " using 3:2 with points pt 7 ps 0.5 lc rgb 'blue' title 'maxima'\n";
   }
   if (plots)
     plot::png(dir + "/fig5.png",
-              "set multiplot layout 1,2\nset xlabel 't [ms]'\nset ylabel 'z [mm] (traces: displacement along the "
-              "pulse)'\nset key top left\nset xrange [0:" + rough::Material::number(t_max) + "]\n" + panels + "unset multiplot",
+              "set multiplot layout 1,2\nset xlabel 't [ms]'\nset ylabel 'z [mm] (traces: "
+              "displacement along the "
+              "pulse)'\nset key top left\nset xrange [0:" +
+                  rough::Material::number(t_max) + "]\n" + panels + "unset multiplot",
               1400, 700);
   return packing;
 }
@@ -213,9 +233,10 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
           std::fprintf(f6, "%s,%s,%s,%.9g,%.9g\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
                        t.number(r, "t_ms"), t.number(r, "sigma_receiver_Pa"));
         c6 += std::string(c6.empty() ? "plot " : ", ") + plot::quoted(dir + "/fig6.csv") +
-              " using 4:(strcol(1) eq '" + packing + "' && strcol(2) eq '" + j.S_q + "' && strcol(3) eq '" +
-              j.sigma + "' ? $5 : NaN) with lines lw 2 lc " + std::to_string(colour) + " dt " +
-              std::to_string(dash++) + " title '" + um(q) + " {/Symbol m}m, " + MPa(sigma) + " MPa'";
+              " using 4:(strcol(1) eq '" + packing + "' && strcol(2) eq '" + j.S_q +
+              "' && strcol(3) eq '" + j.sigma + "' ? $5 : NaN) with lines lw 2 lc " +
+              std::to_string(colour) + " dt " + std::to_string(dash++) + " title '" + um(q) +
+              " {/Symbol m}m, " + MPa(sigma) + " MPa'";
       }
       dash = 1;
       for (double sigma : s7) {
@@ -225,16 +246,18 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
         for (std::size_t r = 0; r < t.rows(); ++r)
           std::fprintf(f7, "%s,%s,%s,%.9g,%s\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
                        t.number(r, "f_kHz"),
-                       t.text(r, "gain").empty() ? "NaN"
-                                                 : rough::Material::number(t.number(r, "gain")).c_str());
+                       t.text(r, "gain").empty()
+                           ? "NaN"
+                           : rough::Material::number(t.number(r, "gain")).c_str());
         if (cut.text(0, "status") == "ok")
           std::fprintf(c7, "%s,%s,%s,%.9g,%.9g\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
                        1e-3 * cut.number(0, "cutoff_Hz"),
                        cut.number(0, "threshold") * cut.number(0, "pass_band_gain"));
         cc7 += std::string(cc7.empty() ? "plot " : ", ") + plot::quoted(dir + "/fig7.csv") +
-               " using 4:(strcol(1) eq '" + packing + "' && strcol(2) eq '" + j.S_q + "' && strcol(3) eq '" +
-               j.sigma + "' ? $5 : NaN) with lines lw 2 lc " + std::to_string(colour) + " dt " +
-               std::to_string(dash++) + " title '" + um(q) + " {/Symbol m}m, " + MPa(sigma) + " MPa'";
+               " using 4:(strcol(1) eq '" + packing + "' && strcol(2) eq '" + j.S_q +
+               "' && strcol(3) eq '" + j.sigma + "' ? $5 : NaN) with lines lw 2 lc " +
+               std::to_string(colour) + " dt " + std::to_string(dash++) + " title '" + um(q) +
+               " {/Symbol m}m, " + MPa(sigma) + " MPa'";
       }
       ++colour;
     }
@@ -249,13 +272,17 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
   if (!plots) return;
   const int width = 600 * static_cast<int>(s.packings.size()) + 200;
   plot::png(dir + "/fig6.png",
-            "set xlabel 't [ms]'\nset ylabel 'receiver stress change {/Symbol Ds}_x [Pa]'\nset key top right "
-            "font ',8'\n" + p6 + "unset multiplot",
+            "set xlabel 't [ms]'\nset ylabel 'receiver stress change {/Symbol Ds}_x [Pa]'\nset key "
+            "top right "
+            "font ',8'\n" +
+                p6 + "unset multiplot",
             width, 550);
-  plot::png(dir + "/fig7.png",
-            "set xlabel 'f [kHz]'\nset ylabel 'gain factor |R| / |T|'\nset key top right font ',8'\n"
-            "set xrange [0:*]\n" + p7 + "unset multiplot",
-            width, 550);
+  plot::png(
+      dir + "/fig7.png",
+      "set xlabel 'f [kHz]'\nset ylabel 'gain factor |R| / |T|'\nset key top right font ',8'\n"
+      "set xrange [0:*]\n" +
+          p7 + "unset multiplot",
+      width, 550);
 }
 
 int run(const Options &o) {
@@ -267,13 +294,15 @@ int run(const Options &o) {
   const std::string packing = figure_5(s, jobs, o.dir, plots);
   figures_6_7(s, jobs, o.dir, plots);
   FILE *md = open_out(o.dir + "/figures.md");
-  std::fprintf(md,
-               "## The contact law (paper Figs. 2-3)\n\n![contact radius ratio](fig2.png)\n\n"
-               "The law's a_rough/a_smooth against Eq. 14: %s (fig2.csv).\n\n![N and k_N](fig3.png)\n\n"
-               "## Waves (paper Figs. 5-7)\n\nDisplacements along the line, smooth and roughest state of %s at "
-               "the lowest stress (Fig. 5):\n\n![traces](fig5.png)\n\nReceived stress (Fig. 6):\n\n"
-               "![received](fig6.png)\n\nGain factors, cut-offs marked (Fig. 7):\n\n![gain](fig7.png)\n",
-               fit.c_str(), packing.c_str());
+  std::fprintf(
+      md,
+      "## The contact law (paper Figs. 2-3)\n\n![contact radius ratio](fig2.png)\n\n"
+      "The law's a_rough/a_smooth against Eq. 14: %s (fig2.csv).\n\n![N and k_N](fig3.png)\n\n"
+      "## Waves (paper Figs. 5-7)\n\nDisplacements along the line, smooth and roughest state of %s "
+      "at "
+      "the lowest stress (Fig. 5):\n\n![traces](fig5.png)\n\nReceived stress (Fig. 6):\n\n"
+      "![received](fig6.png)\n\nGain factors, cut-offs marked (Fig. 7):\n\n![gain](fig7.png)\n",
+      fit.c_str(), packing.c_str());
   std::fclose(md);
   std::printf("paper-figures: %s; figures 2, 3, 5, 6, 7 in %s\n", fit.c_str(), o.dir.c_str());
   return 0;
@@ -283,7 +312,8 @@ int run(const Options &o) {
 
 int main(int argc, char **argv) {
   CLI::App app{
-      "paper-figures: the paper's Figs. 2, 3 (contact law) and 5, 6, 7 (waves) for a finished study\n"
+      "paper-figures: the paper's Figs. 2, 3 (contact law) and 5, 6, 7 (waves) for a finished "
+      "study\n"
       "(scripts/study.sh), each with its table: DIR/figN.csv, DIR/figN.png, DIR/figures.md"};
   app.name("paper-figures");
   Options o;

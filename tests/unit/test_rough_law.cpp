@@ -156,20 +156,22 @@ TEST(RoughLawCavarretta, ReducesToTransitionalThenOffsetHertz) {
 // calls the agreement good. Held at 2.5 %; the law must also stay above 1 (roughness widens the
 // contact).
 TEST(RoughLawFigure2, ContactRadiusRatioAgreesWithYimsiriSoga) {
-  const double N = 1.0;
-  const double delta_smooth =
-      std::pow(0.75 * N / (E_star * std::sqrt(R_pair)), 2.0 / 3.0);  // Eq. 1
   double worst = 0.0;
   for (int i = 0; i <= 400; ++i) {
     const double alpha = 0.01 * std::pow(500.0, i / 400.0);
-    const rough::Stages s = rough::paper_stages(alpha * delta_smooth);  // Eq. 13
-    const double a_ratio = std::sqrt(rough::overlap_at(s, E_star, R_pair, N) / delta_smooth);
+    const double a_ratio =
+        rough::contact_radius_ratio(alpha, rough::default_delta_1_coefficient,
+                                    rough::default_delta_2_coefficient, E_star, R_pair, 1.0);
     const double ys = rough::yimsiri_soga_radius_ratio(alpha);
     worst = std::fmax(worst, std::fabs(a_ratio - ys) / ys);
     EXPECT_GT(a_ratio, 1.0);
   }
   EXPECT_LT(worst, 0.025);
   EXPECT_GT(worst, 0.015);  // the measured 2.3 %: a much better fit would mean the law changed
+  // scale-free: another force, modulus and radius give the same ratio
+  const double a = rough::contact_radius_ratio(1.79, 0.82, 1.24, E_star, R_pair, 1.0);
+  EXPECT_NEAR(rough::contact_radius_ratio(1.79, 0.82, 1.24, 3 * E_star, 0.1 * R_pair, 250.0), a,
+              1e-12 * a);
 }
 
 TEST(RoughLawTangential, Eq15AndItsTwoMaterialForm) {
