@@ -1,16 +1,15 @@
 // run-times: where the wall time of a study went, from the LIGGGHTS logs its parts left (benchmark,
 // not a test). Per part (an FCC state, a stage of a random path, a wave): the span from LIGGGHTS'
-// first "Setting up run at" to its last "finish time" (the wall time inside LIGGGHTS, set-up included),
-// the loop time and steps of every run, particle-steps per second, and the split of the last run
-// that printed one (pair forces, neighbour lists, communication, output, other). Parts not made yet
-// are listed as missing. Writes OUT.csv and OUT.md and prints the table.
+// first "Setting up run at" to its last "finish time" (the wall time inside LIGGGHTS, set-up
+// included), the loop time and steps of every run, particle-steps per second, and the split of the
+// last run that printed one (pair forces, neighbour lists, communication, output, other). Parts not
+// made yet are listed as missing. Writes OUT.csv and OUT.md and prints the table.
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -50,7 +49,8 @@ double number_after(const std::string &line, const std::string &key, const std::
   in >> token;
   double v = 0;
   if (!strict::parse_double(token, v))
-    throw std::runtime_error(path + ": '" + strict::printable(token) + "' after '" + key + "' is not a number");
+    throw std::runtime_error(path + ": '" + strict::printable(token) + "' after '" + key +
+                             "' is not a number");
   return v;
 }
 
@@ -74,7 +74,8 @@ void read_log(Part &p) {
       if (line.rfind(key, 0) == 0 && line.find("time (%) =") != std::string::npos) {
         const std::size_t open = line.rfind('(');
         double v = 0;
-        if (strict::parse_double(line.substr(open + 1, line.size() - open - 2), v)) p.split[key] = v;
+        if (strict::parse_double(line.substr(open + 1, line.size() - open - 2), v))
+          p.split[key] = v;
       }
   }
   if (first >= 0 && last >= first) p.span_s = last - first;
@@ -95,7 +96,8 @@ std::vector<Part> preparation_parts(const study::Job &j) {
     read_log(p);
     parts.push_back(p);
   }
-  std::sort(parts.begin(), parts.end(), [](const Part &a, const Part &b) { return a.name < b.name; });
+  std::sort(parts.begin(), parts.end(),
+            [](const Part &a, const Part &b) { return a.name < b.name; });
   return parts;
 }
 
@@ -123,10 +125,14 @@ int main(int argc, char **argv) {
       read_log(p);
       parts.push_back(p);
     }
-    std::ofstream csv(out + ".csv"), md(out + ".md");
-    csv << "packing,S_q,kind,part,found,procs,runs,steps,atoms,loop_s,span_s,particle_steps_per_s,pair_pct,neigh_pct,comm_pct,output_pct,other_pct\n";
-    md << "| packing | S_q [m] | kind | part | steps | loop [s] | span [s] | particle-steps/s | pair % | comm % | other % |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::ofstream csv(out + ".csv");
+    std::string md;  // written to OUT.md and printed
+    csv << "packing,S_q,kind,part,found,procs,runs,steps,atoms,loop_s,span_s,particle_steps_per_s,"
+           "pair_pct,neigh_pct,comm_pct,output_pct,other_pct\n";
+    md +=
+        "| packing | S_q [m] | kind | part | steps | loop [s] | span [s] | particle-steps/s | pair "
+        "% | comm % | other % |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::map<std::string, double> span_by, loop_by;
     double span_total = 0, loop_total = 0;
     int missing = 0;
@@ -141,38 +147,47 @@ int main(int argc, char **argv) {
       if (!p.found) ++missing;
       const double rate = p.loop_s > 0 ? p.atoms * p.steps / p.loop_s : 0;
       char line[512];
-      std::snprintf(line, sizeof line, "%s,%s,%s,%s,%d,%d,%d,%.0f,%.0f,%.6g,%.6g,%.4g,%s,%s,%s,%s,%s\n", p.packing.c_str(),
-                    p.S_q.c_str(), p.kind.c_str(), p.name.c_str(), p.found ? 1 : 0, p.procs, p.runs, p.steps, p.atoms,
-                    p.loop_s, p.span_s, rate, pct(p, "Pair").c_str(), pct(p, "Neigh").c_str(), pct(p, "Comm").c_str(),
+      std::snprintf(line, sizeof line,
+                    "%s,%s,%s,%s,%d,%d,%d,%.0f,%.0f,%.6g,%.6g,%.4g,%s,%s,%s,%s,%s\n",
+                    p.packing.c_str(), p.S_q.c_str(), p.kind.c_str(), p.name.c_str(),
+                    p.found ? 1 : 0, p.procs, p.runs, p.steps, p.atoms, p.loop_s, p.span_s, rate,
+                    pct(p, "Pair").c_str(), pct(p, "Neigh").c_str(), pct(p, "Comm").c_str(),
                     pct(p, "Outpt").c_str(), pct(p, "Other").c_str());
       csv << line;
       if (p.found)
-        std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %.0f | %.1f | %.0f | %.3g | %s | %s | %s |\n",
-                      p.packing.c_str(), p.S_q.c_str(), p.kind.c_str(), p.name.c_str(), p.steps, p.loop_s, p.span_s,
-                      rate, pct(p, "Pair").c_str(), pct(p, "Comm").c_str(), pct(p, "Other").c_str());
+        std::snprintf(line, sizeof line,
+                      "| %s | %s | %s | %s | %.0f | %.1f | %.0f | %.3g | %s | %s | %s |\n",
+                      p.packing.c_str(), p.S_q.c_str(), p.kind.c_str(), p.name.c_str(), p.steps,
+                      p.loop_s, p.span_s, rate, pct(p, "Pair").c_str(), pct(p, "Comm").c_str(),
+                      pct(p, "Other").c_str());
       else
-        std::snprintf(line, sizeof line, "| %s | %s | %s | %s | not run yet | | | | | | |\n", p.packing.c_str(),
-                      p.S_q.c_str(), p.kind.c_str(), p.name.c_str());
-      md << line;
+        std::snprintf(line, sizeof line, "| %s | %s | %s | %s | not run yet | | | | | | |\n",
+                      p.packing.c_str(), p.S_q.c_str(), p.kind.c_str(), p.name.c_str());
+      md += line;
       const std::string group = p.packing + (p.kind == "wave" ? " waves" : " preparation");
       span_by[group] += p.span_s;
       loop_by[group] += p.loop_s;
       span_total += p.span_s;
       loop_total += p.loop_s;
     }
-    md << "\n| group | span [s] | loop [s] |\n|---|---|---|\n";
+    md += "\n| group | span [s] | loop [s] |\n|---|---|---|\n";
     for (const auto &[group, span] : span_by) {
       char line[160];
-      std::snprintf(line, sizeof line, "| %s | %.0f | %.0f |\n", group.c_str(), span, loop_by[group]);
-      md << line;
+      std::snprintf(line, sizeof line, "| %s | %.0f | %.0f |\n", group.c_str(), span,
+                    loop_by[group]);
+      md += line;
     }
     char total[200];
-    std::snprintf(total, sizeof total, "| all | %.0f (%.2f h) | %.0f |\n", span_total, span_total / 3600, loop_total);
-    md << total;
-    if (!csv || !md) throw std::runtime_error("cannot write " + out + ".csv or " + out + ".md");
-    std::ifstream back(out + ".md");
-    std::cout << back.rdbuf();
-    std::printf("run-times: %zu parts, %d not run yet; %s.csv, %s.md\n", parts.size(), missing, out.c_str(), out.c_str());
+    std::snprintf(total, sizeof total, "| all | %.0f (%.2f h) | %.0f |\n", span_total,
+                  span_total / 3600, loop_total);
+    md += total;
+    std::ofstream md_file(out + ".md");
+    md_file << md;
+    if (!csv || !md_file)
+      throw std::runtime_error("cannot write " + out + ".csv or " + out + ".md");
+    std::fputs(md.c_str(), stdout);
+    std::printf("run-times: %zu parts, %d not run yet; %s.csv, %s.md\n", parts.size(), missing,
+                out.c_str(), out.c_str());
     return 0;
   });
 }
