@@ -221,6 +221,15 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
   std::fprintf(f7, "packing,S_q,sigma,f_kHz,gain\n");
   std::fprintf(c7, "packing,S_q,sigma,cutoff_kHz,gain_at_cutoff\n");
   std::string p6 = "set multiplot layout 1," + std::to_string(s.packings.size()) + "\n", p7 = p6;
+  // one curve of a long table: its rows of this wave, colour by S_q, dash by stress
+  const auto add_curve = [](std::string &plot_command, const std::string &table,
+                            const study::Job &j, int colour, int dash) {
+    plot_command += std::string(plot_command.empty() ? "plot " : ", ") + plot::quoted(table) +
+                    " using 4:(strcol(1) eq '" + j.packing + "' && strcol(2) eq '" + j.S_q +
+                    "' && strcol(3) eq '" + j.sigma + "' ? $5 : NaN) with lines lw 2 lc " +
+                    std::to_string(colour) + " dt " + std::to_string(dash) + " title '" +
+                    um(j.S_q_m) + " {/Symbol m}m, " + MPa(j.sigma_Pa) + " MPa'";
+  };
   for (const auto &packing : s.packings) {
     std::string c6, cc7;
     int colour = 1;
@@ -232,11 +241,7 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
         for (std::size_t r = 0; r < t.rows(); ++r)
           std::fprintf(f6, "%s,%s,%s,%.9g,%.9g\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
                        t.number(r, "t_ms"), t.number(r, "sigma_receiver_Pa"));
-        c6 += std::string(c6.empty() ? "plot " : ", ") + plot::quoted(dir + "/fig6.csv") +
-              " using 4:(strcol(1) eq '" + packing + "' && strcol(2) eq '" + j.S_q +
-              "' && strcol(3) eq '" + j.sigma + "' ? $5 : NaN) with lines lw 2 lc " +
-              std::to_string(colour) + " dt " + std::to_string(dash++) + " title '" + um(q) +
-              " {/Symbol m}m, " + MPa(sigma) + " MPa'";
+        add_curve(c6, dir + "/fig6.csv", j, colour, dash++);
       }
       dash = 1;
       for (double sigma : s7) {
@@ -253,11 +258,7 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
           std::fprintf(c7, "%s,%s,%s,%.9g,%.9g\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
                        1e-3 * cut.number(0, "cutoff_Hz"),
                        cut.number(0, "threshold") * cut.number(0, "pass_band_gain"));
-        cc7 += std::string(cc7.empty() ? "plot " : ", ") + plot::quoted(dir + "/fig7.csv") +
-               " using 4:(strcol(1) eq '" + packing + "' && strcol(2) eq '" + j.S_q +
-               "' && strcol(3) eq '" + j.sigma + "' ? $5 : NaN) with lines lw 2 lc " +
-               std::to_string(colour) + " dt " + std::to_string(dash++) + " title '" + um(q) +
-               " {/Symbol m}m, " + MPa(sigma) + " MPa'";
+        add_curve(cc7, dir + "/fig7.csv", j, colour, dash++);
       }
       ++colour;
     }
