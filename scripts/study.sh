@@ -36,8 +36,10 @@ effective=$out/study.toml
 echo "study started $(date +%T)"
 
 # each preparation, then the waves through its states (study-plan jobs --kind run)
+folders=()   # the preparations' folders, for the state table
 while IFS= read -r -u 3 job; do
   eval "$job"   # step, packing, S_q, folder | number, total, sigma, state, wave
+  [ "$step" = prepare ] && folders+=("$folder")
   if [ "$step" = prepare ] && [ "$packing" = fcc ]; then
     child bash "$ROOT/scripts/prepare-fcc.sh" --study "$effective" --out "$folder" --S_q "$S_q" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
   elif [ "$step" = prepare ]; then
@@ -58,8 +60,6 @@ eval "$("$BUILD/study-plan" jobs "$effective" --out "$out" --kind forces)"   # s
 # the paper's figures (Figs. 2, 3, 5-7), its Tables 1-2 over every state, and its conclusions held
 # against this study
 "$BUILD/paper-figures" --study "$effective" --dir "$out" > "$out/figures.txt"
-folders=()
-while IFS= read -r -u 3 job; do eval "$job"; folders+=("$folder"); done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind preparation)
 "$BUILD/state-table" "${folders[@]}" --out "$out/states" > /dev/null
 "$BUILD/study-conclusions" --dir "$out" > "$out/conclusions.txt"
 bash "$ROOT/scripts/study-report.sh" "$out"

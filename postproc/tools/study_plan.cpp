@@ -604,7 +604,6 @@ using study::Job;
 using study::jobs_of;
 
 // jobs: the study's work as shell assignments, one job a line (scripts/study.sh evals each line):
-//   --kind preparation  packing, S_q, folder (one per packing and S_q)
 //   --kind wave         packing, S_q, sigma, state, wave
 //   --kind forces       states and labels of the smooth states at the lowest stress (Fig. 9)
 //   --kind run          the order study.sh runs them in: each preparation (step=prepare) followed by
@@ -613,12 +612,7 @@ using study::jobs_of;
 int jobs(const std::string &path, const std::string &out, const std::string &kind) {
   const study::Study s = study::read_study(path);
   const auto all = jobs_of(s, out);
-  if (kind == "preparation") {
-    for (const auto &j : all)
-      if (j.sigma == short_number(s.stresses.front()))
-        std::printf("packing=%s S_q=%s folder=%s\n", j.packing.c_str(), j.S_q.c_str(),
-                    shell_quote(j.folder).c_str());
-  } else if (kind == "wave") {
+  if (kind == "wave") {
     for (const auto &j : all)
       std::printf("packing=%s S_q=%s sigma=%s state=%s wave=%s\n", j.packing.c_str(), j.S_q.c_str(),
                   j.sigma.c_str(), shell_quote(j.state).c_str(), shell_quote(j.wave).c_str());
@@ -644,7 +638,7 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
       }
     std::printf("states=%s labels=%s\n", shell_quote(states).c_str(), shell_quote(labels).c_str());
   } else {
-    throw study::Error("jobs: --kind must be preparation, wave, run or forces, got '" + kind + "'");
+    throw study::Error("jobs: --kind must be wave, run or forces, got '" + kind + "'");
   }
   return 0;
 }
@@ -783,7 +777,7 @@ int main(int argc, char **argv) {
       "jobs", "the states and waves of a study as shell assignments, one per line");
   jb->add_option("study", jobs_study, "study file")->required();
   jb->add_option("--out", jobs_out, "study folder")->required();
-  jb->add_option("--kind", jobs_kind, "preparation, wave, run or forces")->required();
+  jb->add_option("--kind", jobs_kind, "wave, run or forces")->required();
   CLI::App *col = app.add_subcommand(
       "collect", "write DIR/results.csv from the study's finished states and waves");
   col->add_option("study", jobs_study, "study file")->required();
