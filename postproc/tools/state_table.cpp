@@ -39,7 +39,12 @@ int main(int argc, char **argv) {
       throw tool::UsageError("--out is needed with more than one folder");
     if (out.empty()) out = dirs.front() + "/states";
     std::vector<fs::path> files;
+    std::vector<fs::path>
+        seen;  // a folder named twice (FCC states of every S_q share one) counts once
     for (const auto &dir : dirs) {
+      const fs::path canonical = fs::weakly_canonical(dir);
+      if (std::find(seen.begin(), seen.end(), canonical) != seen.end()) continue;
+      seen.push_back(canonical);
       const std::size_t before = files.size();
       for (const auto &entry : fs::directory_iterator(dir)) {
         const std::string name = entry.path().filename().string();
