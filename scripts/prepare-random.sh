@@ -7,6 +7,7 @@
 # starts from the saved restart file).
 #   scripts/prepare-random.sh --packing rdp|rlp [--study studies/paper.toml] [--n N] [--S_q M]
 #                             [--sigma "1e5 ... 1e7"] [--out DIR] [--np 1] [--seed S] [--aspect A] [--replace]
+#                             [--start STATE]
 # The material, friction, sizes and stresses come from the study file (the flags override them; S_q
 # defaults to the study's first roughness value: a path has one); the
 # planner (study-plan random-stage) computes each stage's numbers and writes its include and manifest.
@@ -18,17 +19,21 @@
 # The 1 kPa state starts the path but is not one of the paper's states: the servo holds it to the same
 # 0.8 % and net-contact-force ratio 2e-4 as the others, but it must only stay within 3 % without damping
 # (frictionless packings at 1 kPa are barely jammed). Every later state must stay within 1 %.
+# --start STATE: the path starts from STATE, a saved state of the same packing made by another path
+# (study file: samples.shared_start, README), instead of from a cloud: its first stage makes the 1 kPa
+# state with this path's law and mu = 0.15 from STATE's spheres, and the later stages follow as usual.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
-study=$ROOT/studies/paper.toml; packing=""; S_q=""; stresses=""; out=""; np=1; replace=(); sizes=()
+study=$ROOT/studies/paper.toml; packing=""; S_q=""; stresses=""; out=""; np=1; replace=(); sizes=(); start=""
 while [ $# -gt 0 ]; do
   case $1 in
-    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,17p "$0"; exit 0 ;;
     --replace) replace=(--replace); shift; continue ;;
   esac
   [ $# -ge 2 ] || die "option $1 needs a value (see --help)"
   case $1 in
     --study) study=$2 ;; --packing) packing=$2 ;; --S_q) S_q=$2 ;; --sigma) stresses=$2 ;; --out) out=$2 ;; --np) np=$2 ;;
+    --start) start=$2 ;;
     --n) sizes+=(--n "$2") ;; --seed) sizes+=(--seed "$2") ;; --aspect) sizes+=(--aspect "$2") ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
@@ -64,9 +69,13 @@ trap '[ -n "$watcher" ] && kill "$watcher" 2>/dev/null' EXIT
 # frictionless packings keep creeping), then mu is raised and the 1 kPa state is made static.
 stages=("1e3" $stresses)
 [ "$packing" = rdp ] && stages=("1e3_frictionless" "1e3" $stresses)
+previous=(); path=""
+if [ -n "$start" ]; then
+  [ -f "$start.manifest.toml" ] || die "--start $start: no finished state there (no $start.manifest.toml)"
+  stages=("1e3" $stresses); previous=(--previous "$start")
+fi
 total=${#stages[@]}
 started=$SECONDS
-previous=(); path=""
 for i in "${!stages[@]}"; do
   name=${stages[$i]}
   path="$path $name"

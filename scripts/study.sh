@@ -38,12 +38,13 @@ echo "study started $(date +%T)"
 # each preparation, then the waves through its states (study-plan jobs --kind run)
 folders=()   # the preparations' folders, for the state table
 while IFS= read -r -u 3 job; do
-  eval "$job"   # step, packing, S_q, folder | number, total, sigma, state, wave
+  eval "$job"   # step, packing, S_q, folder, start | number, total, sigma, state, wave
   [ "$step" = prepare ] && folders+=("$folder")
   if [ "$step" = prepare ] && [ "$packing" = fcc ]; then
     child bash "$ROOT/scripts/prepare-fcc.sh" --study "$effective" --out "$folder" --S_q "$S_q" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
   elif [ "$step" = prepare ]; then
-    child bash "$ROOT/scripts/prepare-random.sh" --study "$effective" --packing "$packing" --S_q "$S_q" --out "$folder" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
+    shared=(); [ -n "$start" ] && shared=(--start "$start")
+    child bash "$ROOT/scripts/prepare-random.sh" --study "$effective" --packing "$packing" --S_q "$S_q" --out "$folder" --np "$np" "${shared[@]}" "${replace[@]}" | sed -u 's/^/  /'
   else
     echo "[$number/$total] $packing S_q = $S_q m, sigma' = $sigma Pa ($(date +%T))"
     child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --np "$np" "${replace[@]}" | sed -u 's/^/  /'

@@ -265,6 +265,11 @@ int get(const std::string &path, const std::string &key) {
     v = s.vtk_interval.text();
   else if (key == "wave.pulse")
     v = s.pulse;
+  else if (key == "wave.critical_fraction") {
+    for (const auto &p : s.packings)
+      v += (v.empty() ? "" : ", ") + p + " " + readable(s.critical_fraction.at(p));
+  } else if (key == "samples.shared_start")
+    v = s.shared_start ? "true" : "false";
   else {  // any other key as the file writes it (numbers in their short form)
     const toml::table root = study::parse_toml(path);
     const toml::node *n = root.at_path(key).node();
@@ -538,7 +543,9 @@ int wave(const WaveOptions &o) {
   const double cycles = number(o.cycles, s.cycles, "--cycles", 1, 100);
   const double mu = number(o.mu, s.mu_wave, "--mu", 0, 10);
   // Random states were saved on primitive walls and are re-seated on the mesh walls first.
-  const double reseat = number(o.reseat, kind == "random" ? 10000 : 0, "--reseat-steps", 0, 1e8);
+  // 2 ms of damped relaxation (100 damping times of wave-plan's re-seating): the first version's
+  // 10,000 steps of 2e-7 s, now taken with the largest stable step of the state (wave-plan).
+  const double reseat = number(o.reseat, kind == "random" ? 2e-3 : 0, "--reseat-time", 0, 1);
   const double energy_dt = number(o.energy_dt, 0, "--energy-dt", 0, 1);
   const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag,
                            double lo, double hi) {
@@ -571,8 +578,10 @@ int wave(const WaveOptions &o) {
                                {"friction", mu},
                                {"time_step", dt},
                                {"vtk_interval", vtk},
-                               {"reseat_steps", reseat},
+                               {"reseat_time", reseat},
                                {"energy_interval", energy_dt}});
+  if (dt == "auto")  // the step is this fraction of the state's critical step (wave-plan)
+    t["wave"].as_table()->insert("critical_fraction", s.critical_fraction.at(packing));
   const study::Decision d = study::decide(o.out, t, o.replace, "wave run");
   if (d == study::Decision::make) {
     fs::create_directories(fs::path(o.out).has_parent_path() ? fs::path(o.out).parent_path()
@@ -603,7 +612,8 @@ int finish(const std::string &prefix) {
 using study::Job;
 using study::jobs_of;
 
-// jobs: the study's work as shell assignments, one job a line (scripts/study.sh evals each line):
+// jobs: the study's work as shell assignments, one job a line (scripts/study.sh evals each line);
+// a preparation's start= is the state a random path starts from (samples.shared_start) or empty:
 //   --kind wave         packing, S_q, sigma, state, wave
 //   --kind forces       states and labels of the smooth states at the lowest stress (Fig. 9)
 //   --kind run          the order study.sh runs them in: each preparation (step=prepare) followed by
@@ -620,8 +630,8 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
     std::size_t number = 0;
     for (const auto &p : all) {
       if (p.sigma != short_number(s.stresses.front())) continue;
-      std::printf("step=prepare packing=%s S_q=%s folder=%s\n", p.packing.c_str(), p.S_q.c_str(),
-                  shell_quote(p.folder).c_str());
+      std::printf("step=prepare packing=%s S_q=%s folder=%s start=%s\n", p.packing.c_str(),
+                  p.S_q.c_str(), shell_quote(p.folder).c_str(), shell_quote(p.start).c_str());
       for (const auto &j : all)
         if (j.packing == p.packing && j.S_q == p.S_q)
           std::printf("step=wave number=%zu total=%zu packing=%s S_q=%s sigma=%s state=%s wave=%s\n",
@@ -762,7 +772,7 @@ int main(int argc, char **argv) {
   w->add_option("--A", wo.A, "half the double amplitude [m]");
   w->add_option("--cycles", wo.cycles, "periods under the Hann window");
   w->add_option("--mu", wo.mu, "friction during the wave");
-  w->add_option("--reseat-steps", wo.reseat, "damped steps on the new mesh walls");
+  w->add_option("--reseat-time", wo.reseat, "damped relaxation on the new mesh walls [s] (0: none)");
   w->add_option("--energy-dt", wo.energy_dt, "energy record interval [s] (0: none)");
   w->add_flag("--replace", wo.replace,
               "remove a finished run made from other inputs and make it again");

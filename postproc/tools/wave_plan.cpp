@@ -121,10 +121,19 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
 
   const double dt_crit = csv::Table(critical_path).number(0, "dt_critical");
   const std::string dt_request = w["time_step"].value_or<std::string>("");
-  // auto: a quarter of the critical step of velocity Verlet (README, time step: V_S within 0.06 %
-  // of the 1e-9 s result on the lattice; 0.2 % is reached near dt_crit/2).
-  const double dt =
-      dt_request == "auto" ? three_digits(dt_crit / 4) : std::strtod(dt_request.c_str(), nullptr);
+  // auto: the study's fraction of the critical step of velocity Verlet (wave.critical_fraction,
+  // default 1/4; README, time step: on the lattice V_S is within 0.06 % of the 1e-9 s result at
+  // dt_crit/4 and 0.11 % at dt_crit/2; on random packings dt_crit/2 moves it by 0.03 % at most).
+  double dt = 0;
+  if (dt_request == "auto") {
+    const double fraction = w["critical_fraction"].value_or(0.0);
+    if (!(fraction > 0 && fraction < 1))
+      throw std::runtime_error(inputs_path +
+                               ": wave.critical_fraction must be in (0, 1) with time_step auto");
+    dt = three_digits(dt_crit * fraction);
+  } else {
+    dt = std::strtod(dt_request.c_str(), nullptr);
+  }
   if (!(dt > 0))
     throw std::runtime_error(inputs_path + ": wave.time_step must be auto or a step > 0 s");
   if (dt >= dt_crit)
@@ -180,11 +189,16 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   number("line_y", plan.line_y, "[m]");
   number("line_radius", plan.line_radius, "[m]");
   number("vtk_dt", vtk_dt, "VTK snapshot interval [s] (0: none)");
-  number("reseat_steps", need("reseat_steps"), "damped steps on the new mesh walls");
-  // re-seating: 2e-7 s (the paper-scale states' step), below a third of the critical step for
-  // stiffer ones
-  number("reseat_dt", std::fmin(2e-7, three_digits(dt_crit / 3)),
-         "time step of the re-seating [s]");
+  // Re-seating (random states, saved on primitive walls, start on the wave's mesh walls): viscous
+  // damping of time constant reseat_tau for reseat_time, in steps of at most tau/40 (the explicit
+  // damping term is integrated to about 1 %) and a third of the state's critical step (the first
+  // version took 2e-7 s throughout: 2.5 times more steps at 0.1 MPa).
+  const double reseat_tau = 2e-5, reseat_time = need("reseat_time");
+  const double reseat_dt = three_digits(std::fmin(reseat_tau / 40, dt_crit / 3));
+  number("reseat_tau", reseat_tau, "damping time constant of the re-seating [s]");
+  number("reseat_dt", reseat_dt, "time step of the re-seating [s]");
+  number("reseat_steps", reseat_time > 0 ? std::ceil(reseat_time / reseat_dt - 1e-9) : 0.0,
+         "damped steps on the new mesh walls (reseat_time / reseat_dt)");
   number("energy_dt", need("energy_interval"), "energy record interval [s] (0: none)");
   if (!f) throw std::runtime_error("cannot write " + include_path);
   std::printf("%s-wave, V estimate %s m/s, %s s simulated in steps of %s s\n", direction.c_str(),

@@ -15,3 +15,6 @@ set_tests_properties(study_file.glass_ballotini PROPERTIES LABELS "study_file;wa
 
 add_test(NAME study_file.doubled_shear_modulus COMMAND ${STUDY_TESTS}/doubled_modulus.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/doubled)
 set_tests_properties(study_file.doubled_shear_modulus PROPERTIES LABELS "study_file;wave")
+
+add_test(NAME study_file.shared_start COMMAND ${STUDY_TESTS}/shared_start.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/shared_start)
+set_tests_properties(study_file.shared_start PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)

@@ -13,6 +13,7 @@ namespace study {
 
 struct Job {
   std::string packing, S_q, sigma, state, wave, folder;  // S_q, sigma: short_number text
+  std::string start;  // random paths with samples.shared_start: the state the path starts from
   double S_q_m = 0, sigma_Pa = 0;
 };
 
@@ -31,6 +32,11 @@ inline std::vector<Job> jobs_of(const Study &s, const std::string &out) {
         j.state = p == "fcc" ? j.folder + "/fcc_Sq" + j.S_q + "_sigma" + j.sigma
                              : j.folder + "/" + p + "_sigma" + j.sigma;
         j.wave = out + "/waves/" + p + "_Sq" + j.S_q + "_sigma" + j.sigma;
+        // The shared start: the 1 kPa start of the first roughness' path (RDP: its frictionless
+        // 1 kPa state, RLP: its 1 kPa state), named as scripts/prepare-random.sh names its stages.
+        if (p != "fcc" && s.shared_start && q != s.roughness.front())
+          j.start = out + "/states/" + p + "_Sq" + short_number(s.roughness.front()) + "/" + p +
+                    "_sigma" + (p == "rdp" ? "1e3_frictionless" : "1e3");
         jobs.push_back(j);
       }
   return jobs;

@@ -49,6 +49,12 @@ struct Study {
   std::string pulse = "cosine";
   int cycles = 3;
   AutoOr time_step, vtk_interval;
+  // wave.critical_fraction: the step of time_step = "auto" as a fraction of the state's critical
+  // step, per packing (README, time step: the lattice needs a finer step than random packings).
+  std::map<std::string, double> critical_fraction{{"fcc", 0.25}, {"rdp", 0.25}, {"rlp", 0.25}};
+  // samples.shared_start: the random paths of every roughness start from the 1 kPa start of the
+  // first roughness' path (README, "What is shared between roughnesses").
+  bool shared_start = false;
 
   bool has_packing(const std::string &p) const {
     for (const auto &q : packings)
@@ -92,10 +98,13 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"walls", {"roughness"}},
       {"law", {"delta_1_coefficient", "delta_2_coefficient"}},
       {"friction", {"preparation", "wave"}},
-      {"samples", {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed"}},
+      {"samples",
+       {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed",
+        "shared_start"}},
       {"stress", {"mean"}},
       {"wave",
-       {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval"}},
+       {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
+        "critical_fraction"}},
   };
   return keys;
 }
@@ -162,6 +171,13 @@ class Reader {
     const auto v = n->value_exact<std::string>();
     if (!v) fail(n, key, "must be a string, got " + type_name(*n));
     if (!allowed.count(*v)) fail(n, key, "'" + *v + "' is not one of " + list(allowed));
+    return *v;
+  }
+  bool boolean(const std::string &key, bool fallback) {
+    const toml::node *n = find(key);
+    if (!n) return fallback;
+    const auto v = n->value_exact<bool>();
+    if (!v) fail(n, key, "must be true or false, got " + type_name(*n));
     return *v;
   }
   std::vector<const toml::node *> array(const std::string &key) {
@@ -360,6 +376,23 @@ inline Study read_study(const std::string &path) {
                " s resolves the period 1/f = " + readable(1.0 / s.frequency) +
                " s with fewer than 20 steps: lower wave.time_step or wave.frequency");
   s.vtk_interval = r.auto_or("wave.vtk_interval", 0, 1, "[0, 1] s (0: no snapshots)", false);
+  // A number for every packing, or a table of packings; below 1 (velocity Verlet is unstable at the
+  // critical step), at most 0.9 (the critical step is that of the stiffest contact, estimated).
+  if (const toml::node *n = r.find("wave.critical_fraction")) {
+    const std::string key = "wave.critical_fraction", range = "[0.01, 0.9] (of the critical step)";
+    if (const toml::table *t = n->as_table()) {
+      for (const auto &[name, value] : *t) {
+        const std::string p(name.str());
+        if (!s.critical_fraction.count(p))
+          r.fail(&value, key, "'" + p + "' is not a packing (\"fcc\", \"rdp\" or \"rlp\")");
+        s.critical_fraction[p] = r.in_range(value, key, r.as_number(value, key), 0.01, 0.9, range);
+      }
+    } else {
+      const double v = r.in_range(*n, key, r.as_number(*n, key), 0.01, 0.9, range);
+      for (auto &entry : s.critical_fraction) entry.second = v;
+    }
+  }
+  s.shared_start = r.boolean("samples.shared_start", false);
   return s;
 }
 

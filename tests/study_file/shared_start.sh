@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# shared_start.sh BUILD WORK: samples.shared_start = true (README, "Shared start"). A 500-sphere RDP study
+# with S_q 0 and 1 um at 0.1 MPa: the rough path makes no cloud of its own but starts from the smooth
+# path's frictionless 1 kPa state (its first manifest names that state's digest), keeps that fabric (e
+# moves by no more than the compression its softer law needs at 1 kPa, below 0.5 %: an overlap of about
+# delta_1 = 1.2 um more per contact, delta/D = 4.6e-4, a volumetric strain of 1.4e-3 and (1 + e)/e times
+# that in e, 0.4 %; measured on 2,000 spheres: -0.1 %), the report says what is shared, and a rerun keeps
+# everything.
+set -euo pipefail
+build=$1; work=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+source "$root/scripts/lib.sh"
+export LIGGGHTS_ROUGH_BUILD=$build
+rm -rf "$work"; mkdir -p "$work"; cd "$work"
+sed 's/^random_seed = .*/&\nshared_start = true/' "$root/studies/paper.toml" > shared.toml
+grep -q '^shared_start = true' shared.toml
+run() { bash "$root/scripts/study.sh" shared.toml --out st --packings rdp --S_q '0 1e-6' --sigma 1e5 --n 500 --vtk-dt 0; }
+run > first.txt
+smooth=st/states/rdp_Sq0/rdp_sigma1e3_frictionless
+rough=st/states/rdp_Sq1e-6
+checks=0; ok() { checks=$((checks + 1)); echo "ok: $*"; }
+
+"$build/study-plan" jobs st/study.toml --out st --kind run | grep "step=prepare packing=rdp S_q=1e-6" | grep -q "start='$smooth'" &&
+  ok "the planner starts the rough path from $smooth"
+[ ! -e "$rough/rdp_sigma1e3_frictionless.manifest.toml" ] && [ -f "$rough/rdp_sigma1e3.manifest.toml" ] &&
+  ok "the rough path has no frictionless cloud of its own"
+digest=$(grep '^atoms_digest' "$smooth.manifest.toml" | cut -d"'" -f2)
+grep -q "^previous_state = '$digest'" "$rough/rdp_sigma1e3.manifest.toml" &&
+  ok "its 1 kPa state names the shared state's digest ($digest)"
+e_shared=$(csv_value "$smooth.summary.csv" void_ratio); e_rough=$(csv_value "$rough/rdp_sigma1e3.summary.csv" void_ratio)
+awk -v a="$e_shared" -v b="$e_rough" 'BEGIN { d = b / a - 1; printf "e %.4f (shared start) -> %.4f (S_q = 1 um at 1 kPa): %.3f %%\n", a, b, 100 * d; exit !(d < 0.005 && d > -0.005) }' &&
+  ok "the fabric is kept"
+grep -q "^Shared between roughnesses (samples.shared_start)" st/report.md && ok "the report says what is shared"
+[ -f st/waves/rdp_Sq1e-6_sigma1e5.velocity.csv ] && ok "the rough state's wave ran"
+run > second.txt
+! grep -q "^  \[.*\] rdp sigma'\|^  wave " second.txt && [ "$(grep -c "kept" second.txt)" -ge 6 ] && ok "a rerun keeps every state and wave"
+echo "$checks checks passed"
+[ "$checks" -eq 7 ]
