@@ -66,10 +66,18 @@ target_link_libraries(critical-timestep PRIVATE liggghts_rough_lib Eigen3::Eigen
 target_compile_options(critical-timestep PRIVATE -Wall -Wextra)
 
 # The ParaView index of the snapshots, checked with VTK's own XML reader.
-find_package(VTK REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
+find_package(VTK REQUIRED COMPONENTS IOXML IOXMLParser IOImage CommonCore CommonDataModel)
 add_executable(vtk-series postproc/tools/vtk_series.cpp)
 target_link_libraries(vtk-series PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
 target_compile_options(vtk-series PRIVATE -Wall -Wextra)
+# The ParaView state of a wave run (scripts/paraview.sh): reads the run's .pvd and first snapshot.
+add_executable(paraview-state postproc/tools/paraview_state.cpp)
+target_link_libraries(paraview-state PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
+target_compile_options(paraview-state PRIVATE -Wall -Wextra)
+# Whether a rendered picture shows a coloured sample (tests of the ParaView view and the report's).
+add_executable(image-check postproc/tools/image_check.cpp)
+target_link_libraries(image-check PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
+target_compile_options(image-check PRIVATE -Wall -Wextra)
 
 # The paper's material as a LIGGGHTS include for the decks that tests run by hand (contact decks):
 # written from studies/paper.toml by the planner, so no deck carries a material number.

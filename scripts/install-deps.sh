@@ -15,6 +15,7 @@ packages=(
   libtomlplusplus-dev               # study files and manifests (TOML)
   libcli11-dev                      # the tools' command lines
   bsdextrautils                     # `column` for the benchmarks' tables (bench/; priority optional in Debian 12)
+  paraview xvfb xauth               # scripts/paraview.sh; its screenshots (tests) run ParaView under Xvfb
 )
 
 missing=()

@@ -119,6 +119,7 @@ set(RLP_DIR ${WORK}/preparation.rlp_small)
 add_subdirectory(preparation)
 add_subdirectory(wave)
 add_subdirectory(study_file)
+add_subdirectory(view)
 
 add_subdirectory(stability)
 add_subdirectory(fuzz)

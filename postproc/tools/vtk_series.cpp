@@ -17,32 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "common/strict.h"
 #include "common/tool.h"
+#include "vtk/snapshots.h"
 #include "wave/run_files.h"
 
 namespace {
-
-// VTK's XML reader trusts the piece sizes of the header (a negative NumberOfPoints crashes it): they are
-// checked here first, from the file's text header.
-void check_piece_sizes(const std::string &path) {
-  std::ifstream f(path, std::ios::binary);
-  std::string head(65536, '\0');
-  f.read(&head[0], static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(f.gcount()));
-  bool found = false;
-  for (const char *key : {"NumberOfPoints=\"", "NumberOfCells=\""}) {
-    for (std::size_t at = head.find(key); at != std::string::npos; at = head.find(key, at + 1)) {
-      const std::size_t start = at + std::strlen(key), end = head.find('"', start);
-      long n = -1;
-      if (end == std::string::npos || !strict::parse_long(head.substr(start, end - start), n) || n < 0 || n > 1000000000L)
-        throw std::runtime_error(path + ": " + std::string(key, std::strlen(key) - 2) + " '" + head.substr(start, end == std::string::npos ? 20 : end - start) +
-                                 "' is not a count in [0, 1e9]: not a snapshot of a run");
-      found = true;
-    }
-  }
-  if (!found) throw std::runtime_error(path + ": no NumberOfPoints in its header: not a VTK unstructured grid (truncated?)");
-}
 
 struct Options {
   std::string run, out;
@@ -82,7 +61,7 @@ int run(const Options &o) {
   for (const auto &f : files) {
     auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
     const std::string path = (dir / f.second).string();
-    check_piece_sizes(path);
+    snapshots::check_piece_sizes(path);
     reader->SetFileName(path.c_str());
     reader->Update();
     vtkUnstructuredGrid *grid = reader->GetOutput();
