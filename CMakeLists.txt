@@ -66,7 +66,8 @@ target_link_libraries(critical-timestep PRIVATE liggghts_rough_lib Eigen3::Eigen
 target_compile_options(critical-timestep PRIVATE -Wall -Wextra)
 
 # The ParaView index of the snapshots, checked with VTK's own XML reader.
-find_package(VTK REQUIRED COMPONENTS IOXML IOXMLParser IOImage CommonCore CommonDataModel)
+find_package(VTK REQUIRED COMPONENTS IOXML IOXMLParser IOImage CommonCore CommonDataModel
+  CommonColor FiltersSources RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
 add_executable(vtk-series postproc/tools/vtk_series.cpp)
 target_link_libraries(vtk-series PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
 target_compile_options(vtk-series PRIVATE -Wall -Wextra)
@@ -74,6 +75,11 @@ target_compile_options(vtk-series PRIVATE -Wall -Wextra)
 add_executable(paraview-state postproc/tools/paraview_state.cpp)
 target_link_libraries(paraview-state PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
 target_compile_options(paraview-state PRIVATE -Wall -Wextra)
+# The wavefront in the report without ParaView: snapshots rendered by VTK (OpenGL on an X display).
+add_executable(wave-snapshots postproc/tools/wave_snapshots.cpp)
+target_link_libraries(wave-snapshots PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
+target_compile_options(wave-snapshots PRIVATE -Wall -Wextra)
+vtk_module_autoinit(TARGETS wave-snapshots MODULES ${VTK_LIBRARIES})
 # Whether a rendered picture shows a coloured sample (tests of the ParaView view and the report's).
 add_executable(image-check postproc/tools/image_check.cpp)
 target_link_libraries(image-check PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})

@@ -39,3 +39,11 @@ velocity_of() {
   awk -F, -v m="$2" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     $c["method"] == m && $c["status"] == "ok" { print $c["V_m_per_s"] }' "$1.velocity.csv"
 }
+
+# with_display COMMAND...: COMMAND with an X display for OpenGL rendering: the user's (DISPLAY), else a
+# virtual one (xvfb-run, Debian's xvfb).
+with_display() {
+  if [ -n "${DISPLAY:-}" ]; then "$@"; return; fi
+  command -v xvfb-run > /dev/null || die "no display and no xvfb-run to render $*: bash scripts/install-deps.sh installs xvfb"
+  xvfb-run -a -s "-screen 0 1920x1080x24" "$@"
+}

@@ -62,6 +62,9 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
     echo
     echo "![stresses](waves/$w.signals.png) ![line](waves/$w.line.png) ![spectrum](waves/$w.spectrum.png)"
     echo
-    if [ -f "$wave.pvd" ]; then echo "ParaView: open waves/$w.pvd (wave time in seconds)."; echo; fi
+    echo "![space-time](waves/$w.spacetime.png)"
+    echo
+    if [ -f "$wave.snapshots.png" ]; then echo "![wavefront](waves/$w.snapshots.png)"; echo; fi
+    if [ -f "$wave.pvd" ]; then echo "ParaView: \`scripts/paraview.sh waves/$w\` (from this folder) opens it with the wavefront in view."; echo; fi
   done 3< <("$BUILD/study-plan" jobs "$effective" --out "$dir" --kind wave)
 } > "$dir/report.md"

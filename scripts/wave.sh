@@ -57,4 +57,6 @@ compgen -G "${out}_*.vtu" > /dev/null && "$BUILD/vtk-series" --run "$out" > /dev
 # a method without an answer (exit 3) is recorded in the CSV files, not a failure of the run
 "$BUILD/wave-velocity" --run "$out" || [ $? -eq 3 ]
 "$BUILD/wave-spectrum" --run "$out" || [ $? -eq 3 ]
+# the wavefront for the report, rendered by VTK (on a virtual display when there is none)
+if [ -f "$out.pvd" ]; then with_display "$BUILD/wave-snapshots" --run "$out" > /dev/null || die "wave-snapshots failed on $out"; fi
 "$BUILD/study-plan" finish --result "$out"

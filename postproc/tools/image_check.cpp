@@ -25,13 +25,14 @@ namespace {
 struct Options {
   std::string png, rest;
   double min_sample = 0.01, min_coloured = 0.01;
+  int skip_top = 0;  // rows of a legend strip left out
 };
 
 struct Fractions {
   double sample = 0, coloured = 0;  // of the picture; of the sample
 };
 
-Fractions measure(const std::string &png) {
+Fractions measure(const std::string &png, int skip_top) {
   if (!std::filesystem::exists(png)) throw std::runtime_error(png + ": no such picture");
   vtkObject::GlobalWarningDisplayOff();
   auto reader = vtkSmartPointer<vtkPNGReader>::New();
@@ -45,7 +46,10 @@ Fractions measure(const std::string &png) {
   if (dims[0] < 2 || dims[1] < 2 || channels < 3 || image->GetScalarType() != VTK_UNSIGNED_CHAR)
     throw std::runtime_error(png + ": not an 8-bit RGB picture of at least 2 x 2 pixels");
   const auto *p = static_cast<const unsigned char *>(image->GetScalarPointer());
-  const long n = static_cast<long>(dims[0]) * dims[1];
+  if (skip_top < 0 || skip_top >= dims[1] - 1)
+    throw tool::UsageError("--skip-top " + std::to_string(skip_top) + " leaves no rows of " + png);
+  // VTK's image rows run bottom to top: the top rows are the last ones
+  const long n = static_cast<long>(dims[0]) * (dims[1] - skip_top);
   std::map<long, long> count;
   for (long k = 0; k < n; ++k)
     ++count[(long(p[k * channels]) << 16) | (long(p[k * channels + 1]) << 8) | p[k * channels + 2]];
@@ -71,8 +75,8 @@ Fractions measure(const std::string &png) {
 }
 
 int run(const Options &o) {
-  const Fractions f = measure(o.png);
-  const double base = o.rest.empty() ? 0.0 : measure(o.rest).coloured;
+  const Fractions f = measure(o.png, o.skip_top);
+  const double base = o.rest.empty() ? 0.0 : measure(o.rest, o.skip_top).coloured;
   if (f.sample < o.min_sample) {
     std::printf("image-check: %s is blank: the sample covers %.3g %% (at least %.3g %% expected)\n",
                 o.png.c_str(), 100 * f.sample, 100 * o.min_sample);
@@ -102,5 +106,6 @@ int main(int argc, char **argv) {
   app.add_option("--min-coloured", o.min_coloured,
                  "least fraction of the sample that is coloured (beyond the --rest picture's)");
   app.add_option("--rest", o.rest, "the same view with the sample at rest (legend colours only)");
+  app.add_option("--skip-top", o.skip_top, "rows at the top left out (a legend strip) [pixels]");
   return tool::run(app, argc, argv, [&] { return run(o); });
 }

@@ -13,11 +13,10 @@
 #include <fstream>
 #include <string>
 
-#include "common/csv_reader.h"
 #include "common/tool.h"
 #include "vtk/pvsm.h"
 #include "vtk/snapshots.h"
-#include "wave/pulse.h"
+#include "vtk/wave_view.h"
 #include "wave/run_files.h"
 
 namespace {
@@ -28,31 +27,6 @@ struct Options {
   int width = 1600, height = 400;
 };
 
-// The largest |X(t)| of the transmitter's pulse (2A for the paper's cosine pulse).
-double pulse_peak(const wave::RunInfo &r) {
-  wave::Pulse p;
-  p.shape = r.pulse;
-  p.f = r.f;
-  p.A = r.A;
-  p.check();
-  double peak = 0;
-  for (int k = 0; k <= 4000; ++k) peak = std::fmax(peak, std::fabs(p.X(p.duration() * k / 4000)));
-  return peak;
-}
-
-// The time shown: the pulse's peak (at T_pulse / 2) halfway between the walls.
-double halfway_time(const wave::RunInfo &r, const std::vector<snapshots::Entry> &series) {
-  const std::string velocity = r.prefix + ".velocity.csv";
-  if (std::filesystem::exists(velocity)) {
-    const csv::Table t(velocity);
-    for (const char *method : {"dl-dt", "p-p"})
-      for (std::size_t row = 0; row < t.rows(); ++row)
-        if (t.text(row, "method") == method && t.text(row, "status") == "ok")
-          return 0.5 * r.T_pulse + 0.5 * r.length() / t.number(row, "V_m_per_s");
-  }
-  return 0.5 * (series.front().t + series.back().t);
-}
-
 int run(const Options &o) {
   const wave::RunInfo r = wave::read_info(o.run);
   const std::string pvd = o.run + ".pvd", out = o.out.empty() ? o.run + ".pvsm" : o.out;
@@ -62,24 +36,12 @@ int run(const Options &o) {
     throw std::runtime_error(series.front().path + ": no point array 'radius' (the spheres' size)");
   if (o.width < 100 || o.height < 100) throw tool::UsageError("--width and --height must be >= 100");
 
-  double t = o.time >= 0 ? o.time : halfway_time(r, series);
-  std::size_t nearest = 0;  // the snapshot shown (ParaView snaps to the collection's times)
-  for (std::size_t k = 1; k < series.size(); ++k)
-    if (std::fabs(series[k].t - t) < std::fabs(series[nearest].t - t)) nearest = k;
-  t = series[nearest].t;
-
-  const double *b = first.bounds;
-  double r_max = 0;
-  for (double x : first.radius) r_max = std::fmax(r_max, x);
-  const double centre[3] = {0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5])};
-  const double across = b[1] - b[0] + 2 * r_max, along = b[5] - b[4] + 2 * r_max;
-  // parallel scale: half the view's height in m. The sample's length fills the width (5 % margin)
-  // or its width (x) the lower 65 % of the height, whichever binds; the legend takes the top.
-  const double scale = std::fmax(1.05 * 0.5 * along * o.height / o.width, across / (2 * 0.65));
-  const double up_shift = 0.15 * 2 * scale;  // the view's centre above the sample's
-  const double distance = 2 * along;
+  const std::size_t shown =  // ParaView snaps to the collection's times
+      wave_view::nearest(series, o.time >= 0 ? o.time : wave_view::moment(r, series, 0.5));
+  const double t = series[shown].t;
+  const wave_view::Camera cam = wave_view::across_sample(first, o.width, o.height, 0.65);
   const int component = r.direction == "x" ? 0 : 2;
-  const double peak = pulse_peak(r);
+  const double peak = wave_view::pulse_peak(r);
 
   pvsm::State s;
   const int reader = 100, display = 200, lut = 300, scale_function = 310, bar = 320, view = 400,
@@ -123,12 +85,12 @@ int run(const Options &o) {
   s.add(pvsm::Proxy("views", "RenderView", view, 21, "RenderView1"), "views")
       .proxies("Representations", {display, bar})
       .numbers("ViewSize", {double(o.width), double(o.height)})
-      .numbers("CameraPosition", {centre[0] + up_shift, centre[1] + distance, centre[2]})
-      .numbers("CameraFocalPoint", {centre[0] + up_shift, centre[1], centre[2]})
-      .numbers("CameraViewUp", {1, 0, 0})
-      .numbers("CenterOfRotation", {centre[0], centre[1], centre[2]})
+      .numbers("CameraPosition", {cam.position[0], cam.position[1], cam.position[2]})
+      .numbers("CameraFocalPoint", {cam.focal[0], cam.focal[1], cam.focal[2]})
+      .numbers("CameraViewUp", {cam.up[0], cam.up[1], cam.up[2]})
+      .numbers("CenterOfRotation", {cam.focal[0], cam.focal[1], cam.focal[2]})
       .numbers("CameraParallelProjection", {1})
-      .numbers("CameraParallelScale", {scale})
+      .numbers("CameraParallelScale", {cam.scale})
       .numbers("ViewTime", {t});
   s.add(pvsm::Proxy("misc", "TimeKeeper", keeper, 16, "TimeKeeper1"), "timekeeper")
       .numbers("Time", {t})
@@ -165,7 +127,7 @@ int run(const Options &o) {
   if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + out);
   std::printf("paraview-state: %s: %zu spheres, %zu snapshots, shown at t = %.6g s (snapshot %zu), "
               "u_%s in [-%.3g, %.3g] m\n",
-              out.c_str(), first.id.size(), series.size(), t, nearest + 1,
+              out.c_str(), first.id.size(), series.size(), t, shown + 1,
               component == 0 ? "x" : "z", peak, peak);
   return 0;
 }

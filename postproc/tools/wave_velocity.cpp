@@ -4,7 +4,7 @@
 //   dl-dt  slope of the displacement maxima of the spheres on the line (10 % - 90 % of the sample)
 //   xcorr  lag of the largest transmitter-receiver stress cross-correlation
 // Writes PREFIX.velocity.csv, PREFIX.signals.csv/.png (Fig. 6), PREFIX.arrivals.csv,
-// PREFIX.line.png (Fig. 5). A method that cannot give an answer says why and the tool exits with 3.
+// PREFIX.line.png (Fig. 5), PREFIX.spacetime.csv/.png (the wavefront along the line). A method that cannot give an answer says why and the tool exits with 3.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -103,6 +103,48 @@ void write_line(const std::string &out, const wave::LineTraces &L,
       900, 800);
 }
 
+// Space-time picture (the wavefront without ParaView): the displacement of each sphere of the line
+// against time and its height, on the diverging map of the 3-D views (range +- the pulse's largest
+// |X|). At most 600 moments per sphere (the records are every step).
+void write_spacetime(const std::string &out, const wave::LineTraces &L, const wave::RunInfo &r,
+                     bool plots) {
+  FILE *g = std::fopen((out + ".spacetime.csv").c_str(), "w");
+  if (!g) throw std::runtime_error("cannot write " + out + ".spacetime.csv");
+  std::vector<std::size_t> order(L.id.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return L.z[a] < L.z[b]; });
+  const std::size_t every = std::max<std::size_t>(1, (L.t.size() + 599) / 600);
+  std::fprintf(g, "# t_ms,z_mm,u_nm (one block per sphere of the line, by height)\n");
+  for (std::size_t k : order) {
+    for (std::size_t i = 0; i < L.t.size(); i += every)
+      std::fprintf(g, "%.6g,%.6g,%.6g\n", 1e3 * L.t[i], 1e3 * (L.z[k] - r.z_bottom), 1e9 * L.u[k][i]);
+    std::fprintf(g, "\n");
+  }
+  std::fclose(g);
+  if (!plots || order.size() < 2) return;
+  // line width: the median height step between the line's spheres, in pixels of the plot (about
+  // 700 of 800 for the sample's length)
+  std::vector<double> steps;
+  for (std::size_t j = 1; j < order.size(); ++j) steps.push_back(L.z[order[j]] - L.z[order[j - 1]]);
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  const double width = std::clamp(steps[steps.size() / 2] / r.length() * 700 / 1.3, 1.0, 30.0);
+  const double peak = 1e9 * wave::pulse_of(r).peak();
+  char settings[512];
+  std::snprintf(settings, sizeof settings,
+                "set palette defined (-1 '#3b4cc0', 0 '#dddddd', 1 '#b40426')\nset cbrange [%g:%g]\n"
+                "set yrange [0:%g]\n",
+                -peak, peak, 1e3 * r.length());
+  plot::png(out + ".spacetime.png",
+            std::string(settings) +
+                "set xlabel 't [ms]'\nset ylabel 'distance from the transmitter z [mm]'\n"
+                "set cblabel 'displacement u_" + (r.shear() ? "x" : "z") +
+                " [nm]'\nset title 'Space-time: the wavefront along the line of spheres'\n"
+                "plot " + plot::quoted(out + ".spacetime.csv") + " using 1:2:3 with lines lw " +
+                std::to_string(width) + " palette notitle",
+            900, 800);
+}
+
 int run(const Options &o) {
   const std::string prefix = o.run;
   const std::string out = o.out.empty() ? o.run : o.out;
@@ -115,6 +157,7 @@ int run(const Options &o) {
   const wave::Velocity dl = wave::line_slope(r, L, arrivals, pp.ok ? pp.V : 0.0);
   write_signals(out, w, plots);
   write_line(out, L, arrivals, dl, r, plots);
+  write_spacetime(out, L, r, plots);
 
   FILE *f = std::fopen((out + ".velocity.csv").c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + out + ".velocity.csv");

@@ -6,7 +6,8 @@
 # picture (not blank) and, at the halfway moment, at least 1 % more of it coloured than at rest (measured:
 # 10.4 % against 6.6 % on the paper's 200-layer FCC: the pulse spans about 20 of its 200 layers). Also: a run
 # without snapshots, a state the user saved under the run's name, a missing array and a cut .pvd are refused
-# by name.
+# by name. The report's snapshots of the S-wave (wave-snapshots, VTK rendering under Xvfb) show the wavefront
+# coloured below their legend strip (at least 5 % of the sample; measured: 24.8 % on these four moments).
 set -euo pipefail
 build=$1; work=$2; pwave=$3
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -23,6 +24,9 @@ for run in s p; do
   "$build/image-check" --png "$run.rest.png" > /dev/null && ok "$run: the sample at rest is on screen"
   "$build/image-check" --png "$run.png" --rest "$run.rest.png" && ok "$run: the wavefront is coloured"
 done
+# the report's pictures of the same run, made by wave.sh without ParaView (VTK's own rendering, gnuplot)
+"$build/image-check" --png s.snapshots.png --skip-top 70 --min-coloured 0.05 && ok "the report's snapshots show the coloured wavefront"
+"$build/image-check" --png s.spacetime.png > /dev/null && ok "the space-time picture is drawn"
 grep -q 'value="c_disp\[1-3\]"' s.pvsm && grep -q '"VectorComponent".*value="0"' s.pvsm && grep -q '"VectorComponent".*value="2"' p.pvsm &&
   ok "S-wave coloured by u_x, P-wave by u_z"
 
@@ -37,4 +41,4 @@ head -c 300 s.pvd > cut.pvd; cp s.wave.txt cut.wave.txt
 "$expect" "cut.pvd: not valid XML" "$build/paraview-state" --run cut --out x.pvsm
 ok "bad inputs named"
 echo "$checks checks passed"
-[ "$checks" -eq 7 ]
+[ "$checks" -eq 9 ]

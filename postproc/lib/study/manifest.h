@@ -196,7 +196,7 @@ inline const std::set<std::string> &result_suffixes() {
       "inputs.liggghts", "inputs.toml", "inputs.toml.part", "manifest.toml", "manifest.toml.part",
       // waves (decks/wave.liggghts, wave-plan, the postprocessors)
       "wave.txt", "line.dump", "plan.liggghts", "critical.csv", "unstable.txt", "wall_bottom.stl",
-      "wall_top.stl", "pvd", "pvsm", "velocity.csv", "arrivals.csv", "signals.csv", "signals.png",
+      "wall_top.stl", "pvd", "pvsm", "snapshots.png", "spacetime.csv", "spacetime.png", "velocity.csv", "arrivals.csv", "signals.csv", "signals.png",
       "line.png", "line_traces.csv", "cutoff.csv", "spectrum.csv", "spectrum.png", "energy.csv",
       "energy.png", "energy.txt", "energy_atoms.dump", "energy_pairs.dump", "energy_walls.dump"};
   return s;

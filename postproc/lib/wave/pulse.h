@@ -26,6 +26,12 @@ struct Pulse {
     }
     return A * (1.0 - std::cos(2 * M_PI * f * t));
   }
+  // the largest |X(t)| (2A for the cosine pulse): the colour range of the wave's pictures
+  double peak() const {
+    double m = 0;
+    for (int k = 0; k <= 4000; ++k) m = std::fmax(m, std::fabs(X(duration() * k / 4000)));
+    return m;
+  }
   void check() const {
     if (shape != "cosine" && shape != "hann")
       throw std::invalid_argument("pulse: unknown shape '" + shape + "' (cosine or hann)");

@@ -17,6 +17,7 @@
 #include "common/dump_reader.h"
 #include "common/keyvalue.h"
 #include "common/table_reader.h"
+#include "wave/pulse.h"
 #include "wave/series.h"
 
 namespace wave {
@@ -37,6 +38,17 @@ struct RunInfo {
   double length() const { return z_top - z_bottom; }  // transmitter-to-receiver wall distance
   bool shear() const { return direction == "x"; }
 };
+
+// The transmitter's pulse of a run (a Hann pulse's periods from its duration).
+inline Pulse pulse_of(const RunInfo &r) {
+  Pulse p;
+  p.shape = r.pulse;
+  p.f = r.f;
+  p.A = r.A;
+  if (p.shape == "hann") p.cycles = static_cast<int>(std::lround(r.T_pulse * r.f));
+  p.check();
+  return p;
+}
 
 inline RunInfo read_info(const std::string &prefix) {
   const keyvalue::File f(prefix + ".wave.txt");
