@@ -48,7 +48,7 @@ target_compile_definitions(liggghts_rough_lib INTERFACE
 
 # One executable per postproc/tools/<name>.cpp, named after it (underscores as dashes). Figures: gnuplot
 # at run time (PNG), never through a shell.
-foreach(tool rough-law compare-dumps packing-state wave-velocity wave-spectrum lattice-chain wave-plan
+foreach(tool rough-law compare-dumps packing-state wave-spectrum lattice-chain wave-plan
              force-distribution g0-table wave-signal-difference wave-energy study-plan velocity-compare state-table
              paper-figures study-conclusions run-times)
   string(REPLACE "-" "_" source ${tool})
@@ -71,6 +71,10 @@ find_package(VTK REQUIRED COMPONENTS IOXML IOXMLParser IOImage CommonCore Common
 add_executable(vtk-series postproc/tools/vtk_series.cpp)
 target_link_libraries(vtk-series PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
 target_compile_options(vtk-series PRIVATE -Wall -Wextra)
+# wave-velocity reads VTK series too (--series: V,dL/dt from the snapshots of any LIGGGHTS run).
+add_executable(wave-velocity postproc/tools/wave_velocity.cpp)
+target_link_libraries(wave-velocity PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
+target_compile_options(wave-velocity PRIVATE -Wall -Wextra)
 # The ParaView state of a wave run (scripts/paraview.sh): reads the run's .pvd and first snapshot.
 add_executable(paraview-state postproc/tools/paraview_state.cpp)
 target_link_libraries(paraview-state PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})

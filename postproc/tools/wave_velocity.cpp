@@ -6,12 +6,15 @@
 // Writes PREFIX.velocity.csv, PREFIX.signals.csv/.png (Fig. 6), PREFIX.arrivals.csv,
 // PREFIX.line.png (Fig. 5), PREFIX.spacetime.csv/.png (the wavefront along the line). A method that cannot give an answer says why and the tool exits with 3.
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "common/tool.h"
 #include "common/plot.h"
+#include "vtk/series_traces.h"
 #include "wave/picking.h"
 #include "wave/run_files.h"
 
@@ -25,7 +28,8 @@ std::string csv_cell(std::string text) {
 }
 
 struct Options {
-  std::string run, out;
+  std::string run, out, series, direction = "x", displacement = "c_disp[1-3]", id = "id";
+  double f = 0, step_time = 0;
   bool no_plot = false;
 };
 
@@ -192,6 +196,72 @@ int run(const Options &o) {
   return all ? 0 : 3;
 }
 
+// --series: V,dL/dt from the snapshots of any run (docs/series_velocity.md): every sphere between 10 %
+// and 90 % of the sample's height is picked like the spheres of the line, its arrival refined between
+// snapshots, and the slope fitted. The snapshot interval bounds the result: no pick is off by more than
+// half an interval, so V is within interval / T_span of the fit to exact arrivals (T_span: the picked
+// spheres' spread of arrival times); the expected error, with errors spread evenly, is far smaller.
+int run_series(const Options &o) {
+  const bool pvd = o.series.size() > 4 && o.series.compare(o.series.size() - 4, 4, ".pvd") == 0;
+  const std::string base = pvd ? o.series.substr(0, o.series.size() - 4) : "";
+  wave::RunInfo r;
+  if (pvd && o.f == 0 && std::filesystem::exists(base + ".wave.txt")) {
+    r = wave::read_info(base);  // a run of this project: its pulse and walls
+  } else {
+    if (!(o.f > 0)) throw tool::UsageError("--series of another run needs --f, the pulse's frequency [Hz]");
+    if (o.direction != "x" && o.direction != "z") throw tool::UsageError("--direction must be x or z");
+    r.direction = o.direction;
+    r.f = o.f;
+    r.T_pulse = 1 / o.f;
+  }
+  const auto entries = pvd ? snapshots::read_pvd(o.series)
+                           : series_traces::read_pattern(o.series, o.step_time);
+  const std::string displacement = o.displacement == "positions" ? "" : o.displacement;
+  series_traces::Traces T =
+      series_traces::read(entries, o.id, displacement, r.shear() ? 0 : 2);
+  if (!pvd || r.z_top == 0) {  // the walls from the spheres: a radius beyond the outermost centres
+    r.z_bottom = T.z_min - T.radius;
+    r.z_top = T.z_max + T.radius;
+  }
+  // a sphere that moves by more than its radius is not in a small-strain wave (from positions: it
+  // crossed a periodic boundary); it is left out and counted
+  const double limit = T.radius > 0 ? T.radius : 1e-3 * (T.z_max - T.z_min);
+  wave::LineTraces L;
+  L.t = T.line.t;
+  std::size_t left_out = 0;
+  for (std::size_t k = 0; k < T.line.id.size(); ++k) {
+    double largest = 0;
+    for (double u : T.line.u[k]) largest = std::fmax(largest, std::fabs(u));
+    if (largest > limit) { ++left_out; continue; }
+    L.id.push_back(T.line.id[k]);
+    L.z.push_back(T.line.z[k]);
+    L.u.push_back(T.line.u[k]);
+  }
+  std::vector<wave::Arrival> arrivals;
+  const wave::Velocity v = wave::line_slope(r, L, arrivals, 0.0, 0);
+  double t_lo = HUGE_VAL, t_hi = -HUGE_VAL;
+  for (const auto &a : arrivals) { t_lo = std::fmin(t_lo, a.t); t_hi = std::fmax(t_hi, a.t); }
+  const double bound = arrivals.size() >= 2 && t_hi > t_lo ? T.interval / (t_hi - t_lo) : HUGE_VAL;
+  const std::string out = !o.out.empty() ? o.out : pvd ? base : "series";
+  FILE *f = std::fopen((out + ".series_velocity.csv").c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + out + ".series_velocity.csv");
+  std::fprintf(f, "method,V_m_per_s,spheres,snapshots,interval_s,relative_bound,status,detail\n");
+  const char *name = r.shear() ? "V_S" : "V_P";
+  if (v.ok) {
+    std::fprintf(f, "dl-dt-series,%.9g,%d,%zu,%.9g,%.6g,ok,%s\n", v.V, v.points, L.t.size(),
+                 T.interval, bound, csv_cell(v.detail).c_str());
+    std::printf("%s dl-dt (series) %10.4f m/s  (%d spheres of %zu, %zu snapshots every %.4g s: "
+                "within %.3g %% of exact arrivals; %zu spheres left out)\n",
+                name, v.V, v.points, T.line.id.size(), L.t.size(), T.interval, 100 * bound, left_out);
+  } else {
+    std::fprintf(f, "dl-dt-series,,%d,%zu,%.9g,,no answer,%s\n", v.points, L.t.size(), T.interval,
+                 csv_cell(v.why).c_str());
+    std::printf("%s dl-dt (series) no answer: %s\n", name, v.why.c_str());
+  }
+  std::fclose(f);
+  return v.ok ? 0 : 3;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -202,8 +272,21 @@ int main(int argc, char **argv) {
       "has no answer"};
   app.name("wave-velocity");
   Options o;
-  app.add_option("--run", o.run, "prefix of the wave run")->required();
-  app.add_option("--out", o.out, "output prefix (default: the run's)");
+  auto *run_option = app.add_option("--run", o.run, "prefix of the wave run");
+  auto *series_option = app.add_option(
+      "--series", o.series,
+      "V,dL/dt from a VTK series instead: a .pvd, or NAME_*.vtu of any LIGGGHTS run (dump custom/vtk)");
+  run_option->excludes(series_option);
+  app.add_option("--out", o.out, "output prefix (default: the run's, the .pvd's or 'series')");
+  app.add_option("--f", o.f, "--series of another run: the pulse's frequency [Hz]");
+  app.add_option("--direction", o.direction, "--series of another run: x (S-wave) or z (P-wave)");
+  app.add_option("--step-time", o.step_time, "--series NAME_*.vtu: the run's time step [s]");
+  app.add_option("--displacement", o.displacement,
+                 "--series: the displacement array (3 components), or 'positions'");
+  app.add_option("--id", o.id, "--series: the sphere id array");
   app.add_flag("--no-plot", o.no_plot, "no PNG figures");
-  return tool::run(app, argc, argv, [&] { return run(o); });
+  return tool::run(app, argc, argv, [&] {
+    if (o.series.empty() && o.run.empty()) throw tool::UsageError("--run or --series is required");
+    return o.series.empty() ? run(o) : run_series(o);
+  });
 }

@@ -107,6 +107,7 @@ struct Snapshot {
   std::vector<std::array<double, 3>> vector;  // the requested vector array, if any
   std::vector<double> radius;                 // if the file has one
   double bounds[6] = {0, 0, 0, 0, 0, 0};      // of the sphere centres
+  double position_epsilon = 0;  // relative resolution of the stored positions (Float32: 6e-8)
 };
 
 // The point array `name` of a grid with `components` components, or an error naming the file and
@@ -167,6 +168,7 @@ inline Snapshot read_vtu(const std::string &path, const std::string &id_name,
         throw std::runtime_error(path + ": point " + std::to_string(k) + " is not finite");
   }
   grid->GetBounds(s.bounds);
+  s.position_epsilon = grid->GetPoints()->GetDataType() == VTK_FLOAT ? 5.96e-8 : 1.11e-16;
   return s;
 }
 

@@ -178,8 +178,10 @@ struct Arrival {
 // spheres on the line between 10 % and 90 % of the wall distance (Fig. 5). Displacements follow X:
 // positive first. With a velocity guess V_guess > 0 (the P-P value), a sphere at height z is
 // searched only until the reflection from the receiver can reach it, T_pulse + (2 L - z) / V_guess.
+// sign: of the maxima picked (1: the cosine pulse's positive displacement; 0: the first extremum of
+// either sign, for series of runs whose pulse is not known).
 inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Arrival> &arrivals,
-                           double V_guess = 0) {
+                           double V_guess = 0, int sign = 1) {
   Velocity v;
   PeakRule rule;
   rule.ambiguity_window = 0.5 / r.f;
@@ -192,7 +194,7 @@ inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Ar
     ++candidates;
     Series s{L.t, L.u[k]};
     if (V_guess > 0) rule.t_to = r.T_pulse + (2 * r.length() - (L.z[k] - r.z_bottom)) / V_guess;
-    const Pick p = first_major_peak(s, 1, rule);
+    const Pick p = first_major_peak(s, sign, rule);
     if (!p.ok) {
       if (failed++ == 0) first_failure = "sphere " + std::to_string(L.id[k]) + ": " + p.why;
       continue;
