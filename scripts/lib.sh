@@ -45,5 +45,11 @@ velocity_of() {
 with_display() {
   if [ -n "${DISPLAY:-}" ]; then "$@"; return; fi
   command -v xvfb-run > /dev/null || die "no display and no xvfb-run to render $*: bash scripts/install-deps.sh installs xvfb"
-  xvfb-run -a -s "-screen 0 1920x1080x24" "$@"
+  # (two runs starting at once may pick the same free display; the second then tries again)
+  local attempt
+  for attempt in 1 2 3; do
+    xvfb-run -a -s "-screen 0 1920x1080x24" "$@" && return 0
+    [ "$attempt" -lt 3 ] && sleep 1
+  done
+  return 1
 }
