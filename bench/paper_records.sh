@@ -4,12 +4,17 @@
 # manifest, per wave its velocities, cut-off, manifest and wave description (a few kB each; the
 # states and wave records themselves stay in runs/, tens of MB each). A part counts as finished when
 # its manifest exists (the drivers write it last). times.md: where the wall time went (run-times).
-#   bench/paper_records.sh [--run runs/paper-scale]
+#   bench/paper_records.sh [--run runs/paper-scale] [--to docs/paper/records]
+# (the first run, with the wave-side settings before issue 13's speed-ups, is in docs/paper/records; the
+# second, with them, in docs/paper/records-v2)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-run=$ROOT/runs/paper-scale
-[ $# -eq 0 ] || { [ "$1" = --run ] && [ $# -eq 2 ] && run=$2; } || die "usage: bench/paper_records.sh [--run DIR]"
-to=$ROOT/docs/paper/records
+run=$ROOT/runs/paper-scale; to=$ROOT/docs/paper/records
+while [ $# -gt 0 ]; do
+  [ $# -ge 2 ] || die "usage: bench/paper_records.sh [--run DIR] [--to DIR]"
+  case $1 in --run) run=$2 ;; --to) to=$2 ;; *) die "usage: bench/paper_records.sh [--run DIR] [--to DIR]" ;; esac
+  shift 2
+done
 mkdir -p "$to/states" "$to/waves"
 cp "$run/study.toml" "$to/study.toml"
 while IFS= read -r -u 3 job; do
