@@ -65,29 +65,20 @@ target_include_directories(critical-timestep PRIVATE ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(critical-timestep PRIVATE liggghts_rough_lib Eigen3::Eigen)
 target_compile_options(critical-timestep PRIVATE -Wall -Wextra)
 
-# The ParaView index of the snapshots, checked with VTK's own XML reader.
+# The tools that read or render VTK: vtk-series (the ParaView index of a run's snapshots, checked with
+# VTK's XML reader), wave-velocity (also --series: V,dL/dt from the snapshots of any LIGGGHTS run),
+# paraview-state (the ParaView state of a run, scripts/paraview.sh), wave-snapshots (the wavefront in
+# the report, rendered by VTK through OpenGL on an X display) and image-check (whether a rendered
+# picture shows a coloured sample).
 find_package(VTK REQUIRED COMPONENTS IOXML IOXMLParser IOImage CommonCore CommonDataModel
   CommonColor FiltersSources RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation)
-add_executable(vtk-series postproc/tools/vtk_series.cpp)
-target_link_libraries(vtk-series PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
-target_compile_options(vtk-series PRIVATE -Wall -Wextra)
-# wave-velocity reads VTK series too (--series: V,dL/dt from the snapshots of any LIGGGHTS run).
-add_executable(wave-velocity postproc/tools/wave_velocity.cpp)
-target_link_libraries(wave-velocity PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
-target_compile_options(wave-velocity PRIVATE -Wall -Wextra)
-# The ParaView state of a wave run (scripts/paraview.sh): reads the run's .pvd and first snapshot.
-add_executable(paraview-state postproc/tools/paraview_state.cpp)
-target_link_libraries(paraview-state PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
-target_compile_options(paraview-state PRIVATE -Wall -Wextra)
-# The wavefront in the report without ParaView: snapshots rendered by VTK (OpenGL on an X display).
-add_executable(wave-snapshots postproc/tools/wave_snapshots.cpp)
-target_link_libraries(wave-snapshots PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
-target_compile_options(wave-snapshots PRIVATE -Wall -Wextra)
+foreach(tool vtk-series wave-velocity paraview-state wave-snapshots image-check)
+  string(REPLACE "-" "_" source ${tool})
+  add_executable(${tool} postproc/tools/${source}.cpp)
+  target_link_libraries(${tool} PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
+  target_compile_options(${tool} PRIVATE -Wall -Wextra)
+endforeach()
 vtk_module_autoinit(TARGETS wave-snapshots MODULES ${VTK_LIBRARIES})
-# Whether a rendered picture shows a coloured sample (tests of the ParaView view and the report's).
-add_executable(image-check postproc/tools/image_check.cpp)
-target_link_libraries(image-check PRIVATE liggghts_rough_lib ${VTK_LIBRARIES})
-target_compile_options(image-check PRIVATE -Wall -Wextra)
 
 # The paper's material as a LIGGGHTS include for the decks that tests run by hand (contact decks):
 # written from studies/paper.toml by the planner, so no deck carries a material number.
