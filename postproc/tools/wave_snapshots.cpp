@@ -70,8 +70,8 @@ int run(const Options &o) {
   colours->AddRGBPoint(0, 0.865, 0.865, 0.865);
   colours->AddRGBPoint(peak, 0.706, 0.016, 0.150);
   auto sphere = Ptr<vtkSphereSource>::New();  // radius 0.5: scaled by 2 x the radius array
-  sphere->SetThetaResolution(16);
-  sphere->SetPhiResolution(12);
+  sphere->SetThetaResolution(12);
+  sphere->SetPhiResolution(8);
   for (int k = 0; k < o.count; ++k) {
     const std::size_t nearest =
         wave_view::nearest(series, wave_view::moment(r, series, (k + 1.0) / (o.count + 1)));
@@ -82,7 +82,14 @@ int run(const Options &o) {
     auto u = Ptr<vtkDoubleArray>::New(), radius = Ptr<vtkDoubleArray>::New();
     u->SetName("u");
     radius->SetName("radius");
+    // The camera looks along -y from +y and the spheres are opaque: only those within 2 diameters
+    // of the front face can be seen (a 35,201-sphere sample: about a fifth; rendering all of them
+    // under Xvfb's software OpenGL took a minute per wave).
+    double r_front = 0;
+    for (double x : s.radius) r_front = std::fmax(r_front, x);
+    const double y_front = s.bounds[3] - 4 * r_front;
     for (std::size_t i = 0; i < s.id.size(); ++i) {
+      if (s.position[i][1] < y_front) continue;
       points->InsertNextPoint(s.position[i].data());
       u->InsertNextValue(s.vector[i][component]);
       radius->InsertNextValue(s.radius[i]);
@@ -126,7 +133,7 @@ int run(const Options &o) {
     label->GetTextProperty()->SetFontSize(18);
     label->GetTextProperty()->SetColor(1, 1, 1);
     label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    label->SetPosition(0.01, 0.06);
+    label->SetPosition(0.01, 0.86);  // above the sample (it fills the lower 80 %)
     renderer->AddViewProp(label);
     window->AddRenderer(renderer);
     std::printf("wave-snapshots: panel %d: t = %.6g s (%s)\n", k + 1, series[nearest].t,

@@ -7,7 +7,7 @@
 # 10.4 % against 6.6 % on the paper's 200-layer FCC: the pulse spans about 20 of its 200 layers). Also: a run
 # without snapshots, a state the user saved under the run's name, a missing array and a cut .pvd are refused
 # by name. The report's snapshots of the S-wave (wave-snapshots, VTK rendering under Xvfb) show the wavefront
-# coloured below their legend strip (at least 5 % of the sample; measured: 24.8 % on these four moments).
+# coloured below their legend strip (at least 5 % of the sample; measured: 24.7 % on these four moments).
 set -euo pipefail
 build=$1; work=$2; pwave=$3
 root=$(cd "$(dirname "$0")/../.." && pwd)
