@@ -34,11 +34,14 @@ awk -v v="$V" -v l="$line" -v b="$bound" 'BEGIN { d = v / l - 1; printf "series 
   ok "our run's series gives the line's V within the snapshot bound"
 
 echo "== 2. stock LIGGGHTS, a deck of its own"
-mkdir stock && (cd stock && "$stock" -in "$root/tests/view/stock_sc_column.liggghts" -log log.txt > screen.txt)
+paper=$root/studies/paper.toml; get() { "$build/study-plan" get "$paper" "$1"; }
+G=$(get material.shear_modulus); nu=$(get material.poisson_ratio); rho=$(get material.density); D=$(get particles.diameter)
+mkdir stock && (cd stock && "$stock" -in "$root/tests/view/stock_sc_column.liggghts" -log log.txt \
+  -var G "$G" -var nu "$nu" -var rho "$rho" -var D "$D" > screen.txt)
 "$build/wave-velocity" --series 'stock/stock_*.vtu' --step-time 3e-7 --f 5000 --direction z --displacement 'c_d[1-3]' --out stock/v
 V=$(column stock/v.series_velocity.csv V_m_per_s)
-awk -v v="$V" 'BEGIN { D = 2.54e-3; R = D / 2; E = 2 * 25e9 * (1 + 0.2); Es = E / (2 * (1 - 0.2^2)); N = 0.645
-  d0 = (3 * N / (4 * Es * sqrt(R / 2)))^(2/3); k = 2 * Es * sqrt(R / 2) * sqrt(d0); m = 2230 * atan2(0, -1) * D^3 / 6
+awk -v v="$V" -v D="$D" -v G="$G" -v nu="$nu" -v rho="$rho" 'BEGIN { R = D / 2; E = 2 * G * (1 + nu); Es = E / (2 * (1 - nu^2)); N = 0.645
+  d0 = (3 * N / (4 * Es * sqrt(R / 2)))^(2/3); k = 2 * Es * sqrt(R / 2) * sqrt(d0); m = rho * atan2(0, -1) * D^3 / 6
   ref = (D - d0) * sqrt(k / m); d = v / ref - 1
   printf "stock series V_P %.3f m/s, chain a sqrt(k/m) %.3f m/s: %.3f %% (tolerance 1.5 %%)\n", v, ref, 100 * d; exit !(d < 0.015 && d > -0.015) }' &&
   ok "a stock LIGGGHTS series gives the chain's V"
