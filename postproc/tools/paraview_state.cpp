@@ -37,7 +37,7 @@ int run(const Options &o) {
   if (o.width < 100 || o.height < 100) throw tool::UsageError("--width and --height must be >= 100");
 
   const std::size_t shown =  // ParaView snaps to the collection's times
-      wave_view::nearest(series, o.time >= 0 ? o.time : wave_view::moment(r, series, 0.5));
+      wave_view::nearest(series, o.time >= 0 ? o.time : wave_view::moment(r, series, 0.5, wave_view::run_velocity(r)));
   const double t = series[shown].t;
   const wave_view::Camera cam = wave_view::across_sample(first, o.width, o.height, 0.65);
   const int component = r.direction == "x" ? 0 : 2;

@@ -57,7 +57,7 @@ int run(const Options &o) {
   const std::string out = o.out.empty() ? o.run + ".snapshots.png" : o.out;
   const auto series = snapshots::read_pvd(o.run + ".pvd");
   const int component = r.direction == "x" ? 0 : 2;
-  const double peak = wave_view::pulse_peak(r);
+  const double peak = wave_view::pulse_peak(r), V = wave_view::run_velocity(r);
 
   auto window = Ptr<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
@@ -74,7 +74,7 @@ int run(const Options &o) {
   sphere->SetPhiResolution(8);
   for (int k = 0; k < o.count; ++k) {
     const std::size_t nearest =
-        wave_view::nearest(series, wave_view::moment(r, series, (k + 1.0) / (o.count + 1)));
+        wave_view::nearest(series, wave_view::moment(r, series, (k + 1.0) / (o.count + 1), V));
     const snapshots::Snapshot s = snapshots::read_vtu(series[nearest].path, "id", o.displacement);
     if (s.radius.empty())
       throw std::runtime_error(series[nearest].path + ": no point array 'radius'");

@@ -24,7 +24,7 @@ case_of unknown_table 's/^\[walls\]/[wall]/' "${f}unknown_table.toml:[0-9]+: unk
 case_of wrong_type 's/^density = .*/density = "heavy"/' "${f}wrong_type.toml:[0-9]+: key 'material.density': must be a number, got a string"
 case_of missing_key '/^density/d' "${f}missing_key.toml:[0-9]+: key 'material.density': missing"
 case_of zero_modulus 's/^shear_modulus = .*/shear_modulus = 0.0/' "key 'material.shear_modulus'"
-case_of negative_modulus 's/^shear_modulus = .*/shear_modulus = -25e9/' "key 'material.shear_modulus'.*outside"
+case_of negative_modulus 's/^shear_modulus = .*/shear_modulus = -1e9/' "key 'material.shear_modulus'.*outside"
 case_of poisson_half 's/^poisson_ratio = .*/poisson_ratio = 0.5/' "${f}poisson_half.toml:[0-9]+: key 'material.poisson_ratio': 0.5 is outside \(-1, 0.5\)"
 case_of poisson_below 's/^poisson_ratio = .*/poisson_ratio = -1.0/' "key 'material.poisson_ratio': -1 is outside"
 case_of negative_roughness 's/^roughness = \[0, 1e-6\]/roughness = [0, -1e-6]/' "${f}negative_roughness.toml:[0-9]+: key 'particles.roughness': -1e-06 is outside \[0, D/10\]"

@@ -31,10 +31,9 @@ inline double run_velocity(const wave::RunInfo &r) {
 }
 
 // The moment the pulse's peak (at T_pulse/2 at the transmitter) has travelled the fraction `along`
-// of the sample; without a V, that fraction of the series.
+// of the sample at velocity V (run_velocity); without a V (0), that fraction of the series.
 inline double moment(const wave::RunInfo &r, const std::vector<snapshots::Entry> &series,
-                     double along) {
-  const double V = run_velocity(r);
+                     double along, double V) {
   if (V > 0) return 0.5 * r.T_pulse + along * r.length() / V;
   return series.front().t + along * (series.back().t - series.front().t);
 }
