@@ -137,7 +137,7 @@ int print_decision(study::Decision d) {
 struct CheckOptions {
   std::string study, out, packings, roughness, stresses, dt, vtk_dt;
   int layers_z = 0;
-  long n = 0;
+  long n = 0, seed = 0;
 };
 
 toml::table effective_study(const CheckOptions &o) {
@@ -174,6 +174,7 @@ toml::table effective_study(const CheckOptions &o) {
     set_array("samples", "fcc_layers", layers);
   }
   if (o.n > 0) t["samples"].as_table()->insert_or_assign("random_particles", int64_t{o.n});
+  if (o.seed > 0) t["samples"].as_table()->insert_or_assign("random_seed", int64_t{o.seed});
   const auto set_auto_or = [&](const char *key, const std::string &v) {
     if (v.empty()) return;
     if (!t["wave"].as_table()) t.insert("wave", toml::table{});
@@ -710,6 +711,9 @@ int main(int argc, char **argv) {
       ->check(CLI::Range(2, 100000));
   c->add_option("--n", co.n, "override samples.random_particles")
       ->check(CLI::Range(10L, 100000000L));
+  c->add_option("--seed", co.seed,
+                "override samples.random_seed (another realisation of the random packings)")
+      ->check(CLI::Range(1L, 2147483647L));
   c->add_option("--dt", co.dt, "override wave.time_step (auto or s)");
   c->add_option("--vtk-dt", co.vtk_dt, "override wave.vtk_interval (auto or s)");
 
