@@ -8,11 +8,11 @@
 # Each seed's results.csv is OUT/seed_S/results.csv; `realisation-spread` prints the mean, the standard
 # deviation between seeds and the standard error of every V_S column (with the paper run's results.csv
 # given by --with, it joins the spread).
-#   bench/paper_spread.sh [--packing rdp] [--S_q 0] [--sigma 1e5] [--seeds "32452843 86028121"]
+#   bench/paper_spread.sh [--packing rdp] [--S_q 0] [--sigma 1e5] [--seeds "67867967 86028121"]
 #                         [--with docs/paper/records-v2/results.csv] [--np 2] [--out runs/paper-spread]
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-packing=rdp; S_q=0; sigma=1e5; seeds="32452843 86028121"; np=2; out=$ROOT/runs/paper-spread; with=()
+packing=rdp; S_q=0; sigma=1e5; seeds="67867967 86028121"; np=2; out=$ROOT/runs/paper-spread; with=()
 while [ $# -gt 0 ]; do
   [ $# -ge 2 ] || die "option $1 needs a value"
   case $1 in

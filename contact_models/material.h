@@ -27,6 +27,11 @@ struct Material {
   double delta_1_coefficient =
       default_delta_1_coefficient;  // delta_1 / S_q* (paper: 0.82, fit to Eq. 14)
   double delta_2_coefficient = default_delta_2_coefficient;  // delta_2 / S_q* (paper: 1.24)
+  // law.model = "rough/cavarretta": the paper's reduction of its law to Cavarretta et al.'s (below
+  // Eq. 14: delta_1 = 0, N_T1 = delta_T1 = 0, delta_2 from Eq. 8 or measured); the offset
+  // coefficients are then unused.
+  bool cavarretta = false;
+  double cavarretta_delta_2 = 0.0;  // delta_2 [m]                       (law.cavarretta_delta_2)
 
   // Every value with its allowed range; the message names the study key.
   void check() const {
@@ -46,7 +51,13 @@ struct Material {
          delta_1_coefficient, "[0, 1e3)");
     need(delta_2_coefficient >= 0 && delta_2_coefficient < 1e3, "law.delta_2_coefficient",
          delta_2_coefficient, "[0, 1e3)");
+    // delta_2 is an offset of a surface layer, like S_q, so it is bounded like S_q
+    need(cavarretta_delta_2 >= 0 && cavarretta_delta_2 <= 0.1 * D, "law.cavarretta_delta_2",
+         cavarretta_delta_2, "[0, D/10] m");
   }
+
+  // The LIGGGHTS normal model of the decks (pair_style gran model ..., wall/gran model ...).
+  const char *normal_model() const { return cavarretta ? "rough/cavarretta" : "rough"; }
 
   double E_p() const { return 2.0 * G_p * (1.0 + nu_p); }  // Young's modulus [Pa]
   double E_star() const {
@@ -59,13 +70,14 @@ struct Material {
   double inertia() const { return 0.4 * mass() * R() * R(); }
   double k_T_ratio() const { return tangential_stiffness_ratio(nu_p); }  // Eq. 15
   // The law of sphere-sphere and sphere-wall contacts (Eqs. 3-12 with S_q* below Eq. 4).
-  Stages stages_pair() const {
-    return paper_stages(combined_roughness(S_q, S_q), delta_1_coefficient, delta_2_coefficient);
+  // (As contact_models/normal_model_rough.h builds them: Cavarretta's delta_2 is the same for
+  // sphere-sphere and sphere-wall contacts.)
+  Stages stages_for(double S_q_star) const {
+    return cavarretta ? cavarretta_stages(S_q_star, cavarretta_delta_2)
+                      : paper_stages(S_q_star, delta_1_coefficient, delta_2_coefficient);
   }
-  Stages stages_wall() const {
-    return paper_stages(combined_roughness(S_q, S_q_wall), delta_1_coefficient,
-                        delta_2_coefficient);
-  }
+  Stages stages_pair() const { return stages_for(combined_roughness(S_q, S_q)); }
+  Stages stages_wall() const { return stages_for(combined_roughness(S_q, S_q_wall)); }
 
   // A number in a message: six significant digits, as a person writes it ("0.5", "2.5e+10").
   static std::string number(double v) {

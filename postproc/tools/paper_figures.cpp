@@ -96,10 +96,11 @@ std::string figure_3(const study::Study &s, const std::string &dir, bool plots) 
     if (q > 0) S_min = S_min > 0 ? std::min(S_min, q) : q, S_max = std::max(S_max, q);
   double N_lo = 1e-4, N_hi = 10.0;
   if (S_max > 0) {
+    // N_T2 / 100 is Eq. 3's N_T1 for either law (the Cavarretta law has no asperity stage, N_T1 = 0)
     m.S_q = S_min;
-    N_lo = 1e-2 * rough::N_T1(m.stages_pair(), E_star, R_star);
+    N_lo = 1e-4 * rough::N_T2(m.stages_pair(), E_star, R_star);
     m.S_q = S_max;
-    N_hi = 1e4 * rough::N_T1(m.stages_pair(), E_star, R_star);
+    N_hi = 1e2 * rough::N_T2(m.stages_pair(), E_star, R_star);
   }
   FILE *f = open_out(dir + "/fig3.csv");
   FILE *g = open_out(dir + "/fig3_boundaries.csv");
@@ -118,7 +119,7 @@ std::string figure_3(const study::Study &s, const std::string &dir, bool plots) 
                    rough::stage_name(rough::stage_at(st, delta)));
     }
     if (q > 0) {
-      const double N_T1 = rough::N_T1(st, E_star, R_star), N_T2 = 100 * N_T1;  // Eqs. 3-4
+      const double N_T1 = rough::N_T1(st, E_star, R_star), N_T2 = rough::N_T2(st, E_star, R_star);
       std::fprintf(g, "%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", q, N_T1, N_T2, st.delta_T1,
                    st.delta_T2, rough::normal_contact(st, E_star, R_star, st.delta_T1).k_N,
                    rough::normal_contact(st, E_star, R_star, st.delta_T2).k_N);

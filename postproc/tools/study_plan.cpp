@@ -84,8 +84,11 @@ class Include {
       number("S_q", m.S_q, "RMS roughness of each sphere surface [m]");
       number("S_q_wall", m.S_q_wall, "RMS roughness of the walls [m]");
     }
+    word("normal_model", m.normal_model(), "LIGGGHTS normal model (law.model)");
     number("delta_1_coefficient", m.delta_1_coefficient, "delta_1 / S_q* (Eq. 14 fit: 0.82)");
     number("delta_2_coefficient", m.delta_2_coefficient, "delta_2 / S_q* (Eq. 14 fit: 1.24)");
+    number("cavarretta_delta_2", m.cavarretta_delta_2,
+           "delta_2 of rough/cavarretta [m] (Eq. 8; unused by rough)");
   }
   void write(const std::string &path) const {
     std::ofstream f(path);

@@ -75,6 +75,13 @@ int run(const Options &o) {
   m.S_q_wall = kv.has("S_q_wall") ? kv.number("S_q_wall") : info.S_q;
   if (kv.has("delta_1_coefficient")) m.delta_1_coefficient = kv.number("delta_1_coefficient");
   if (kv.has("delta_2_coefficient")) m.delta_2_coefficient = kv.number("delta_2_coefficient");
+  if (kv.has("normal_model") && kv.text("normal_model") != "rough") {
+    if (kv.text("normal_model") != "rough/cavarretta")
+      throw std::runtime_error(prefix + ".wave.txt: normal_model '" + kv.text("normal_model") +
+                               "' is neither rough nor rough/cavarretta");
+    m.cavarretta = true;
+    m.cavarretta_delta_2 = kv.number("cavarretta_delta_2");
+  }
   try {
     m.check();
   } catch (const std::invalid_argument &e) {

@@ -18,3 +18,6 @@ set_tests_properties(study_file.doubled_shear_modulus PROPERTIES LABELS "study_f
 
 add_test(NAME study_file.shared_start COMMAND ${STUDY_TESTS}/shared_start.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/shared_start)
 set_tests_properties(study_file.shared_start PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
+
+add_test(NAME study_file.cavarretta COMMAND ${STUDY_TESTS}/cavarretta.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/cavarretta)
+set_tests_properties(study_file.cavarretta PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)

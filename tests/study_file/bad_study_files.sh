@@ -46,6 +46,15 @@ case_of fraction_packing 's/^time_step = .*/time_step = "auto"\ncritical_fractio
 case_of fraction_word 's/^time_step = .*/time_step = "auto"\ncritical_fraction = "half"/' "key 'wave.critical_fraction': must be a number, got a string"
 case_of shared_start_word 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\nshared_start = "yes"/' "key 'samples.shared_start': must be true or false, got a string"
 case_of duplicate_roughness 's/^roughness = \[0, 1e-6\]/roughness = [1e-6, 1e-6]/' "key 'particles.roughness': 1e-06 m is listed twice"
+law() { echo "s/^\\[friction\\]/[law]\\n$1\\n\\n[friction]/"; }  # a [law] table before [friction]
+case_of law_model_unknown "$(law 'model = "jkr"')" "${f}law_model_unknown.toml:[0-9]+: key 'law.model': 'jkr' is not one of 'rough', 'rough/cavarretta'"
+case_of cavarretta_no_delta_2 "$(law 'model = "rough\/cavarretta"')" "key 'law.cavarretta_shape_length': missing: law.model = \"rough/cavarretta\" needs law.cavarretta_delta_2"
+case_of cavarretta_half_eq8 "$(law 'model = "rough\/cavarretta"\nsurface_hardness = 1e9')" "${f}cavarretta_half_eq8.toml:[0-9]+: key 'law.cavarretta_shape_length': missing"
+case_of cavarretta_negative_delta_2 "$(law 'model = "rough\/cavarretta"\ncavarretta_delta_2 = -1e-6')" "${f}cavarretta_negative_delta_2.toml:[0-9]+: key 'law.cavarretta_delta_2': -1e-06 is outside \[0, D/10\] m"
+case_of cavarretta_both "$(law 'model = "rough\/cavarretta"\ncavarretta_delta_2 = 1e-6\nsurface_hardness = 1e9')" "key 'law.surface_hardness': give either law.cavarretta_delta_2 or the two parameters of Eq. 8"
+case_of cavarretta_eq8_huge "$(law 'model = "rough\/cavarretta"\ncavarretta_shape_length = 1.0\nsurface_hardness = 1e12')" "key 'law.surface_hardness': Eq. 8 gives delta_2 = .* m, above D/10"
+case_of cavarretta_coefficient "$(law 'model = "rough\/cavarretta"\ncavarretta_delta_2 = 1e-6\ndelta_1_coefficient = 0.82')" "key 'law.delta_1_coefficient': is not used by law.model = \"rough/cavarretta\""
+case_of cavarretta_key_paper_law "$(law 'cavarretta_delta_2 = 1e-6')" "${f}cavarretta_key_paper_law.toml:[0-9]+: key 'law.cavarretta_delta_2': is read only with law.model = \"rough/cavarretta\""
 echo "-- the driver refuses a bad study before it makes anything"
 "$expect" "unknown key 'material.shear_modulous'" env LIGGGHTS_ROUGH_BUILD="$build" bash "$root/scripts/study.sh" "$work/typo_key.toml" --out "$work/never"
 [ ! -e "$work/never" ] || { echo "study.sh made $work/never for a bad study"; exit 1; }

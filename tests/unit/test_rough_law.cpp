@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include "rough_law.h"
+#include "study/manifest.h"
 #include "study/material_source.h"
 
 namespace {
@@ -227,3 +229,39 @@ TEST(RoughLawMemo, MemoisedForceEqualsTheLawAlongAPath) {
 }
 
 }  // namespace
+
+// law.model = "rough/cavarretta" in a study file: the one Material gives the Cavarretta stages for
+// sphere-sphere and sphere-wall contacts (delta_2 the same for both, as the LIGGGHTS model builds
+// them), records them in manifests and reads them back; the paper's law is untouched.
+TEST(MaterialLaw, StudyFileSelectsTheCavarrettaLaw) {
+  const rough::Material cav =
+      study::material_of_study(
+          (std::filesystem::path(study::paper_study()).parent_path() / "cavarretta.toml").string(), 1e-6);
+  ASSERT_TRUE(cav.cavarretta);
+  EXPECT_STREQ(cav.normal_model(), "rough/cavarretta");
+  EXPECT_DOUBLE_EQ(cav.cavarretta_delta_2, 1.7536e-6);
+  const double S_q_star = std::sqrt(2.0) * 1e-6;
+  const rough::Stages pair = cav.stages_pair(), expected = rough::cavarretta_stages(S_q_star, 1.7536e-6);
+  EXPECT_DOUBLE_EQ(pair.delta_T2, expected.delta_T2);
+  EXPECT_DOUBLE_EQ(pair.b, expected.b);
+  EXPECT_EQ(pair.delta_1, 0.0);
+  EXPECT_EQ(pair.n_T1, 0.0);
+  EXPECT_FALSE(pair.has_asperity_stage);
+  // Eq. 9 with delta_1 = 0: delta_T2 = (3/4 N_T2 / (E* sqrt R*))^(2/3) + delta_2, N_T2 = 100 N_T1
+  const double n_T2 = 100.0 * S_q_star * std::sqrt(2.0 * S_q_star);  // Eqs. 3-4 / (E* sqrt R*)
+  EXPECT_NEAR(pair.delta_T2, std::pow(0.75 * n_T2, 2.0 / 3.0) + 1.7536e-6, 1e-18);
+  EXPECT_DOUBLE_EQ(cav.stages_wall().delta_2, 1.7536e-6);  // walls: same delta_2 (S_q* alike here)
+  const rough::Material smooth_paper = study::material_of_study(study::paper_study(), 1e-6);
+  EXPECT_FALSE(smooth_paper.cavarretta);
+  EXPECT_STREQ(smooth_paper.normal_model(), "rough");
+  EXPECT_DOUBLE_EQ(smooth_paper.stages_pair().delta_1, 0.82 * S_q_star);
+  // the manifest keeps the law and gives it back
+  toml::table t{{"material", study::material_table(cav)},
+                {"particles", toml::table{{"diameter", cav.D}, {"roughness", cav.S_q}}},
+                {"walls", toml::table{{"roughness", cav.S_q_wall}}},
+                {"law", study::law_table(cav)}};
+  const rough::Material back = study::read_material(t, "test manifest");
+  EXPECT_TRUE(back.cavarretta);
+  EXPECT_DOUBLE_EQ(back.cavarretta_delta_2, cav.cavarretta_delta_2);
+  EXPECT_EQ(study::law_table(smooth_paper).size(), 2u);  // the paper's law: the table it always had
+}

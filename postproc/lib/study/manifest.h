@@ -117,7 +117,11 @@ inline toml::table header(const std::string &kind, const std::string &made_by) {
 inline toml::table material_table(const rough::Material &m) {
   return toml::table{{"shear_modulus", m.G_p}, {"poisson_ratio", m.nu_p}, {"density", m.rho_p}};
 }
+// The paper's law keeps the table it always had (so results made before law.model existed stay
+// equal to new ones); the Cavarretta law records its model and delta_2 instead of the coefficients.
 inline toml::table law_table(const rough::Material &m) {
+  if (m.cavarretta)
+    return toml::table{{"model", m.normal_model()}, {"cavarretta_delta_2", m.cavarretta_delta_2}};
   return toml::table{{"delta_1_coefficient", m.delta_1_coefficient},
                      {"delta_2_coefficient", m.delta_2_coefficient}};
 }
@@ -154,8 +158,16 @@ inline rough::Material read_material(const toml::table &t, const std::string &pa
   m.D = need("particles", "diameter");
   m.S_q = need("particles", "roughness");
   m.S_q_wall = need("walls", "roughness");
-  m.delta_1_coefficient = need("law", "delta_1_coefficient");
-  m.delta_2_coefficient = need("law", "delta_2_coefficient");
+  const std::string model = t["law"]["model"].value_or<std::string>("rough");
+  if (model == "rough/cavarretta") {
+    m.cavarretta = true;
+    m.cavarretta_delta_2 = need("law", "cavarretta_delta_2");
+  } else if (model == "rough") {
+    m.delta_1_coefficient = need("law", "delta_1_coefficient");
+    m.delta_2_coefficient = need("law", "delta_2_coefficient");
+  } else {
+    throw Error(path + ": manifest has law.model '" + model + "', neither rough nor rough/cavarretta");
+  }
   try {
     m.check();
   } catch (const std::invalid_argument &e) {

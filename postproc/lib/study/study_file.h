@@ -96,7 +96,9 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"material", {"shear_modulus", "poisson_ratio", "density"}},
       {"particles", {"diameter", "roughness"}},
       {"walls", {"roughness"}},
-      {"law", {"delta_1_coefficient", "delta_2_coefficient"}},
+      {"law",
+       {"model", "delta_1_coefficient", "delta_2_coefficient", "cavarretta_delta_2",
+        "cavarretta_shape_length", "surface_hardness"}},
       {"friction", {"preparation", "wave"}},
       {"samples",
        {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed",
@@ -280,10 +282,51 @@ inline Study read_study(const std::string &path) {
     r.fail(&nu, "material.poisson_ratio", readable(m.nu_p) + " is outside (-1, 0.5)");
   m.rho_p = r.number("material.density", 1e-300, 1e6, "(0, 1e6] kg/m^3");
   m.D = r.number("particles.diameter", 1e-300, 1e3, "(0, 1e3] m");
-  m.delta_1_coefficient = r.number_or("law.delta_1_coefficient", rough::default_delta_1_coefficient,
-                                      0, 1e3, "[0, 1e3]");
-  m.delta_2_coefficient = r.number_or("law.delta_2_coefficient", rough::default_delta_2_coefficient,
-                                      0, 1e3, "[0, 1e3]");
+  // The law: the paper's (offsets delta_1, delta_2 = coefficient x S_q*) or its reduction to
+  // Cavarretta et al.'s (below Eq. 14), whose delta_2 is given, or follows from Eq. 8 with the shape
+  // length r and the surface hardness H. Keys of the other law are refused, not ignored.
+  m.cavarretta = r.text("law.model", {"rough", "rough/cavarretta"}, false, "rough") ==
+                 "rough/cavarretta";
+  const char *paper_keys[] = {"law.delta_1_coefficient", "law.delta_2_coefficient"};
+  const char *cavarretta_keys[] = {"law.cavarretta_delta_2", "law.cavarretta_shape_length",
+                                   "law.surface_hardness"};
+  if (m.cavarretta) {
+    for (const char *k : paper_keys)
+      if (const toml::node *n = r.find(k))
+        r.fail(n, k,
+               "is not used by law.model = \"rough/cavarretta\" (delta_1 = 0; delta_2 is "
+               "law.cavarretta_delta_2 or Eq. 8); remove it");
+    const toml::node *given = r.find("law.cavarretta_delta_2");
+    const toml::node *r_node = r.find("law.cavarretta_shape_length");
+    const toml::node *H_node = r.find("law.surface_hardness");
+    if (given && (r_node || H_node))
+      r.fail(r_node ? r_node : H_node, r_node ? "law.cavarretta_shape_length" : "law.surface_hardness",
+             "give either law.cavarretta_delta_2 or the two parameters of Eq. 8, not both");
+    if (given) {
+      m.cavarretta_delta_2 =
+          r.number("law.cavarretta_delta_2", 0, 0.1 * m.D, "[0, D/10] m (delta_2 of Eq. 7)");
+    } else {
+      if (!r_node || !H_node)
+        r.fail(r_node ? r_node : H_node, r_node ? "law.surface_hardness" : "law.cavarretta_shape_length",
+               "missing: law.model = \"rough/cavarretta\" needs law.cavarretta_delta_2 [m], or "
+               "law.cavarretta_shape_length r [m] and law.surface_hardness H [Pa] (Eq. 8)");
+      const double shape = r.number("law.cavarretta_shape_length", 1e-300, 1e3, "(0, 1e3] m");
+      const double H = r.number("law.surface_hardness", 1e-300, 1e15, "(0, 1e15] Pa");
+      m.cavarretta_delta_2 = rough::cavarretta_delta_2(shape, H, m.E_star());  // Eq. 8
+      if (!(m.cavarretta_delta_2 <= 0.1 * m.D))
+        r.fail(H_node, "law.surface_hardness",
+               "Eq. 8 gives delta_2 = " + readable(m.cavarretta_delta_2) +
+                   " m, above D/10: r or H is not a surface's");
+    }
+  } else {
+    for (const char *k : cavarretta_keys)
+      if (const toml::node *n = r.find(k))
+        r.fail(n, k, "is read only with law.model = \"rough/cavarretta\"; remove it");
+    m.delta_1_coefficient = r.number_or(
+        "law.delta_1_coefficient", rough::default_delta_1_coefficient, 0, 1e3, "[0, 1e3]");
+    m.delta_2_coefficient = r.number_or(
+        "law.delta_2_coefficient", rough::default_delta_2_coefficient, 0, 1e3, "[0, 1e3]");
+  }
   const std::string S_q_range = "[0, D/10] m (an RMS roughness of the sphere's surface)";
   for (const toml::node *n : r.array("particles.roughness")) {
     const double v = r.in_range(*n, "particles.roughness", r.as_number(*n, "particles.roughness"),
