@@ -405,6 +405,10 @@ int random_stage(const StateOptions &o) {
   for (std::string w; stages >> w;) path.push_back(w);
   toml::table sample{
       {"packing", o.packing}, {"particles", n}, {"aspect", aspect}, {"seed", seed}, {"path", path}};
+  // recorded only when it is not the step every earlier state was made with, so those stay valid
+  const double step_fraction = s.preparation_step;
+  if (step_fraction != study::Study::default_preparation_step)
+    sample.insert("preparation_step", step_fraction);
   std::string z_top_text = "0";
   if (!first) {
     sample.insert("previous_state", study::file_digest(o.previous + ".atoms.dump"));
@@ -424,7 +428,10 @@ int random_stage(const StateOptions &o) {
     char buffer[64];
     std::snprintf(buffer, sizeof buffer, "%.4g", std::cbrt(aspect * aspect * n * M_PI / 6 / 0.62));
     const double L_over_D = std::strtod(buffer, nullptr);
-    const long chunk = std::max(1300L, static_cast<long>(23.5 * L_over_D));
+    // (at another step fraction f the same relaxation time takes 0.15 / f times the steps)
+    const double per_step = study::Study::default_preparation_step / step_fraction;
+    const long chunk = std::max(static_cast<long>(1300 * per_step),
+                                static_cast<long>(23.5 * L_over_D * per_step));
     // Servo reference overlap at N = sigma' D^2, and dt = 0.15 sqrt(m / k_N) with k_N at 10 sigma'
     // D^2. Margin: critical-timestep on the 2,000-sphere RLP state at 1 kPa gives 3.2e-6 s, 0.62 of
     // that with the contact damping ratio 0.5, against dt = 8.3e-7 s here; the margin lasts up to
@@ -442,7 +449,7 @@ int random_stage(const StateOptions &o) {
         rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N_high));
     const double k =
         rounded("%.10g", rough::normal_contact(st, m.E_star(), m.R_star_pair(), delta_high).k_N);
-    const double dt = rounded("%.3g", 0.15 * std::sqrt(m.mass() / k));
+    const double dt = rounded("%.3g", step_fraction * std::sqrt(m.mass() / k));
     // Acceptance: the frictionless start is not held to equilibrium (barely jammed frictionless
     // packings creep); the 1 kPa start stays within 3 % undamped; every state of the paper within 1
     // %.
@@ -464,9 +471,12 @@ int random_stage(const StateOptions &o) {
              "the cloud, or the previous saved state");
     inc.word("restart_in", first ? "none" : o.previous + ".restart", "previous state");
     inc.word("z_top_start", z_top_text, "top wall height of the previous state [m]");
-    inc.number("dt", dt, "0.15 sqrt(m / k_N(10 sigma' D^2)) [s]");
+    inc.number("dt", dt,
+               rough::Material::number(step_fraction) + " sqrt(m / k_N(10 sigma' D^2)) [s] (samples.preparation_step)");
     inc.number("chunk", chunk,
                "relaxation steps between servo updates (about 1.2 shear-wave transits)");
+    inc.number("chunk_loose", static_cast<double>(static_cast<long>(200 * per_step)),
+               "steps between servo updates before a contact network exists (200 at 0.15)");
     inc.number("delta_target", delta_target, "contact overlap at N = sigma' D^2 [m]");
     inc.number("tolerance", tolerance, "relative stress error accepted by the servo");
     inc.number("settle_tolerance", settle, "relative stress error allowed over the undamped steps");

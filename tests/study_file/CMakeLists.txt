@@ -21,3 +21,6 @@ set_tests_properties(study_file.shared_start PROPERTIES LABELS "study_file;wave"
 
 add_test(NAME study_file.cavarretta COMMAND ${STUDY_TESTS}/cavarretta.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/cavarretta)
 set_tests_properties(study_file.cavarretta PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
+
+add_test(NAME study_file.preparation_step COMMAND ${STUDY_TESTS}/preparation_step.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/preparation_step)
+set_tests_properties(study_file.preparation_step PROPERTIES LABELS "study_file")

@@ -55,6 +55,11 @@ struct Study {
   // samples.shared_start: the random paths of every roughness start from the 1 kPa start of the
   // first roughness' path (README, "What is shared between roughnesses").
   bool shared_start = false;
+  // samples.preparation_step: the random preparation's time step as a fraction of sqrt(m / k_N) at
+  // ten times the stage's contact force (0.15 until issue 13; the servo's relaxation per update keeps
+  // its physical length, so its steps scale by 0.15 / fraction).
+  double preparation_step = default_preparation_step;
+  static constexpr double default_preparation_step = 0.15;
 
   bool has_packing(const std::string &p) const {
     for (const auto &q : packings)
@@ -102,7 +107,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"friction", {"preparation", "wave"}},
       {"samples",
        {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed",
-        "shared_start"}},
+        "shared_start", "preparation_step"}},
       {"stress", {"mean"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
@@ -436,6 +441,12 @@ inline Study read_study(const std::string &path) {
     }
   }
   s.shared_start = r.boolean("samples.shared_start", false);
+  // The measured critical step of the random states is 0.36-0.58 sqrt(m / k_N(10 N)) (README, time
+  // step: 2.4-3.9 times 0.15); 0.35 keeps a margin below the smallest.
+  s.preparation_step = r.number_or("samples.preparation_step", Study::default_preparation_step,
+                                   0.01, 0.35,
+                                   "[0.01, 0.35] (fraction of sqrt(m / k_N); the critical step of "
+                                   "the random states is 0.36-0.58)");
   return s;
 }
 
