@@ -53,6 +53,18 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
   echo
   echo "![force distribution](forces.png)"
   echo
+  if [ -f "$dir/sweep.md" ]; then
+    echo "## Frequency sweep (wave.frequency): V_S and the gain factor against the pulse frequency"
+    echo
+    echo "Every state is also run at each frequency of the sweep (waves named ..._f<f>); the phase velocity"
+    echo "is that of the driving frequency from the line traces, and for the lattice the chain's dispersion"
+    echo "relation gives its phase and group velocity (docs/wave_analytic.md, Dispersion)."
+    echo
+    cat "$dir/sweep.md"
+    echo
+    echo "![V against f](sweep.png) ![gain factor](sweep_gain.png)"
+    echo
+  fi
   echo "## Wave records"
   echo
   while IFS= read -r -u 3 job; do

@@ -38,7 +38,7 @@ echo "study started $(date +%T)"
 # each preparation, then the waves through its states (study-plan jobs --kind run)
 folders=()   # the preparations' folders, for the state table
 while IFS= read -r -u 3 job; do
-  eval "$job"   # step, packing, S_q, folder, start | number, total, sigma, state, wave
+  eval "$job"   # step, packing, S_q, folder, start | number, total, sigma, f, state, wave
   [ "$step" = prepare ] && folders+=("$folder")
   if [ "$step" = prepare ] && [ "$packing" = fcc ]; then
     child bash "$ROOT/scripts/prepare-fcc.sh" --study "$effective" --out "$folder" --S_q "$S_q" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
@@ -46,8 +46,8 @@ while IFS= read -r -u 3 job; do
     shared=(); [ -n "$start" ] && shared=(--start "$start")
     child bash "$ROOT/scripts/prepare-random.sh" --study "$effective" --packing "$packing" --S_q "$S_q" --out "$folder" --np "$np" "${shared[@]}" "${replace[@]}" | sed -u 's/^/  /'
   else
-    echo "[$number/$total] $packing S_q = $S_q m, sigma' = $sigma Pa ($(date +%T))"
-    child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
+    echo "[$number/$total] $packing S_q = $S_q m, sigma' = $sigma Pa, f = $f Hz ($(date +%T))"
+    child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --f "$f" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
   fi
   [ "${PIPESTATUS[0]}" -eq 0 ] || exit 1
 done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind run)
@@ -63,5 +63,9 @@ eval "$("$BUILD/study-plan" jobs "$effective" --out "$out" --kind forces)"   # s
 "$BUILD/paper-figures" --study "$effective" --dir "$out" > "$out/figures.txt"
 "$BUILD/state-table" "${folders[@]}" --out "$out/states" > /dev/null
 "$BUILD/study-conclusions" --dir "$out" > "$out/conclusions.txt"
+# a frequency sweep (wave.frequency = [f1, f2, ...]): V_S and the gain factor against f
+rm -f "$out/sweep.csv" "$out/sweep.md" "$out/sweep.png" "$out/sweep_gain.png"
+frequencies=$("$BUILD/study-plan" get "$effective" wave.frequency)
+[[ $frequencies == *" "* ]] && "$BUILD/wave-sweep" --study "$effective" --dir "$out" > "$out/sweep.txt"
 bash "$ROOT/scripts/study-report.sh" "$out"
 echo "study finished $(date +%T); report $out/report.md"

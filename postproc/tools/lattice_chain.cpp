@@ -49,6 +49,12 @@ int run(const Options &o) {
   p.check();
   const std::string direction = o.direction;
   const bool shear = direction == "x";
+  // the chain's dispersion at the pulse's frequency (docs/wave_analytic.md, "Dispersion")
+  const wave::Dispersion disp = wave::fcc_dispersion(k, shear, p.f);
+  std::printf(
+      "lattice-chain: dispersion at f = %.6g Hz: phase velocity %.6g m/s, group velocity %.6g m/s "
+      "(acoustic branch up to %.6g Hz)\n",
+      p.f, disp.phase, disp.group, disp.f_max);
   const double H = k.geometry.H;
   const double V = shear ? lw.V_S : lw.V_P;
   const double dt = o.dt;

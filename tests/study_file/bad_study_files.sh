@@ -56,6 +56,8 @@ case_of cavarretta_eq8_huge "$(law 'model = "rough\/cavarretta"\ncavarretta_shap
 case_of cavarretta_coefficient "$(law 'model = "rough\/cavarretta"\ncavarretta_delta_2 = 1e-6\ndelta_1_coefficient = 0.82')" "key 'law.delta_1_coefficient': is not used by law.model = \"rough/cavarretta\""
 case_of cavarretta_key_paper_law "$(law 'cavarretta_delta_2 = 1e-6')" "${f}cavarretta_key_paper_law.toml:[0-9]+: key 'law.cavarretta_delta_2': is read only with law.model = \"rough/cavarretta\""
 case_of preparation_step_large 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\npreparation_step = 0.5/' "${f}preparation_step_large.toml:[0-9]+: key 'samples.preparation_step': 0.5 is outside \[0.01, 0.35\]"
+case_of falling_frequency 's/^frequency = .*/frequency = [4e4, 2e4]/' "${f}falling_frequency.toml:[0-9]+: key 'wave.frequency': the frequencies of a sweep must rise, got 20000 after 40000"
+case_of empty_frequency 's/^frequency = .*/frequency = []/' "key 'wave.frequency': must not be empty"
 echo "-- the driver refuses a bad study before it makes anything"
 "$expect" "unknown key 'material.shear_modulous'" env LIGGGHTS_ROUGH_BUILD="$build" bash "$root/scripts/study.sh" "$work/typo_key.toml" --out "$work/never"
 [ ! -e "$work/never" ] || { echo "study.sh made $work/never for a bad study"; exit 1; }

@@ -10,6 +10,7 @@
 #include "wave/chain_dynamics.h"
 #include "wave/energy_balance.h"
 #include "wave/picking.h"
+#include "wave/phase_velocity.h"
 #include "wave/pulse.h"
 #include "wave/signal_difference.h"
 #include "wave/spectrum.h"
@@ -302,4 +303,61 @@ TEST(EnergyBalance, KineticEnergyOfASpinningSphere) {
   EXPECT_DOUBLE_EQ(wave::sphere_kinetic_energy(2.0, 0.5, v, omega), 9.4);
 }
 
+// The layer chain's dispersion (docs/wave_analytic.md, "Dispersion"): its acoustic branch starts at
+// the long-wave velocity (the static moment balance of fcc_long_wave, derived separately), the P-wave
+// chain is the monatomic chain w = 2 sqrt(K_z/m) sin(qh/2) (phase velocity at the zone edge
+// 2/pi of the long-wave one, group velocity 0), and phase and group velocity fall with frequency.
+TEST(FccDispersion, LongWaveLimitAndMonatomicPChain) {
+  const wave::Material m = paper_material(1e-6);
+  const wave::FccChain k = wave::fcc_chain(m, 1e5, 200);
+  const wave::LongWave lw = wave::fcc_long_wave(k);
+  const wave::Dispersion low = wave::fcc_dispersion(k, true, 10.0);  // 10 Hz: wavelength 40 m
+  EXPECT_NEAR(low.phase / lw.V_S, 1.0, 1e-6);
+  EXPECT_NEAR(low.group / lw.V_S, 1.0, 1e-6);
+  const wave::Dispersion p_low = wave::fcc_dispersion(k, false, 10.0);
+  EXPECT_NEAR(p_low.phase / lw.V_P, 1.0, 1e-6);
+  const double h = k.geometry.h, w_edge = 2.0 * std::sqrt(k.K_z / k.m);
+  EXPECT_NEAR(wave::fcc_dispersion(k, false, 1.0).f_max, w_edge / (2 * M_PI), 1e-9 * w_edge);
+  // at half the top frequency: sin(qh/2) = 1/2, qh = pi/3
+  const wave::Dispersion half = wave::fcc_dispersion(k, false, 0.25 * w_edge / M_PI);
+  EXPECT_NEAR(half.q * h, M_PI / 3, 1e-9);
+  EXPECT_NEAR(half.group, w_edge * h / 2 * std::cos(M_PI / 6), 1e-5 * half.group);
+  double last_phase = lw.V_S, last_group = lw.V_S;
+  for (double fraction : {0.2, 0.4, 0.6, 0.8}) {
+    const double f = fraction * low.f_max;
+    const wave::Dispersion d = wave::fcc_dispersion(k, true, f);
+    ASSERT_TRUE(std::isfinite(d.phase)) << f;
+    EXPECT_LT(d.phase, last_phase);
+    EXPECT_LT(d.group, last_group);
+    EXPECT_LT(d.group, d.phase);  // normal dispersion
+    last_phase = d.phase;
+    last_group = d.group;
+  }
+  EXPECT_TRUE(std::isnan(wave::fcc_dispersion(k, true, 2.0 * low.f_max).phase));  // no wave
+}
+
+// Phase velocity from traces: a synthetic wave u(z, t) = g(t - z / c) of known c (and a dispersive
+// one with a known q at f) gives c back; its reflection, outside the window, does not matter.
+TEST(PhaseVelocity, RecoversAKnownPhaseVelocity) {
+  const double c = 500.0, f = 2e4, H = 0.2, T = 1.0 / f, dt = 2e-7;
+  std::vector<double> t, z;
+  for (double tt = 0; tt < 2.5 * H / c; tt += dt) t.push_back(tt);
+  std::vector<std::vector<double>> u;
+  const auto pulse = [&](double s) {  // the paper's pulse: A (1 - cos 2 pi f s) over one period
+    return (s > 0 && s < T) ? 1e-8 * (1 - std::cos(2 * M_PI * f * s)) : 0.0;
+  };
+  for (double zz = 0.002; zz < H; zz += 0.002) {
+    z.push_back(zz);
+    std::vector<double> trace;
+    for (double tt : t) trace.push_back(pulse(tt - zz / c) + 0.7 * pulse(tt - (2 * H - zz) / c));
+    u.push_back(trace);
+  }
+  const wave::PhaseVelocity p = wave::phase_velocity(t, z, u, f, H, c, T, 0.005);
+  ASSERT_TRUE(p.why.empty()) << p.why;
+  EXPECT_NEAR(p.V / c, 1.0, 1e-3);
+  EXPECT_GT(p.spheres, 20);
+  EXPECT_GT(p.r2, 0.9999);
+}
+
 }  // namespace
+

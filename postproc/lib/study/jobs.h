@@ -4,6 +4,7 @@
 #define LIGGGHTS_ROUGH_STUDY_JOBS_H
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "study/names.h"
@@ -15,7 +16,14 @@ struct Job {
   std::string packing, S_q, sigma, state, wave, folder;  // S_q, sigma: short_number text
   std::string start;  // random paths with samples.shared_start: the state the path starts from
   double S_q_m = 0, sigma_Pa = 0;
+  // every wave through the state: (f, prefix) for each frequency of the study; the first is `wave`
+  std::vector<std::pair<double, std::string>> sweep;
 };
+
+// The wave at frequency f of a sweep: the main wave's name, with _f<f> unless f is the main one.
+inline std::string sweep_wave(const std::string &wave, double f, double main_f) {
+  return f == main_f ? wave : wave + "_f" + short_number(f);
+}
 
 inline std::vector<Job> jobs_of(const Study &s, const std::string &out) {
   std::vector<Job> jobs;
@@ -32,6 +40,7 @@ inline std::vector<Job> jobs_of(const Study &s, const std::string &out) {
         j.state = p == "fcc" ? j.folder + "/fcc_Sq" + j.S_q + "_sigma" + j.sigma
                              : j.folder + "/" + p + "_sigma" + j.sigma;
         j.wave = out + "/waves/" + p + "_Sq" + j.S_q + "_sigma" + j.sigma;
+        for (double f : s.frequencies) j.sweep.emplace_back(f, sweep_wave(j.wave, f, s.frequency));
         // The shared start: the 1 kPa start of the first roughness' path (RDP: its frictionless
         // 1 kPa state, RLP: its 1 kPa state), named as scripts/prepare-random.sh names its stages.
         if (p != "fcc" && s.shared_start && q != s.roughness.front())

@@ -45,7 +45,11 @@ struct Study {
   long random_seed = 0;
   std::vector<double> stresses;  // stress.mean [Pa], rising
   std::string wave_kind;         // "S" (transmitter moves in x) or "P" (in z)
-  double frequency = 0.0, double_amplitude = 0.0;
+  double frequency = 0.0, double_amplitude = 0.0;  // frequency: the first of `frequencies`
+  // wave.frequency: one number, or a sweep [f1, f2, ...] (rising): every state gets a wave at each;
+  // the first is the study's main frequency (results, G0, the report's figures), the others are the
+  // sweep (names: WAVE_f<f>, study-plan jobs --kind sweep).
+  std::vector<double> frequencies;
   std::string pulse = "cosine";
   int cycles = 3;
   AutoOr time_step, vtk_interval;
@@ -408,7 +412,21 @@ inline Study read_study(const std::string &path) {
   }
 
   s.wave_kind = r.text("wave.kind", {"S", "P"}, true, "");
-  s.frequency = r.number("wave.frequency", 1, 1e9, "[1, 1e9] Hz");
+  {
+    const toml::node &fn = r.require("wave.frequency", "a number in Hz, or a rising list of them");
+    std::vector<const toml::node *> values{&fn};
+    if (fn.is_array()) values = r.array("wave.frequency");
+    for (const toml::node *n : values) {
+      const double v = r.in_range(*n, "wave.frequency", r.as_number(*n, "wave.frequency"), 1, 1e9,
+                                  "[1, 1e9] Hz");
+      if (!s.frequencies.empty() && !(v > s.frequencies.back()))
+        r.fail(n, "wave.frequency",
+               "the frequencies of a sweep must rise, got " + readable(v) + " after " +
+                   readable(s.frequencies.back()));
+      s.frequencies.push_back(v);
+    }
+    s.frequency = s.frequencies.front();
+  }
   s.double_amplitude = r.number("wave.double_amplitude", 1e-15, 1e-3, "[1e-15, 1e-3] m");
   if (s.double_amplitude > 1e-3 * m.D)
     r.fail(r.find("wave.double_amplitude"), "wave.double_amplitude",
@@ -418,10 +436,10 @@ inline Study read_study(const std::string &path) {
   s.time_step = r.auto_or("wave.time_step", 1e-14, 1e-3, "[1e-14, 1e-3] s", true);
   // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20
   // steps).
-  if (!s.time_step.automatic && 1.0 / (s.frequency * s.time_step.value) < 20)
+  if (!s.time_step.automatic && 1.0 / (s.frequencies.back() * s.time_step.value) < 20)
     r.fail(r.find("wave.time_step"), "wave.time_step",
            readable(s.time_step.value) +
-               " s resolves the period 1/f = " + readable(1.0 / s.frequency) +
+               " s resolves the period 1/f = " + readable(1.0 / s.frequencies.back()) +
                " s with fewer than 20 steps: lower wave.time_step or wave.frequency");
   s.vtk_interval = r.auto_or("wave.vtk_interval", 0, 1, "[0, 1] s (0: no snapshots)", false);
   // A number for every packing, or a table of packings; below 1 (velocity Verlet is unstable at the

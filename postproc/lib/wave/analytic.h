@@ -4,6 +4,7 @@
 #ifndef LIGGGHTS_ROUGH_WAVE_ANALYTIC_H
 #define LIGGGHTS_ROUGH_WAVE_ANALYTIC_H
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -102,6 +103,49 @@ inline LongWave fcc_long_wave(const FccChain &k) {
   w.V_S = std::sqrt(w.G / w.rho);
   w.V_P = std::sqrt(w.M / w.rho);
   return w;
+}
+
+// Dispersion of the layer chain (docs/wave_analytic.md, "Dispersion"): for a plane wave
+// u_n = U exp(i(q n h - omega t)) the S-wave chain (translation and rotation per layer) has
+//   (A - m w^2)(C - I w^2) = B^2,  A = 4 K_x sin^2(qh/2),  B = 8 k_T r c sin(qh),
+//   C = 16 r^2 k_T (a^2 + c^2) cos^2(qh/2) + 4 k_T,in r^2,
+// whose lower root is the acoustic branch; the P-wave chain m w^2 = 4 K_z sin^2(qh/2). At the
+// frequency f: the wavenumber q of the acoustic branch, the phase velocity w/q and the group velocity
+// dw/dq; NaN above the branch's highest frequency (the zone edge q = pi/h: no travelling wave).
+struct Dispersion {
+  double q = NAN, phase = NAN, group = NAN, f_max = NAN;
+};
+
+inline double fcc_branch_omega(const FccChain &k, bool shear, double q) {
+  const double h = k.geometry.h, s = std::sin(0.5 * q * h), c2 = 1.0 - s * s;
+  if (!shear) return 2.0 * std::sqrt(k.K_z / k.m) * s;
+  const double A = 4.0 * k.K_x * s * s, B = 8.0 * k.k_T_out * k.r * k.c * std::sin(q * h);
+  const double C = 16.0 * k.r * k.r * k.k_T_out * (k.a * k.a + k.c * k.c) * c2 +
+                   4.0 * k.k_T_in * k.r * k.r;
+  // m I X^2 - (m C + I A) X + (A C - B^2) = 0 with X = w^2; the acoustic branch is the lower root,
+  // written as 2 (AC - B^2) / (p + sqrt(p^2 - 4 m I (AC - B^2))) to keep its digits at small q
+  const double p = k.m * C + k.I * A, det = A * C - B * B;
+  const double X = 2.0 * det / (p + std::sqrt(std::max(0.0, p * p - 4.0 * k.m * k.I * det)));
+  return std::sqrt(std::max(0.0, X));
+}
+
+inline Dispersion fcc_dispersion(const FccChain &k, bool shear, double f) {
+  Dispersion d;
+  const double h = k.geometry.h, q_edge = M_PI / h, w = 2.0 * M_PI * f;
+  d.f_max = fcc_branch_omega(k, shear, q_edge) / (2.0 * M_PI);
+  if (!(f > 0) || !(f < d.f_max)) return d;
+  double lo = 0.0, hi = q_edge;  // the acoustic branch rises monotonically to the zone edge
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * q_edge; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (fcc_branch_omega(k, shear, mid) < w ? lo : hi) = mid;
+  }
+  d.q = 0.5 * (lo + hi);
+  d.phase = w / d.q;
+  const double dq = 1e-6 * q_edge;
+  d.group = (fcc_branch_omega(k, shear, std::min(q_edge, d.q + dq)) -
+             fcc_branch_omega(k, shear, std::max(0.0, d.q - dq))) /
+            (std::min(q_edge, d.q + dq) - std::max(0.0, d.q - dq));
+  return d;
 }
 
 // Random isotropic packing with homogeneous contact forces (Yimsiri & Soga 2000;
