@@ -460,11 +460,13 @@ inline Study read_study(const std::string &path) {
   }
   s.shared_start = r.boolean("samples.shared_start", false);
   // The measured critical step of the random states is 0.36-0.58 sqrt(m / k_N(10 N)) (README, time
-  // step: 2.4-3.9 times 0.15); 0.35 keeps a margin below the smallest.
+  // step: 2.4-3.9 times 0.15), and the servo's contact damping (ratio 0.5) lowers velocity Verlet's
+  // critical step by sqrt(1 + z^2) - z = 0.62, to 0.22-0.36: 0.2 is the largest fraction allowed
+  // (0.3 blew up at paper scale, docs/paper/runs.md).
   s.preparation_step = r.number_or("samples.preparation_step", Study::default_preparation_step,
-                                   0.01, 0.35,
-                                   "[0.01, 0.35] (fraction of sqrt(m / k_N); the critical step of "
-                                   "the random states is 0.36-0.58)");
+                                   0.01, 0.2,
+                                   "[0.01, 0.2] (fraction of sqrt(m / k_N); with the servo's contact "
+                                   "damping the critical step is 0.22-0.36)");
   return s;
 }
 
