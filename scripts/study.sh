@@ -63,9 +63,7 @@ eval "$("$BUILD/study-plan" jobs "$effective" --out "$out" --kind forces)"   # s
 "$BUILD/paper-figures" --study "$effective" --dir "$out" > "$out/figures.txt"
 "$BUILD/state-table" "${folders[@]}" --out "$out/states" > /dev/null
 "$BUILD/study-conclusions" --dir "$out" > "$out/conclusions.txt"
-# a frequency sweep (wave.frequency = [f1, f2, ...]): V_S and the gain factor against f
-rm -f "$out/sweep.csv" "$out/sweep.md" "$out/sweep.png" "$out/sweep_gain.png"
-frequencies=$("$BUILD/study-plan" get "$effective" wave.frequency)
-[[ $frequencies == *" "* ]] && "$BUILD/wave-sweep" --study "$effective" --dir "$out" > "$out/sweep.txt"
+# a frequency sweep (wave.frequency = [f1, f2, ...]): V_S and the gain factor against f (none: nothing)
+"$BUILD/wave-sweep" --study "$effective" --dir "$out" > "$out/sweep.txt"
 bash "$ROOT/scripts/study-report.sh" "$out"
 echo "study finished $(date +%T); report $out/report.md"

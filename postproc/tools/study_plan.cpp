@@ -631,7 +631,6 @@ using study::jobs_of;
 // jobs: the study's work as shell assignments, one job a line (scripts/study.sh evals each line);
 // a preparation's start= is the state a random path starts from (samples.shared_start) or empty:
 //   --kind wave         packing, S_q, sigma, state, wave (the main frequency's)
-//   --kind sweep        packing, S_q, sigma, f, state, wave: a wave at every frequency
 //   --kind forces       states and labels of the smooth states at the lowest stress (Fig. 9)
 //   --kind run          the order study.sh runs them in: each preparation (step=prepare) followed by
 //                       the waves through its states (step=wave, with number= and total= of all
@@ -643,12 +642,6 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
     for (const auto &j : all)
       std::printf("packing=%s S_q=%s sigma=%s state=%s wave=%s\n", j.packing.c_str(), j.S_q.c_str(),
                   j.sigma.c_str(), shell_quote(j.state).c_str(), shell_quote(j.wave).c_str());
-  } else if (kind == "sweep") {
-    for (const auto &j : all)
-      for (const auto &[f, wave] : j.sweep)
-        std::printf("packing=%s S_q=%s sigma=%s f=%s state=%s wave=%s\n", j.packing.c_str(),
-                    j.S_q.c_str(), j.sigma.c_str(), short_number(f).c_str(),
-                    shell_quote(j.state).c_str(), shell_quote(wave).c_str());
   } else if (kind == "run") {
     std::size_t number = 0;
     const std::size_t total = all.size() * s.frequencies.size();
@@ -674,7 +667,7 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
       }
     std::printf("states=%s labels=%s\n", shell_quote(states).c_str(), shell_quote(labels).c_str());
   } else {
-    throw study::Error("jobs: --kind must be wave, sweep, run or forces, got '" + kind + "'");
+    throw study::Error("jobs: --kind must be wave, run or forces, got '" + kind + "'");
   }
   return 0;
 }
@@ -816,7 +809,7 @@ int main(int argc, char **argv) {
       "jobs", "the states and waves of a study as shell assignments, one per line");
   jb->add_option("study", jobs_study, "study file")->required();
   jb->add_option("--out", jobs_out, "study folder")->required();
-  jb->add_option("--kind", jobs_kind, "wave, sweep, run or forces")->required();
+  jb->add_option("--kind", jobs_kind, "wave, run or forces")->required();
   CLI::App *col = app.add_subcommand(
       "collect", "write DIR/results.csv from the study's finished states and waves");
   col->add_option("study", jobs_study, "study file")->required();

@@ -1,17 +1,15 @@
 // wave-phase: the phase velocity of a wave run at its driving frequency (or --f), from the
 // displacement traces along the line (wave/phase_velocity.h; docs/wave_analytic.md, "Dispersion"):
 // what the lattice's dispersion relation predicts, whatever the pulse's shape. Needs the run's
-// PREFIX.line.dump and PREFIX.velocity.csv (wave-velocity: its V_S,dL/dt, else P-P, bounds the
+// PREFIX.line.dump and PREFIX.velocity.csv (wave-velocity: its V_S,P-P, else dL/dt, bounds the
 // window before the reflection). Writes PREFIX.phase.csv (f_Hz, V_phase_m_per_s, q_per_m, spheres,
 // R2, status, detail) and prints the result; exit 3 when there is no answer.
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "common/csv_reader.h"
 #include "common/tool.h"
-#include "wave/phase_velocity.h"
-#include "wave/run_files.h"
+#include "wave/run_phase.h"
 
 int main(int argc, char **argv) {
   CLI::App app{"wave-phase: phase velocity of a wave run at one frequency, from its line traces"};
@@ -23,21 +21,8 @@ int main(int argc, char **argv) {
   app.add_option("--f", f, "frequency [Hz] (default: the pulse's)")->check(CLI::Range(1.0, 1e9));
   return tool::run(app, argc, argv, [&] {
     const wave::RunInfo info = wave::read_info(run);
-    const wave::LineTraces line = wave::read_line(info);
     const double freq = f > 0 ? f : info.f;
-    double V_estimate = NAN;
-    const csv::Table velocity(run + ".velocity.csv");
-    for (const char *method : {"p-p", "dl-dt"})
-      for (std::size_t r = 0; r < velocity.rows(); ++r)
-        if (velocity.text(r, "method") == method && velocity.text(r, "status") == "ok")
-          V_estimate = velocity.number(r, "V_m_per_s");
-    if (!(V_estimate > 0))
-      throw std::runtime_error(run + ".velocity.csv: no V_S,P-P or V_S,dL/dt to bound the window");
-    std::vector<double> z;
-    for (double zi : line.z) z.push_back(zi - info.z_bottom);
-    const double D = info.D > 0 ? info.D : 0.0;
-    const wave::PhaseVelocity p = wave::phase_velocity(line.t, z, line.u, freq, info.length(),
-                                                       V_estimate, info.T_pulse, 2 * D);
+    const wave::PhaseVelocity p = wave::run_phase_velocity(info, freq);
     FILE *out = std::fopen((run + ".phase.csv").c_str(), "w");
     if (!out) throw std::runtime_error("cannot write " + run + ".phase.csv");
     std::fprintf(out, "f_Hz,V_phase_m_per_s,q_per_m,spheres,R2,status,detail\n");

@@ -5,7 +5,8 @@
 // chain's dispersion relation predicts (wave/analytic.h, docs/wave_analytic.md "Dispersion").
 // Writes OUT.csv, OUT.md, OUT.png (V against f, a panel per packing) and OUT_gain.png (the gain
 // factor of every frequency's wave at the lowest stress, a panel per packing and S_q). Every wave
-// of the sweep must be finished (a manifest); a missing one is an error naming it.
+// of the sweep must be finished (a manifest); a missing one is an error naming it. A study of one
+// frequency has no sweep: earlier sweep outputs under OUT are removed and nothing is written.
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -18,8 +19,7 @@
 #include "study/jobs.h"
 #include "study/manifest.h"
 #include "wave/analytic.h"
-#include "wave/phase_velocity.h"
-#include "wave/run_files.h"
+#include "wave/run_phase.h"
 
 namespace {
 
@@ -51,8 +51,12 @@ int main(int argc, char **argv) {
   return tool::run(app, argc, argv, [&] {
     const study::Study s = study::read_study(study_path);
     if (out.empty()) out = dir + "/sweep";
-    if (s.frequencies.size() < 2)
-      throw tool::UsageError(study_path + ": wave.frequency is one frequency, not a sweep");
+    // outputs of an earlier sweep in this folder are not this study's any more
+    for (const char *tail : {".csv", ".md", ".png", "_gain.png"}) std::remove((out + tail).c_str());
+    if (s.frequencies.size() < 2) {
+      std::printf("wave-sweep: %s has one frequency, no sweep\n", study_path.c_str());
+      return 0;
+    }
     FILE *f = std::fopen((out + ".csv").c_str(), "w");
     FILE *md = std::fopen((out + ".md").c_str(), "w");
     if (!f || !md) throw std::runtime_error("cannot write " + out + ".csv");
@@ -74,13 +78,7 @@ int main(int argc, char **argv) {
         const csv::Table velocity(wave_prefix + ".velocity.csv");
         const double pp = velocity_of(velocity, "p-p"), dl = velocity_of(velocity, "dl-dt"),
                      xc = velocity_of(velocity, "xcorr");
-        const wave::RunInfo info = wave::read_info(wave_prefix);
-        const wave::LineTraces line = wave::read_line(info);
-        std::vector<double> z;
-        for (double zi : line.z) z.push_back(zi - info.z_bottom);
-        const double V_estimate = std::isfinite(pp) ? pp : dl;
-        const wave::PhaseVelocity ph = wave::phase_velocity(line.t, z, line.u, freq, info.length(),
-                                                            V_estimate, info.T_pulse, 2 * m.D);
+        const wave::PhaseVelocity ph = wave::run_phase_velocity(wave::read_info(wave_prefix), freq);
         wave::Dispersion d;
         if (lattice) d = wave::fcc_dispersion(chain, s.direction() == "x", freq);
         std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", j.packing.c_str(), j.S_q.c_str(),

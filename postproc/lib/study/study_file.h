@@ -48,7 +48,7 @@ struct Study {
   double frequency = 0.0, double_amplitude = 0.0;  // frequency: the first of `frequencies`
   // wave.frequency: one number, or a sweep [f1, f2, ...] (rising): every state gets a wave at each;
   // the first is the study's main frequency (results, G0, the report's figures), the others are the
-  // sweep (names: WAVE_f<f>, study-plan jobs --kind sweep).
+  // sweep (names: WAVE_f<f>; study-plan jobs --kind run lists them).
   std::vector<double> frequencies;
   std::string pulse = "cosine";
   int cycles = 3;

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "common/linear_fit.h"
+
 namespace wave {
 
 struct PhaseVelocity {
@@ -67,20 +69,11 @@ inline PhaseVelocity phase_velocity(const std::vector<double> &t, const std::vec
     step -= 2 * M_PI * std::round((step - expected) / (2 * M_PI));
     points[i].phase = points[i - 1].phase + step;
   }
-  double sz = 0, sp = 0, szz = 0, szp = 0, spp = 0;
-  const double n = static_cast<double>(points.size());
-  for (const Point &p : points) {
-    sz += p.z;
-    sp += p.phase;
-    szz += p.z * p.z;
-    szp += p.z * p.phase;
-    spp += p.phase * p.phase;
-  }
-  const double cov = szp - sz * sp / n, var_z = szz - sz * sz / n, var_p = spp - sp * sp / n;
-  const double slope = cov / var_z;  // d(phase)/dz = -q
-  out.q = -slope;
+  const fit::Line line = fit::line(
+      points, [](const Point &p) { return p.z; }, [](const Point &p) { return p.phase; });
+  out.q = -line.slope();  // d(phase)/dz = -q
   out.spheres = static_cast<int>(points.size());
-  out.r2 = var_p > 0 ? cov * cov / (var_z * var_p) : NAN;
+  out.r2 = line.r2();
   if (!(out.q > 0)) {
     out.why = "the phase does not fall with height (no wave travelling up at this frequency)";
     return out;

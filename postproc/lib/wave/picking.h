@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/linear_fit.h"
 #include "wave/run_files.h"
 #include "wave/spectrum.h"
 
@@ -211,22 +212,14 @@ inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Ar
             " spheres without a clear maximum (" + first_failure + ")";
     return v;
   }
-  double st = 0, sz = 0, stt = 0, stz = 0, szz = 0;
-  const double n = arrivals.size();
-  for (const auto &a : arrivals) {
-    st += a.t;
-    sz += a.z;
-    stt += a.t * a.t;
-    stz += a.t * a.z;
-    szz += a.z * a.z;
-  }
-  const double ctt = stt - st * st / n, ctz = stz - st * sz / n, czz = szz - sz * sz / n;
-  if (!(ctt > 0) || !(czz > 0)) {
+  const fit::Line line = fit::line(
+      arrivals, [](const auto &a) { return a.t; }, [](const auto &a) { return a.z; });
+  if (!(line.cxx > 0) || !(line.cyy > 0)) {
     v.why = "arrival times do not spread";
     return v;
   }
-  v.V = ctz / ctt;
-  v.quality = ctz * ctz / (ctt * czz);
+  v.V = line.slope();
+  v.quality = line.r2();
   v.distance = r.length();
   v.time = v.distance / v.V;
   if (!(v.V > 0) || v.quality < 0.95) {
