@@ -411,6 +411,62 @@ int random_stage(const StateOptions &o) {
   const double step_fraction = s.preparation_step;
   if (step_fraction != study::Study::default_preparation_step)
     sample.insert("preparation_step", step_fraction);
+  const rough::Stages st = m.stages_pair();
+  // Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample.
+  // Length at aspect ratio a and solid fraction 0.62: L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the
+  // step below (dt = 0.15 sqrt(m / k_N(10 N))) and V_S about 0.5 D sqrt(k_N(N) / m) (measured on
+  // the random packings) a transit takes (2 / 0.15) 10^(1/6) L/D = 19.6 L/D steps for Hertzian
+  // contacts; 23.5 L/D, at least 1,300 steps. (The rounding of each number as the shell driver
+  // used to write it.)
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.4g", std::cbrt(aspect * aspect * n * M_PI / 6 / 0.62));
+  const double L_over_D = std::strtod(buffer, nullptr);
+  // (at another step fraction f the same relaxation time takes 0.15 / f times the steps)
+  const double per_step = study::Study::default_preparation_step / step_fraction;
+  const long chunk = std::max(static_cast<long>(1300 * per_step),
+                              static_cast<long>(23.5 * L_over_D * per_step));
+  // Servo reference overlap at N = sigma' D^2, and dt = 0.15 sqrt(m / k_N) with k_N at 10 sigma'
+  // D^2. Margin: critical-timestep on the 2,000-sphere RLP state at 1 kPa gives 3.2e-6 s, 0.62 of
+  // that with the contact damping ratio 0.5, against dt = 8.3e-7 s here; the margin lasts up to
+  // about 60 times the target stress (docs/critical_timestep.md).
+  const auto rounded = [&](const char *format, double v) {
+    std::snprintf(buffer, sizeof buffer, format, v);
+    return std::strtod(buffer, nullptr);
+  };
+  const double N = rounded("%.10g", sigma * m.D * m.D),
+               N_high = rounded("%.10g", 10 * sigma * m.D * m.D);
+  const double delta_target =
+      rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N));
+  const double delta_high =
+      rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N_high));
+  const double k =
+      rounded("%.10g", rough::normal_contact(st, m.E_star(), m.R_star_pair(), delta_high).k_N);
+  const double dt = rounded("%.3g", step_fraction * std::sqrt(m.mass() / k));
+  // A compression from a saved, jammed state starts the servo at the affine Newton gain (derived in
+  // docs/servo_gain.md): g = N / (k_N delta) at the target's mean contact force N = sigma' D^2 (2/3
+  // for Hertz), the overlaps moved per unit relative stress error if every contact followed the strain
+  // affinely. A cloud and a stage at the previous state's stress (RDP's 1 kPa with friction) keep the
+  // deck's cautious 0.2: near jamming the response is far from affine. Recorded in the manifest, so
+  // states made with the earlier fixed start are not taken for these.
+  // Such a stage also damps every sphere with the time constant that damps the sample's fundamental
+  // mode critically, tau = t_transit / (2 pi) (t_transit = chunk dt / 1.2, the shear wave's transit
+  // above; docs/servo_gain.md): the net contact force then decays within about three updates instead
+  // of shrinking by 0.7 per update under the weak tau_damp = 1e-3 s (measured: 2,000 RDP spheres at 1
+  // MPa, 3 updates instead of 7). A cloud, and a stage near jamming, keep the weak damping: there the
+  // spheres must rearrange freely.
+  double gain_start = 0, damping_time = 0;  // 0: the deck's defaults
+  if (!first) {
+    const double sigma_before =
+        study::state_stress(study::read_manifest(o.previous), o.previous + ".manifest.toml");
+    if (sigma > sigma_before) {
+      gain_start = rounded(
+          "%.4g", N / (rough::normal_contact(st, m.E_star(), m.R_star_pair(), delta_target).k_N *
+                       delta_target));
+      damping_time = rounded("%.3g", chunk * dt / (1.2 * 2 * M_PI));
+      sample.insert("servo_gain_start", gain_start);
+      sample.insert("servo_damping_time", damping_time);
+    }
+  }
   std::string z_top_text = "0";
   if (!first) {
     sample.insert("previous_state", study::file_digest(o.previous + ".atoms.dump"));
@@ -421,37 +477,6 @@ int random_stage(const StateOptions &o) {
   const study::Decision d = study::decide(o.out, inputs, o.replace, "random state");
   if (d == study::Decision::make) {
     make_parent(o.out);
-    // Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample.
-    // Length at aspect ratio a and solid fraction 0.62: L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the
-    // step below (dt = 0.15 sqrt(m / k_N(10 N))) and V_S about 0.5 D sqrt(k_N(N) / m) (measured on
-    // the random packings) a transit takes (2 / 0.15) 10^(1/6) L/D = 19.6 L/D steps for Hertzian
-    // contacts; 23.5 L/D, at least 1,300 steps. (The rounding of each number as the shell driver
-    // used to write it.)
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.4g", std::cbrt(aspect * aspect * n * M_PI / 6 / 0.62));
-    const double L_over_D = std::strtod(buffer, nullptr);
-    // (at another step fraction f the same relaxation time takes 0.15 / f times the steps)
-    const double per_step = study::Study::default_preparation_step / step_fraction;
-    const long chunk = std::max(static_cast<long>(1300 * per_step),
-                                static_cast<long>(23.5 * L_over_D * per_step));
-    // Servo reference overlap at N = sigma' D^2, and dt = 0.15 sqrt(m / k_N) with k_N at 10 sigma'
-    // D^2. Margin: critical-timestep on the 2,000-sphere RLP state at 1 kPa gives 3.2e-6 s, 0.62 of
-    // that with the contact damping ratio 0.5, against dt = 8.3e-7 s here; the margin lasts up to
-    // about 60 times the target stress (docs/critical_timestep.md).
-    const auto rounded = [&](const char *format, double v) {
-      std::snprintf(buffer, sizeof buffer, format, v);
-      return std::strtod(buffer, nullptr);
-    };
-    const rough::Stages st = m.stages_pair();
-    const double N = rounded("%.10g", sigma * m.D * m.D),
-                 N_high = rounded("%.10g", 10 * sigma * m.D * m.D);
-    const double delta_target =
-        rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N));
-    const double delta_high =
-        rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N_high));
-    const double k =
-        rounded("%.10g", rough::normal_contact(st, m.E_star(), m.R_star_pair(), delta_high).k_N);
-    const double dt = rounded("%.3g", step_fraction * std::sqrt(m.mass() / k));
     // Acceptance: the frictionless start is not held to equilibrium (barely jammed frictionless
     // packings creep); the 1 kPa start stays within 3 % undamped; every state of the paper within 1
     // %.
@@ -481,6 +506,12 @@ int random_stage(const StateOptions &o) {
                "steps between servo updates before a contact network exists (200 at 0.15)");
     inc.number("delta_target", delta_target, "contact overlap at N = sigma' D^2 [m]");
     inc.number("tolerance", tolerance, "relative stress error accepted by the servo");
+    if (gain_start > 0) {
+      inc.number("gain_start", gain_start,
+                 "first servo gain: N / (k_N delta) at N = sigma' D^2, the affine Newton step");
+      inc.number("tau_damp", damping_time,
+                 "viscous damping time of the servo: the fundamental mode critically damped [s]");
+    }
     inc.number("settle_tolerance", settle, "relative stress error allowed over the undamped steps");
     if (frictionless) {
       inc.number("max_unbalanced", 5e-2, "net contact force / mean contact force accepted");

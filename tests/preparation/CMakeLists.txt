@@ -98,3 +98,8 @@ endforeach()
 # No child outlives its script (LIGGGHTS and the progress watcher after SIGKILL of the driver).
 add_test(NAME bad_input.kill_cleanup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../bad_input/kill_cleanup.sh ${CMAKE_BINARY_DIR} ${WORK}/bad_input.kill)
 set_tests_properties(bad_input.kill_cleanup PROPERTIES LABELS bad_input)
+
+# --- The preparation deck's guard: a step ten times the planned one stops the stage within its first
+# updates with the cause named; the planned step runs the same stage to its end without tripping it.
+add_test(NAME preparation.unstable_step_stops COMMAND ${PREP}/unstable_step.sh ${CMAKE_BINARY_DIR} ${WORK}/preparation.unstable_step)
+set_tests_properties(preparation.unstable_step_stops PROPERTIES LABELS preparation)
