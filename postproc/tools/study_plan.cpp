@@ -589,9 +589,9 @@ int wave(const WaveOptions &o) {
   const double A = number(o.A, 0.5 * s.double_amplitude, "--A", 1e-15, 1e-3 * m.D);
   const double cycles = number(o.cycles, s.cycles, "--cycles", 1, 100);
   const double mu = number(o.mu, s.mu_wave, "--mu", 0, 10);
-  // Random states were saved on primitive walls and are re-seated on the mesh walls first: 2 ms of
-  // damped relaxation (wave-plan: the fundamental mode critically damped; 2 ms are 2 transits of a
-  // paper-scale sample at 0.1 MPa, 25 of the tests' 500 spheres).
+  // Random states were saved on primitive walls and are re-seated on the mesh walls first.
+  // 2 ms of damped relaxation (100 damping times of wave-plan's re-seating): the first version's
+  // 10,000 steps of 2e-7 s, now taken with the largest stable step of the state (wave-plan).
   const double reseat = number(o.reseat, kind == "random" ? 2e-3 : 0, "--reseat-time", 0, 1);
   const double energy_dt = number(o.energy_dt, 0, "--energy-dt", 0, 1);
   const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag,
@@ -627,8 +627,6 @@ int wave(const WaveOptions &o) {
                                {"vtk_interval", vtk},
                                {"reseat_time", reseat},
                                {"energy_interval", energy_dt}});
-  if (reseat > 0)  // damped with the fundamental mode's critical time (wave-plan; earlier: 2e-5 s)
-    t["wave"].as_table()->insert("reseat_damping", "fundamental");
   if (dt == "auto")  // the step is this fraction of the state's critical step (wave-plan)
     t["wave"].as_table()->insert("critical_fraction", s.critical_fraction.at(packing));
   const study::Decision d = study::decide(o.out, t, o.replace, "wave run");

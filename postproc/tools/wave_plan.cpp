@@ -192,20 +192,12 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   number("line_radius", plan.line_radius, "[m]");
   number("vtk_dt", vtk_dt, "VTK snapshot interval [s] (0: none)");
   // Re-seating (random states, saved on primitive walls, start on the wave's mesh walls): viscous
-  // damping for reseat_time. Its time constant damps the sample's fundamental mode critically, tau =
-  // t_transit / (2 pi) with the plan's transit at the lower speed bound (docs/servo_gain.md: every
-  // mode then decays at least at omega_1 = pi / t_transit; the first versions' tau = 2e-5 s
-  // over-damped it, zeta about 8 at paper scale, so that it decayed only as exp(-omega_1^2 tau t), by
-  // a third in 2 ms). Steps of at most tau / 40 (the explicit damping term integrated to about 1 %)
-  // and half the state's critical step (as the random waves themselves; the damping is too weak to
-  // lower it).
-  const bool lattice = packing == "fcc";
-  const double t_transit =
-      (plan.z_top - plan.z_bottom) / wave::lower_speed_bound(plan.V, lattice);
-  const double reseat_tau = three_digits(t_transit / (2 * M_PI)), reseat_time = need("reseat_time");
-  const double reseat_dt = three_digits(std::fmin(reseat_tau / 40, dt_crit / 2));
-  number("reseat_tau", reseat_tau,
-         "damping time of the re-seating: the fundamental mode critically damped [s]");
+  // damping of time constant reseat_tau for reseat_time, in steps of at most tau/40 (the explicit
+  // damping term is integrated to about 1 %) and a third of the state's critical step (the first
+  // version took 2e-7 s throughout: 2.5 times more steps at 0.1 MPa).
+  const double reseat_tau = 2e-5, reseat_time = need("reseat_time");
+  const double reseat_dt = three_digits(std::fmin(reseat_tau / 40, dt_crit / 3));
+  number("reseat_tau", reseat_tau, "damping time constant of the re-seating [s]");
   number("reseat_dt", reseat_dt, "time step of the re-seating [s]");
   number("reseat_steps", reseat_time > 0 ? std::ceil(reseat_time / reseat_dt - 1e-9) : 0.0,
          "damped steps on the new mesh walls (reseat_time / reseat_dt)");
