@@ -88,14 +88,12 @@ for i in "${!stages[@]}"; do
     echo "[$((i + 1))/$total] $packing sigma' = $name Pa ($np rank(s)) ..."
     t0=$SECONDS
     watch_servo "$state.log.screen" & watcher=$!
-    # (a subshell: a stage the deck's guard stopped is reported by its cause below)
-    ran=0; ( run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" -var inputs "$state.inputs.liggghts" -var state "$state" ) || ran=$?
+    run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" -var inputs "$state.inputs.liggghts" -var state "$state"
     kill "$watcher" 2>/dev/null; watcher=""
     grep -h "servo update\|saved:\|undamped steps:" "$state.log" | tail -3 | sed 's/^/    /'
-    if [ -f "$state.unstable.txt" ]; then
+    if [ -f "$state.unstable.txt" ]; then   # the deck's guard stopped the stage (it ends normally then)
       echo "prepare-random.sh: stage sigma' = $name Pa stopped: $(cat "$state.unstable.txt")" >&2; exit 3
     fi
-    [ "$ran" -eq 0 ] || exit 1
     [ -f "$state.restart" ] || { echo "stage sigma' = $name Pa did not converge, see $state.log" >&2; exit 1; }
     # the stage's acceptance (held undamped, equilibrium limits) is in its planned inputs
     "$BUILD/packing-state" --state "$state" --acceptance "$state.inputs.toml" --label "$packing S_q=$S_q sigma=$name" \
