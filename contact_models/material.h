@@ -32,6 +32,11 @@ struct Material {
   // coefficients are then unused.
   bool cavarretta = false;
   double cavarretta_delta_2 = 0.0;  // delta_2 [m]                       (law.cavarretta_delta_2)
+  // law.tangential_form: the rough tangential stiffness k_T (Eq. 15 of the tangent k_N) applied to
+  // the increments of the tangential displacement (false: `tangential rough`, the paper's) or to
+  // the total one (true: stock `tangential history`, F_T = k_T s, so F_T follows k_T when N
+  // changes). docs/tangential_form.md.
+  bool tangential_total = false;
 
   // Every value with its allowed range; the message names the study key.
   void check() const {
@@ -58,6 +63,9 @@ struct Material {
 
   // The LIGGGHTS normal model of the decks (pair_style gran model ..., wall/gran model ...).
   const char *normal_model() const { return cavarretta ? "rough/cavarretta" : "rough"; }
+  // ... and its tangential model.
+  const char *tangential_model() const { return tangential_total ? "history" : "rough"; }
+  const char *tangential_form() const { return tangential_total ? "total" : "incremental"; }
 
   double E_p() const { return 2.0 * G_p * (1.0 + nu_p); }  // Young's modulus [Pa]
   double E_star() const {

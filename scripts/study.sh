@@ -7,22 +7,24 @@
 #   scripts/study.sh [STUDY.toml] [--out study] [--np 1] [--replace]
 #                    [--packings "fcc rdp rlp"] [--S_q "0 0.5e-6 1e-6"] [--sigma "1e5 ... 1e7"]
 #                    [--layers-z N] [--n N] [--seed S] [--dt S|auto] [--vtk-dt S|auto|0]
+#                    [--set SECTION.KEY=VALUE ...]
 # The flags after --replace override the study file's keys (samples.packings, particles.roughness,
 # stress.mean, the z entry of samples.fcc_layers, samples.random_particles, samples.random_seed,
-# wave.time_step, wave.vtk_interval). Without STUDY.toml: studies/paper.toml (paper scale: hours, see README).
+# wave.time_step, wave.vtk_interval); --set any key, VALUE written as in the study file
+# (--set 'law.tangential_form="total"'). Without STUDY.toml: studies/paper.toml (paper scale: hours, see README).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 study=$ROOT/studies/paper.toml; out=study; np=1; replace=(); overrides=()
 if [ $# -gt 0 ] && [[ $1 != -* ]]; then study=$1; shift; fi
 while [ $# -gt 0 ]; do
   case $1 in
-    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
     --replace) replace=(--replace); shift; continue ;;
   esac
   [ $# -ge 2 ] || die "option $1 needs a value (see --help)"
   case $1 in
     --out) out=$2 ;; --np) np=$2 ;;
-    --packings|--S_q|--sigma|--layers-z|--n|--seed|--dt|--vtk-dt) overrides+=("$1" "$2") ;;
+    --packings|--S_q|--sigma|--layers-z|--n|--seed|--dt|--vtk-dt|--set) overrides+=("$1" "$2") ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
   shift 2

@@ -101,6 +101,27 @@ contact_case(liggghts.tangential.smooth_hertzian contact_tangential_shear.ligggh
     "-var;S_q;0;-var;delta;5e-6;-var;v_shear;0.1;-var;out;shear.txt"
     check-tangential --S_q 0 --mu 0.2 --file shear.txt)
 
+# --- The tangential forms (law.tangential_form): sheared, then pressed along the normal. Incremental
+# (`rough`) keeps F_T = k_T(delta_0) s; total (`history`) follows k_T(delta) s, Eq. 15 of the tangent k_N.
+partner_cases(liggghts.tangential_form.incremental contact_tangential_reload.liggghts "sphere;wall_primitive;wall_mesh"
+    "-var;tangential;rough;-var;out;reload.txt"
+    check-tangential-reload --S_q 1e-6 --mu 0.2 --form incremental --file reload.txt)
+partner_cases(liggghts.tangential_form.total contact_tangential_reload.liggghts "sphere;wall_primitive;wall_mesh"
+    "-var;tangential;history;-var;out;reload.txt"
+    check-tangential-reload --S_q 1e-6 --mu 0.2 --form total --file reload.txt)
+# ... and the check tells them apart: each table fails the other form's expectation.
+foreach(form incremental total)
+  if(form STREQUAL incremental)
+    set(other total)
+  else()
+    set(other incremental)
+  endif()
+  add_test(NAME liggghts.tangential_form.${form}_is_not_${other} COMMAND ${EXPECT_ERROR} "F_T,${other} - 1. = ([1-9]|0[.][1-9])" ${IN_DIR}
+    ${WORK}/liggghts.tangential_form.${form}.sphere ${ROUGH_LAW} check-tangential-reload --S_q 1e-6 --mu 0.2 --form ${other} --file reload.txt)
+  set_tests_properties(liggghts.tangential_form.${form}_is_not_${other} PROPERTIES
+    FIXTURES_REQUIRED liggghts.tangential_form.${form}.sphere LABELS liggghts)
+endforeach()
+
 add_subdirectory(liggghts)
 
 # --- The executable lists the models; the library also works LD_PRELOADed into the stock liggghts.

@@ -2,7 +2,9 @@
 // checks of LIGGGHTS output against it used by the tests and the contact demo.
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "common/tool.h"
 #include "common/table_reader.h"
@@ -14,7 +16,8 @@ namespace {
 
 // Every option of every command, declared once in main().
 struct Options {
-  std::string study = study::paper_study(), partner = "sphere", model = "rough", file, out;
+  std::string study = study::paper_study(), partner = "sphere", model = "rough", file, out,
+              form = "incremental";
   double E = -1, nu = -2, D = -1, density = -1, S_q = 0, k1 = rough::default_delta_1_coefficient,
          k2 = rough::default_delta_2_coefficient;
   double cavarretta_delta_2 = -1, delta_min = 0, delta_max = 0, tolerance = -1, mu = 0,
@@ -161,6 +164,79 @@ int check_tangential(const Options &o, const Contact &c) {
   return (worst_stick <= tol && worst_slide <= tol && worst_normal <= tol) ? 0 : 1;
 }
 
+// decks/tests/contact_tangential_reload.liggghts: sheared at a constant overlap delta_0 by s, then
+// pressed along the contact normal. While sheared both forms carry F_T = k_T(delta_0) s; pressed,
+// the incremental form keeps it (no tangential motion, no increment) and the total form carries
+// k_T(delta) s, k_T = Eq. 15 of the tangent k_N (docs/tangential_form.md). Table columns as
+// check-tangential's. The two expectations must differ at the end by far more than the tolerance,
+// so that the check tells the forms apart, and the contact must stick throughout.
+int check_tangential_reload(const Options &o, const Contact &c) {
+  const std::string &file = o.file;
+  const double tol = o.tolerance >= 0 ? o.tolerance : 1e-5;
+  const bool wall = o.partner == "wall", total = o.form == "total";
+  const auto rows = table::read(file, 4, 4);
+  const double ratio = rough::tangential_stiffness_ratio(c.nu);
+  struct Row {
+    double delta, s, F_n, F_t;
+  };
+  std::vector<Row> contact;
+  for (const auto &r : rows) {
+    const double dx = r[0], dz = r[1], Fx = r[2], Fz = r[3];
+    const double distance = wall ? dz : std::hypot(dx, dz);
+    const double nx = wall ? 0.0 : dx / distance, nz = wall ? 1.0 : dz / distance;
+    contact.push_back({(wall ? c.D / 2 : c.D) - distance, dx, Fx * nx + Fz * nz,
+                       std::fabs(Fx * nz - Fz * nx)});
+  }
+  const auto k_T = [&](double delta) {
+    return ratio * rough::normal_contact(c.stages, c.E_star, c.R_star, delta).k_N;
+  };
+  // The shear rows are those at the first row's overlap (it changes by s^2/2D there, below 1e-6).
+  const double delta_0 = contact.front().delta;
+  std::size_t shear_rows = 0;
+  while (shear_rows < contact.size() &&
+         std::fabs(contact[shear_rows].delta / delta_0 - 1.0) < 1e-6)
+    ++shear_rows;
+  const std::size_t press_rows = contact.size() - shear_rows;
+  if (shear_rows < 2 || press_rows < 2)
+    throw std::runtime_error(file + ": need at least 2 rows of shear and 2 of pressing, found " +
+                             std::to_string(shear_rows) + " and " + std::to_string(press_rows));
+  const double s_end = contact[shear_rows - 1].s;
+  double worst_shear = 0.0, worst_press = 0.0;
+  int sliding = 0;
+  for (std::size_t i = 0; i < contact.size(); ++i) {
+    const Row &r = contact[i];
+    const double expected = i < shear_rows ? k_T(r.delta) * r.s
+                                           : (total ? k_T(r.delta) : k_T(delta_0)) * s_end;
+    const double err = std::fabs(r.F_t / expected - 1.0);
+    (i < shear_rows ? worst_shear : worst_press) =
+        std::fmax(i < shear_rows ? worst_shear : worst_press, err);
+    if (r.F_t >= o.mu * r.F_n) ++sliding;
+  }
+  const double delta_end = contact.back().delta;
+  const double apart = k_T(delta_end) / k_T(delta_0) - 1.0;
+  std::printf(
+      "%s: %zu shear rows at delta = %.4g m, max |F_T/(k_T s) - 1| = %.3g; %zu pressing rows to "
+      "delta = %.4g m, max |F_T/F_T,%s - 1| = %.3g (tolerance %.3g); k_T grew by %.3g, so the "
+      "forms end %.3g apart; %d rows at mu N\n",
+      file.c_str(), shear_rows, delta_0, worst_shear, press_rows, delta_end, o.form.c_str(),
+      worst_press, tol, apart, apart, sliding);
+  if (apart < 100 * tol) {
+    std::fprintf(stderr,
+                 "check-tangential-reload: k_T changed by only %.3g; press further (delta_end) so "
+                 "that the forms differ by more than 100 tolerances\n",
+                 apart);
+    return 1;
+  }
+  if (sliding > 0) {
+    std::fprintf(stderr,
+                 "check-tangential-reload: %d rows slide at mu N; shear less so that the contact "
+                 "sticks\n",
+                 sliding);
+    return 1;
+  }
+  return (worst_shear <= tol && worst_press <= tol) ? 0 : 1;
+}
+
 // The pre-stressed FCC sample as an include file for decks/prepare_fcc.liggghts.
 int fcc_state(const Options &o, const Contact &c) {
   packing::FccInput in;
@@ -274,6 +350,19 @@ int main(int argc, char **argv) {
       ->check(CLI::Range(0.0, 10.0));
   tangential->add_option("--tolerance", o.tolerance, "relative (default 1e-5)")
       ->check(CLI::Range(0.0, 1.0));
+  CLI::App *reload = contact(app.add_subcommand(
+      "check-tangential-reload",
+      "compare a (x, z, F_x, F_z) table of decks/tests/contact_tangential_reload.liggghts with "
+      "the incremental or total tangential form"));
+  reload->add_option("--file", o.file, "the table")->required();
+  reload->add_option("--form", o.form, "incremental (tangential rough) or total (history)")
+      ->required()
+      ->check(CLI::IsMember({"incremental", "total"}));
+  reload->add_option("--mu", o.mu, "friction coefficient of the deck")
+      ->required()
+      ->check(CLI::Range(0.0, 10.0));
+  reload->add_option("--tolerance", o.tolerance, "relative (default 1e-5)")
+      ->check(CLI::Range(0.0, 1.0));
   CLI::App *overlap = contact(app.add_subcommand(
       "overlap", "the overlap that carries --N newtons (the law's inverse) and k_N there"));
   overlap->add_option("--N", o.N, "normal force [N]")->required()->check(CLI::Range(0.0, 1e12));
@@ -305,6 +394,7 @@ int main(int argc, char **argv) {
     }
     if (*normal) return check_normal(o, c);
     if (*tangential) return check_tangential(o, c);
+    if (*reload) return check_tangential_reload(o, c);
     if (*overlap) {
       const double delta = rough::overlap_at(c.stages, c.E_star, c.R_star, o.N);
       const rough::NormalContact k = rough::normal_contact(c.stages, c.E_star, c.R_star, delta);

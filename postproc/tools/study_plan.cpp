@@ -85,6 +85,8 @@ class Include {
       number("S_q_wall", m.S_q_wall, "RMS roughness of the walls [m]");
     }
     word("normal_model", m.normal_model(), "LIGGGHTS normal model (law.model)");
+    word("tangential_model", m.tangential_model(),
+         "LIGGGHTS tangential model (law.tangential_form)");
     number("delta_1_coefficient", m.delta_1_coefficient, "delta_1 / S_q* (Eq. 14 fit: 0.82)");
     number("delta_2_coefficient", m.delta_2_coefficient, "delta_2 / S_q* (Eq. 14 fit: 1.24)");
     number("cavarretta_delta_2", m.cavarretta_delta_2,
@@ -139,6 +141,7 @@ int print_decision(study::Decision d) {
 // another study or files that are not a study's). Legacy flags of scripts/study.sh override keys.
 struct CheckOptions {
   std::string study, out, packings, roughness, stresses, dt, vtk_dt;
+  std::vector<std::string> set;  // --set SECTION.KEY=VALUE (a TOML value), in order
   int layers_z = 0;
   long n = 0, seed = 0;
 };
@@ -188,6 +191,26 @@ toml::table effective_study(const CheckOptions &o) {
   };
   set_auto_or("time_step", o.dt);
   set_auto_or("vtk_interval", o.vtk_dt);
+  // Any key, as the study file would write it; the effective study is checked like a file after.
+  for (const std::string &assignment : o.set) {
+    const auto equals = assignment.find('=');
+    const auto dot = assignment.find('.');
+    if (equals == std::string::npos || dot == std::string::npos || dot > equals || dot == 0 ||
+        dot + 1 == equals)
+      throw study::Error("--set '" + assignment + "': expected SECTION.KEY=VALUE, e.g. " +
+                         "law.tangential_form='\"total\"'");
+    const std::string section = assignment.substr(0, dot),
+                      key = assignment.substr(dot + 1, equals - dot - 1);
+    toml::table value;
+    try {
+      value = toml::parse("value = " + assignment.substr(equals + 1));
+    } catch (const toml::parse_error &) {
+      throw study::Error("--set '" + assignment + "': '" + assignment.substr(equals + 1) +
+                         "' is not a TOML value (strings are quoted: \"total\")");
+    }
+    if (!t[section].as_table()) t.insert(section, toml::table{});
+    t[section].as_table()->insert_or_assign(key, *value.get("value"));
+  }
   return t;
 }
 
@@ -765,6 +788,8 @@ int main(int argc, char **argv) {
       ->check(CLI::Range(1L, 2147483647L));
   c->add_option("--dt", co.dt, "override wave.time_step (auto or s)");
   c->add_option("--vtk-dt", co.vtk_dt, "override wave.vtk_interval (auto or s)");
+  c->add_option("--set", co.set,
+                "override any key: SECTION.KEY=VALUE, VALUE as in the study file (repeatable)");
 
   std::string get_study, get_key, material_study, material_out;
   CLI::App *g =

@@ -82,6 +82,14 @@ int run(const Options &o) {
     m.cavarretta = true;
     m.cavarretta_delta_2 = kv.number("cavarretta_delta_2");
   }
+  // The tangential account integrates dE = F_T dF_T / k_T, the incremental form's stored energy;
+  // the total form's F_T = k_T s also changes with k_T at fixed s and has no such potential
+  // (docs/tangential_form.md), so its balance would not close for a reason that is no error.
+  if (kv.has("tangential_model") && kv.text("tangential_model") != "rough")
+    throw std::runtime_error(prefix + ".wave.txt: tangential_model '" +
+                             kv.text("tangential_model") +
+                             "': the energy balance is that of the incremental tangential form "
+                             "(law.tangential_form = \"incremental\", tangential model rough)");
   try {
     m.check();
   } catch (const std::invalid_argument &e) {

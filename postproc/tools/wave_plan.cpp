@@ -174,6 +174,7 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   number("delta_1_coefficient", m.delta_1_coefficient, "delta_1 / S_q*");
   number("delta_2_coefficient", m.delta_2_coefficient, "delta_2 / S_q*");
   word("normal_model", m.normal_model(), "LIGGGHTS normal model (law.model)");
+  word("tangential_model", m.tangential_model(), "LIGGGHTS tangential model (law.tangential_form)");
   number("cavarretta_delta_2", m.cavarretta_delta_2, "delta_2 of rough/cavarretta [m] (Eq. 8)");
   number("mu_wave", need("friction"), "friction during the wave [-]");
   word("direction", direction, "x: S-wave, z: P-wave");

@@ -27,3 +27,6 @@ set_tests_properties(study_file.preparation_step PROPERTIES LABELS "study_file")
 
 add_test(NAME study_file.frequency_sweep COMMAND ${STUDY_TESTS}/frequency_sweep.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/frequency_sweep)
 set_tests_properties(study_file.frequency_sweep PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
+
+add_test(NAME study_file.tangential_form COMMAND ${STUDY_TESTS}/tangential_form.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/tangential_form)
+set_tests_properties(study_file.tangential_form PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)

@@ -119,11 +119,15 @@ inline toml::table material_table(const rough::Material &m) {
 }
 // The paper's law keeps the table it always had (so results made before law.model existed stay
 // equal to new ones); the Cavarretta law records its model and delta_2 instead of the coefficients.
+// Likewise the tangential form is recorded only when it is not the paper's incremental one.
 inline toml::table law_table(const rough::Material &m) {
-  if (m.cavarretta)
-    return toml::table{{"model", m.normal_model()}, {"cavarretta_delta_2", m.cavarretta_delta_2}};
-  return toml::table{{"delta_1_coefficient", m.delta_1_coefficient},
-                     {"delta_2_coefficient", m.delta_2_coefficient}};
+  toml::table t =
+      m.cavarretta
+          ? toml::table{{"model", m.normal_model()}, {"cavarretta_delta_2", m.cavarretta_delta_2}}
+          : toml::table{{"delta_1_coefficient", m.delta_1_coefficient},
+                        {"delta_2_coefficient", m.delta_2_coefficient}};
+  if (m.tangential_total) t.insert("tangential_form", m.tangential_form());
+  return t;
 }
 
 // FNV-1a 64 of a file's bytes: identifies the state a wave started from (the same state made again
@@ -168,6 +172,11 @@ inline rough::Material read_material(const toml::table &t, const std::string &pa
   } else {
     throw Error(path + ": manifest has law.model '" + model + "', neither rough nor rough/cavarretta");
   }
+  const std::string form = t["law"]["tangential_form"].value_or<std::string>("incremental");
+  if (form != "incremental" && form != "total")
+    throw Error(path + ": manifest has law.tangential_form '" + form +
+                "', neither incremental nor total");
+  m.tangential_total = form == "total";
   try {
     m.check();
   } catch (const std::invalid_argument &e) {

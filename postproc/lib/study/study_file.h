@@ -107,7 +107,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"walls", {"roughness"}},
       {"law",
        {"model", "delta_1_coefficient", "delta_2_coefficient", "cavarretta_delta_2",
-        "cavarretta_shape_length", "surface_hardness"}},
+        "cavarretta_shape_length", "surface_hardness", "tangential_form"}},
       {"friction", {"preparation", "wave"}},
       {"samples",
        {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed",
@@ -336,6 +336,8 @@ inline Study read_study(const std::string &path) {
     m.delta_2_coefficient = r.number_or(
         "law.delta_2_coefficient", rough::default_delta_2_coefficient, 0, 1e3, "[0, 1e3]");
   }
+  m.tangential_total = r.text("law.tangential_form", {"incremental", "total"}, false,
+                              "incremental") == "total";
   const std::string S_q_range = "[0, D/10] m (an RMS roughness of the sphere's surface)";
   for (const toml::node *n : r.array("particles.roughness")) {
     const double v = r.in_range(*n, "particles.roughness", r.as_number(*n, "particles.roughness"),
