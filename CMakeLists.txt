@@ -16,8 +16,11 @@ include(cmake/LiggghtsShadowHeaders.cmake)
 liggghts_shadow_headers(${LIGGGHTS_INCLUDE_DIR} ${CMAKE_BINARY_DIR}/liggghts_include)
 
 # The force law: header only, no LIGGGHTS dependency (unit tests and postprocessors use it).
+# (Boost.Math, header-only: the normal quantile of the roughness distribution, roughness_types.h)
+find_package(Boost REQUIRED)
 add_library(rough_law INTERFACE)
 target_include_directories(rough_law INTERFACE ${CMAKE_SOURCE_DIR}/contact_models)
+target_link_libraries(rough_law INTERFACE Boost::headers)
 
 # The LIGGGHTS models and their registration in the run-time factories.
 add_library(liggghts_rough_models SHARED contact_models/register_rough_models.cpp)

@@ -14,6 +14,7 @@ packages=(
   libeigen3-dev libspectra-dev      # sparse stiffness matrix and its largest eigenvalue (critical time step)
   libtomlplusplus-dev               # study files and manifests (TOML)
   libcli11-dev                      # the tools' command lines
+  libboost-dev                      # Boost.Math (header-only): the normal quantile of roughness distributions
   bsdextrautils                     # `column` for the benchmarks' tables (bench/; priority optional in Debian 12)
   paraview xvfb xauth               # scripts/paraview.sh; its screenshots (tests) run ParaView under Xvfb
 )

@@ -15,6 +15,12 @@ target_compile_options(test_wave PRIVATE -Wall -Wextra)
 add_test(NAME unit.wave COMMAND test_wave)
 set_tests_properties(unit.wave PROPERTIES LABELS unit)
 
+add_executable(test_roughness_types unit/test_roughness_types.cpp)
+target_link_libraries(test_roughness_types PRIVATE liggghts_rough_lib GTest::gtest_main)
+target_compile_options(test_roughness_types PRIVATE -Wall -Wextra)
+add_test(NAME unit.roughness_types COMMAND test_roughness_types)
+set_tests_properties(unit.roughness_types PROPERTIES LABELS unit)
+
 add_executable(test_critical_timestep unit/test_critical_timestep.cpp)
 target_link_libraries(test_critical_timestep PRIVATE liggghts_rough_lib Eigen3::Eigen GTest::gtest_main)
 target_compile_options(test_critical_timestep PRIVATE -Wall -Wextra)

@@ -55,6 +55,8 @@ case_of cavarretta_both "$(law 'model = "rough\/cavarretta"\ncavarretta_delta_2 
 case_of cavarretta_eq8_huge "$(law 'model = "rough\/cavarretta"\ncavarretta_shape_length = 1.0\nsurface_hardness = 1e12')" "key 'law.surface_hardness': Eq. 8 gives delta_2 = .* m, above D/10"
 case_of cavarretta_coefficient "$(law 'model = "rough\/cavarretta"\ncavarretta_delta_2 = 1e-6\ndelta_1_coefficient = 0.82')" "key 'law.delta_1_coefficient': is not used by law.model = \"rough/cavarretta\""
 case_of cavarretta_key_paper_law "$(law 'cavarretta_delta_2 = 1e-6')" "${f}cavarretta_key_paper_law.toml:[0-9]+: key 'law.cavarretta_delta_2': is read only with law.model = \"rough/cavarretta\""
+case_of tangential_form_unknown "$(law 'tangential_form = "secant"')" "${f}tangential_form_unknown.toml:[0-9]+: key 'law.tangential_form': 'secant' is not one of 'incremental', 'total'"
+case_of tangential_form_word "$(law 'tangential_form = true')" "key 'law.tangential_form': must be a string"
 case_of preparation_step_large 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\npreparation_step = 0.3/' "${f}preparation_step_large.toml:[0-9]+: key 'samples.preparation_step': 0.3 is outside \[0.01, 0.2\]"
 case_of falling_frequency 's/^frequency = .*/frequency = [4e4, 2e4]/' "${f}falling_frequency.toml:[0-9]+: key 'wave.frequency': the frequencies of a sweep must rise, got 20000 after 40000"
 case_of empty_frequency 's/^frequency = .*/frequency = []/' "key 'wave.frequency': must not be empty"
@@ -62,6 +64,10 @@ echo "-- the driver refuses a bad study before it makes anything"
 "$expect" "unknown key 'material.shear_modulous'" env LIGGGHTS_ROUGH_BUILD="$build" bash "$root/scripts/study.sh" "$work/typo_key.toml" --out "$work/never"
 [ ! -e "$work/never" ] || { echo "study.sh made $work/never for a bad study"; exit 1; }
 "$expect" "no such file|cannot open|not valid TOML" "$build/study-plan" check "$work/none.toml"
+echo "-- --set names its own mistakes, and the effective study is checked like a file"
+"$expect" "--set 'law.tangential_form=total': 'total' is not a TOML value" "$build/study-plan" check "$good" --out "$work/set1" --set law.tangential_form=total
+"$expect" "--set 'tangential_form=\"total\"': expected SECTION.KEY=VALUE" "$build/study-plan" check "$good" --out "$work/set2" --set 'tangential_form="total"'
+"$expect" "unknown key 'law.tangentialform'.*after the command line's overrides" "$build/study-plan" check "$good" --out "$work/set3" --set 'law.tangentialform="total"'
 echo "-- the good file passes"
 "$build/study-plan" check "$good"
 echo "$n bad study files refused"
