@@ -12,6 +12,7 @@
 #include <string>
 
 #include "rough_law.h"
+#include "roughness_types.h"
 
 namespace rough {
 
@@ -37,6 +38,12 @@ struct Material {
   // the total one (true: stock `tangential history`, F_T = k_T s, so F_T follows k_T when N
   // changes). docs/tangential_form.md.
   bool tangential_total = false;
+  // particles.roughness_cv, particles.roughness_accuracy: S_q of a sphere log-normal with mean S_q
+  // and this coefficient of variation, realised as atom types (roughness_types.h); 0 = every sphere
+  // S_q (the paper's).
+  double roughness_cv = 0.0;
+  double roughness_accuracy = default_roughness_accuracy;
+  static constexpr double default_roughness_accuracy = 0.02;
 
   // Every value with its allowed range; the message names the study key.
   void check() const {
@@ -59,7 +66,20 @@ struct Material {
     // delta_2 is an offset of a surface layer, like S_q, so it is bounded like S_q
     need(cavarretta_delta_2 >= 0 && cavarretta_delta_2 <= 0.1 * D, "law.cavarretta_delta_2",
          cavarretta_delta_2, "[0, D/10] m");
+    need(roughness_cv >= 0 && roughness_cv <= 3, "particles.roughness_cv", roughness_cv, "[0, 3]");
+    need(roughness_accuracy >= 1e-3 && roughness_accuracy <= 0.2, "particles.roughness_accuracy",
+         roughness_accuracy, "[0.001, 0.2]");
+    // the largest type's roughness is bounded like S_q
+    need(roughness_types().S_q.back() <= 0.1 * D, "particles.roughness_cv", roughness_cv,
+         "of a distribution whose roughest type stays below D/10");
   }
+
+  // The spheres' roughness types (one, of S_q, without a spread); throws std::invalid_argument when
+  // the accuracy needs more than rough::max_roughness_types types.
+  RoughnessTypes roughness_types() const {
+    return lognormal_types(S_q, roughness_cv, roughness_accuracy);
+  }
+  bool roughness_spread() const { return roughness_cv > 0 && S_q > 0; }
 
   // The LIGGGHTS normal model of the decks (pair_style gran model ..., wall/gran model ...).
   const char *normal_model() const { return cavarretta ? "rough/cavarretta" : "rough"; }
@@ -86,6 +106,17 @@ struct Material {
   }
   Stages stages_pair() const { return stages_for(combined_roughness(S_q, S_q)); }
   Stages stages_wall() const { return stages_for(combined_roughness(S_q, S_q_wall)); }
+  // With a spread of roughness (roughness_types()): the law between sphere types i and j (1-based, as
+  // the decks number them), and between type i and a wall. One type: stages_pair(), stages_wall().
+  Stages stages_types(int i, int j) const {
+    const RoughnessTypes t = roughness_types();
+    return stages_for(combined_roughness(t.S_q.at(i - 1), t.S_q.at(j - 1)));
+  }
+  Stages stages_type_wall(int i) const {
+    return stages_for(combined_roughness(roughness_types().S_q.at(i - 1), S_q_wall));
+  }
+  // The smoothest pair of types: the stiffest contact at a given force, which bounds the time step.
+  Stages stages_smoothest_pair() const { return stages_types(1, 1); }
 
   // A number in a message: six significant digits, as a person writes it ("0.5", "2.5e+10").
   static std::string number(double v) {

@@ -63,15 +63,16 @@ inline RoughnessTypes lognormal_bins(double mean, double cv, int n) {
   return t;
 }
 
-// The fewest types whose mean and standard deviation are each within `accuracy` (relative) of the
-// distribution's; cv = 0 (or a smooth mean) is one type of exactly the mean.
+// The fewest types whose mean and standard deviation are each within `accuracy` times the mean of
+// the distribution's (both are roughnesses, measured against the roughness of the study row); cv = 0
+// (or a smooth mean) is one type of exactly the mean, and a spread below the accuracy one type.
 inline RoughnessTypes lognormal_types(double mean, double cv, double accuracy) {
   if (!(mean >= 0.0) || !(cv >= 0.0) || !(accuracy > 0.0))
     throw std::invalid_argument("lognormal_types: mean >= 0, cv >= 0 and accuracy > 0 are required");
   if (cv == 0.0 || mean == 0.0) return lognormal_bins(mean, cv, 1);
   for (int n = 1; n <= max_roughness_types; ++n) {
     const RoughnessTypes t = lognormal_bins(mean, cv, n);
-    if (std::fabs(t.mean / mean - 1.0) <= accuracy && std::fabs(t.sd / (cv * mean) - 1.0) <= accuracy)
+    if (std::fabs(t.mean - mean) <= accuracy * mean && std::fabs(t.sd - cv * mean) <= accuracy * mean)
       return t;
   }
   throw std::invalid_argument("a log-normal roughness of cv " + std::to_string(cv) +

@@ -25,6 +25,7 @@ namespace {
 struct Options {
   std::string state, csv;
   double tangential_ratio = -1;
+  double force_tolerance = -1;  // --force-tolerance: fail when a saved contact force leaves its law
   std::vector<std::pair<std::string, double>> checks;  // flags that repeat the state's manifest
 };
 
@@ -41,13 +42,25 @@ int run(const Options &o) {
     study::agree(flag, value, known, source);
   }
   const double G = m.G_p, nu = m.nu_p, rho = m.rho_p, E_star = m.E_star();
-  const rough::Stages law = m.stages_pair(), wall_law = m.stages_wall();
+  // The law of each pair of atom types (a spread of roughness: roughness types 1..n, walls n + 1).
+  const int n_types = static_cast<int>(m.roughness_types().S_q.size());
+  std::vector<rough::Stages> pair_law(n_types * n_types), wall_law(n_types);
+  for (int i = 1; i <= n_types; ++i) {
+    wall_law[i - 1] = m.stages_type_wall(i);
+    for (int j = 1; j <= n_types; ++j) pair_law[(i - 1) * n_types + (j - 1)] = m.stages_types(i, j);
+  }
   const double ratio = o.tangential_ratio >= 0 ? o.tangential_ratio : m.k_T_ratio();
   const packing::SavedState st = packing::read_saved_state(prefix);
 
   std::map<long, int> index;
   std::vector<stability::Body> bodies;
+  std::vector<int> type_of;
   for (const auto &p : st.particles) {
+    if (p.type < 1 || p.type > n_types)
+      throw std::runtime_error(prefix + ".atoms.dump: sphere " + std::to_string(p.id) + " has type " +
+                               std::to_string(p.type) + ", but " + source + " gives " +
+                               std::to_string(n_types) + " roughness type(s)");
+    type_of.push_back(p.type);
     index[p.id] = static_cast<int>(bodies.size());
     bodies.push_back({p.mass, 0.4 * p.mass * p.radius * p.radius, p.radius});
   }
@@ -59,7 +72,7 @@ int run(const Options &o) {
     return it->second;
   };
   std::vector<stability::Spring> springs;
-  double k_max = 0;
+  double k_max = 0, force_error = 0;
   for (const auto &c : st.pairs) {
     stability::Spring s;
     s.i = body(c.a);
@@ -71,7 +84,12 @@ int run(const Options &o) {
     for (int k = 0; k < 3; ++k) s.n[k] = l[k] / len;
     const double Ri = bodies[s.i].radius, Rj = bodies[s.j].radius;
     s.r_i = Ri, s.r_j = Rj;
-    s.k_N = rough::normal_contact(law, E_star, Ri * Rj / (Ri + Rj), c.delta).k_N;
+    const rough::NormalContact law = rough::normal_contact(
+        pair_law[(type_of[s.i] - 1) * n_types + (type_of[s.j] - 1)], E_star, Ri * Rj / (Ri + Rj),
+        c.delta);
+    s.k_N = law.k_N;
+    // the saved force against the law of the contact's types (the check that LIGGGHTS used them)
+    force_error = std::fmax(force_error, std::fabs(packing::normal_force(c, l) / law.N - 1.0));
     s.k_T = ratio * s.k_N;
     s.geometric = packing::normal_force(c, l) / len;
     k_max = std::fmax(k_max, s.k_N);
@@ -84,7 +102,8 @@ int run(const Options &o) {
     s.n = {0, 0, z - st.box.z_bottom < st.box.z_top - z ? -1.0 : 1.0};
     s.r_i = bodies[s.i].radius;
     if (!(w.delta > 0)) continue;  // a wall force with no overlap left (rounding): no spring
-    s.k_N = rough::normal_contact(wall_law, E_star, bodies[s.i].radius, w.delta).k_N;
+    s.k_N =
+        rough::normal_contact(wall_law[type_of[s.i] - 1], E_star, bodies[s.i].radius, w.delta).k_N;
     s.k_T = ratio * s.k_N;
     k_max = std::fmax(k_max, s.k_N);
     springs.push_back(s);
@@ -116,15 +135,22 @@ int run(const Options &o) {
       "  sqrt(m/k_max) = %.6g s (%.3f x critical), Rayleigh time = %.6g s (%.3f x critical); %.2f "
       "s\n",
       dt_simple, dt_simple / dt_crit, dt_rayleigh, dt_rayleigh / dt_crit, seconds);
+  std::printf("  sphere contact forces against the law of their %d roughness type(s): max |N/N_law - 1| = %.3g\n",
+              n_types, force_error);
   if (!o.csv.empty()) {
     FILE *f = std::fopen(o.csv.c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + o.csv);
     std::fprintf(f,
                  "state,spheres,contacts,dof,omega_max,dt_critical,dt_sqrt_m_over_k,dt_rayleigh,"
-                 "seconds\n%s,%zu,%zu,%d,%.9g,%.9g,%.9g,%.9g,%.3f\n",
+                 "seconds,roughness_types,force_law_error\n%s,%zu,%zu,%d,%.9g,%.9g,%.9g,%.9g,%.3f,%d,%.3g\n",
                  prefix.c_str(), bodies.size(), springs.size(), n, omega_max, dt_crit, dt_simple,
-                 dt_rayleigh, seconds);
+                 dt_rayleigh, seconds, n_types, force_error);
     std::fclose(f);
+  }
+  if (o.force_tolerance >= 0 && !(force_error <= o.force_tolerance)) {
+    std::printf("  FAIL: a saved contact force differs from the law of its types by %.3g (tolerance %.3g)\n",
+                force_error, o.force_tolerance);
+    return 1;
   }
   return 0;
 }
@@ -142,6 +168,10 @@ int main(int argc, char **argv) {
   Options o;
   app.add_option("--state", o.state, "prefix of the saved state")->required();
   app.add_option("--csv", o.csv, "write the figures as one CSV row");
+  app.add_option("--force-tolerance", o.force_tolerance,
+                 "fail (exit 1) when a saved sphere contact's normal force differs from the law of "
+                 "its two roughness types by more than this (relative)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--tangential-ratio", o.tangential_ratio,
                  "k_T / k_N (default: Eq. 15 of the material)")
       ->check(CLI::Range(0.0, 10.0));

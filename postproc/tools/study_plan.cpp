@@ -24,6 +24,7 @@
 #include "study/manifest.h"
 #include "study/names.h"
 #include "study/study_file.h"
+#include "study/type_variables.h"
 
 namespace fs = std::filesystem;
 using study::exact_number;
@@ -73,6 +74,7 @@ class Include {
     text_ << "variable " << pad(name) << " index " << v << "   # " << comment << "\n";
   }
   void line(const std::string &l) { text_ << l << "\n"; }
+  void text(const std::string &t) { text_ << t; }
   void material(const rough::Material &m, bool roughness = true) {
     line("# --- material (spheres: atom type 1; walls: atom type 2, R = infinity)");
     number("G_p", m.G_p, "particle shear modulus [Pa]");
@@ -115,7 +117,7 @@ toml::table state_inputs(const std::string &made_by, const std::string &study_pa
   head.insert("study_file", study_path);
   t.insert("manifest", head);
   t.insert("material", study::material_table(m));
-  t.insert("particles", toml::table{{"diameter", m.D}, {"roughness", m.S_q}});
+  t.insert("particles", study::particles_table(m));
   t.insert("walls", toml::table{{"roughness", m.S_q_wall}});
   t.insert("law", study::law_table(m));
   t.insert("friction", toml::table{{"preparation", mu}});
@@ -372,6 +374,7 @@ int fcc_state(const StateOptions &o) {
                 " Pa (docs/fcc_prestress.md)");
     inc.material(m);
     inc.number("mu", s.mu_preparation, "friction during preparation [-]");
+    inc.text(study::type_variables(m, s.mu_preparation, 0));
     inc.number("sigma", o.sigma, "target isotropic stress [Pa]");
     inc.number("layers_xy", in.layers_xy, "spheres per row in x and y");
     inc.number("layers_z", in.layers_z, "(001) layers");
@@ -462,8 +465,14 @@ int random_stage(const StateOptions &o) {
       rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N));
   const double delta_high =
       rounded("%.10g", rough::overlap_at(st, m.E_star(), m.R_star_pair(), N_high));
-  const double k =
-      rounded("%.10g", rough::normal_contact(st, m.E_star(), m.R_star_pair(), delta_high).k_N);
+  // (a spread of roughness: k_N of the smoothest pair of types at that force, the stiffest contact)
+  const rough::Stages stiffest = m.stages_smoothest_pair();
+  const double delta_stiffest =
+      m.roughness_spread()
+          ? rounded("%.10g", rough::overlap_at(stiffest, m.E_star(), m.R_star_pair(), N_high))
+          : delta_high;
+  const double k = rounded(
+      "%.10g", rough::normal_contact(stiffest, m.E_star(), m.R_star_pair(), delta_stiffest).k_N);
   const double dt = rounded("%.3g", step_fraction * std::sqrt(m.mass() / k));
   // A compression from a saved, jammed state starts the servo at the affine Newton gain (derived in
   // docs/servo_gain.md): g = N / (k_N delta) at the target's mean contact force N = sigma' D^2 (2/3
@@ -511,6 +520,7 @@ int random_stage(const StateOptions &o) {
                 " Pa" + (frictionless ? ", frictionless" : ""));
     inc.material(m);
     inc.number("mu", mu, "friction in this stage [-]");
+    inc.text(study::type_variables(m, mu, seed));
     inc.number("sigma", sigma, "target isotropic stress [Pa]");
     inc.number("n_particles", n, "spheres");
     inc.number("aspect", aspect, "cloud length / width");
@@ -635,7 +645,7 @@ int wave(const WaveOptions &o) {
   t.insert("state", toml::table{{"prefix", o.state},
                                 {"digest", study::file_digest(o.state + ".atoms.dump")}});
   t.insert("material", study::material_table(m));
-  t.insert("particles", toml::table{{"diameter", m.D}, {"roughness", m.S_q}});
+  t.insert("particles", study::particles_table(m));
   t.insert("walls", toml::table{{"roughness", m.S_q_wall}});
   t.insert("law", study::law_table(m));
   t.insert("sample", toml::table{{"packing", packing}});

@@ -85,6 +85,11 @@ int run(const Options &o) {
   // The tangential account integrates dE = F_T dF_T / k_T, the incremental form's stored energy;
   // the total form's F_T = k_T s also changes with k_T at fixed s and has no such potential
   // (docs/tangential_form.md), so its balance would not close for a reason that is no error.
+  // (its law per contact is that of one roughness)
+  if (kv.has("roughness_types") && kv.number("roughness_types") != 1)
+    throw std::runtime_error(prefix + ".wave.txt: " + kv.text("roughness_types") +
+                             " roughness types: the energy balance takes one roughness of the "
+                             "spheres (no particles.roughness_cv)");
   if (kv.has("tangential_model") && kv.text("tangential_model") != "rough")
     throw std::runtime_error(prefix + ".wave.txt: tangential_model '" +
                              kv.text("tangential_model") +

@@ -16,6 +16,7 @@
 #include "common/tool.h"
 #include "study/material_source.h"
 #include "study/names.h"
+#include "study/type_variables.h"
 #include "wave/analytic.h"
 #include "wave/plan.h"
 #include "wave/pulse.h"
@@ -177,6 +178,7 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   word("tangential_model", m.tangential_model(), "LIGGGHTS tangential model (law.tangential_form)");
   number("cavarretta_delta_2", m.cavarretta_delta_2, "delta_2 of rough/cavarretta [m] (Eq. 8)");
   number("mu_wave", need("friction"), "friction during the wave [-]");
+  f << study::type_variables(m, need("friction"), 0);
   word("direction", direction, "x: S-wave, z: P-wave");
   number("f", p.f, "pulse frequency [Hz]");
   number("A", p.A, "half the double amplitude [m]");

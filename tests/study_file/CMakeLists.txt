@@ -30,3 +30,6 @@ set_tests_properties(study_file.frequency_sweep PROPERTIES LABELS "study_file;wa
 
 add_test(NAME study_file.tangential_form COMMAND ${STUDY_TESTS}/tangential_form.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/tangential_form)
 set_tests_properties(study_file.tangential_form PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
+
+add_test(NAME study_file.roughness_spread COMMAND ${STUDY_TESTS}/roughness_spread.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/roughness_spread)
+set_tests_properties(study_file.roughness_spread PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)

@@ -83,14 +83,16 @@ TEST(RoughnessTypes, FewestTypesForTheAccuracy) {
     const double mean = 1e-6, cv = 0.3;
     const rough::RoughnessTypes t = rough::lognormal_types(mean, cv, accuracy);
     const int n = static_cast<int>(t.S_q.size());
-    EXPECT_LE(std::fabs(t.mean / mean - 1.0), accuracy);
-    EXPECT_LE(std::fabs(t.sd / (cv * mean) - 1.0), accuracy);
+    EXPECT_LE(std::fabs(t.mean - mean), accuracy * mean);
+    EXPECT_LE(std::fabs(t.sd - cv * mean), accuracy * mean);
     ASSERT_GT(n, 1);
     const rough::RoughnessTypes fewer = rough::lognormal_bins(mean, cv, n - 1);
-    EXPECT_TRUE(std::fabs(fewer.mean / mean - 1.0) > accuracy ||
-                std::fabs(fewer.sd / (cv * mean) - 1.0) > accuracy)
+    EXPECT_TRUE(std::fabs(fewer.mean - mean) > accuracy * mean ||
+                std::fabs(fewer.sd - cv * mean) > accuracy * mean)
         << n - 1 << " types would do for " << accuracy;
   }
+  // a spread below the accuracy is one type; one finer than 64 types can give is refused
+  EXPECT_EQ(rough::lognormal_types(1e-6, 0.005, 0.01).S_q.size(), 1u);
   EXPECT_THROW(rough::lognormal_types(1e-6, 1.0, 1e-3), std::invalid_argument);
 }
 

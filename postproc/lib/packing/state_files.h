@@ -39,6 +39,7 @@ inline SavedState read_saved_state(const std::string &prefix) {
   const int id = atoms.column("id"), x = atoms.column("x"), y = atoms.column("y"), z = atoms.column("z"),
             vx = atoms.column("vx"), vy = atoms.column("vy"), vz = atoms.column("vz"), r = atoms.column("radius"),
             m = atoms.column("mass");
+  const int type_column = atoms.column("type");  // (save_state.liggghts has always written it)
   for (const auto &row : atoms.atoms) {
     const double margin = 2 * row[r];
     if (!(row[z] > st.box.z_bottom - margin && row[z] < st.box.z_top + margin))
@@ -47,7 +48,11 @@ inline SavedState read_saved_state(const std::string &prefix) {
     if (!(row[r] > 0) || !(row[m] > 0))
       throw dump::FormatError(prefix + ".atoms.dump: sphere " + std::to_string(static_cast<long>(row[id])) +
                               " has radius or mass <= 0");
-    st.particles.push_back({static_cast<long>(row[id]), {row[x], row[y], row[z]}, {row[vx], row[vy], row[vz]}, row[r], row[m]});
+    const int type = static_cast<int>(row[type_column]);
+    if (!(row[type_column] >= 1 && row[type_column] <= 1000 && row[type_column] == type))
+      throw dump::FormatError(prefix + ".atoms.dump: sphere " + std::to_string(static_cast<long>(row[id])) +
+                              " has type " + std::to_string(row[type_column]) + ", not an integer in [1, 1000]");
+    st.particles.push_back({static_cast<long>(row[id]), {row[x], row[y], row[z]}, {row[vx], row[vy], row[vz]}, row[r], row[m], type});
   }
 
   const dump::Frame contacts = dump::read(prefix + ".contacts.dump").back();

@@ -16,6 +16,7 @@ namespace packing {
 struct Particle {
   long id;
   double x[3], v[3], radius, mass;
+  int type = 1;  // atom type (1..n: roughness types; decks/include/roughness_types.liggghts)
 };
 struct PairContact {  // force on particle `a` from `b`
   long a, b;

@@ -114,6 +114,20 @@ inline toml::table header(const std::string &kind, const std::string &made_by) {
                      {"created", now_utc()}};
 }
 
+// The spheres' table: diameter and (mean) roughness, and a roughness spread only when there is one
+// (so that states made before it existed stay equal to new ones), with the types it became.
+inline toml::table particles_table(const rough::Material &m) {
+  toml::table t{{"diameter", m.D}, {"roughness", m.S_q}};
+  if (m.roughness_spread()) {
+    t.insert("roughness_cv", m.roughness_cv);
+    t.insert("roughness_accuracy", m.roughness_accuracy);
+    toml::array types;
+    for (double v : m.roughness_types().S_q) types.push_back(v);
+    t.insert("roughness_types", types);
+  }
+  return t;
+}
+
 inline toml::table material_table(const rough::Material &m) {
   return toml::table{{"shear_modulus", m.G_p}, {"poisson_ratio", m.nu_p}, {"density", m.rho_p}};
 }
@@ -162,6 +176,9 @@ inline rough::Material read_material(const toml::table &t, const std::string &pa
   m.D = need("particles", "diameter");
   m.S_q = need("particles", "roughness");
   m.S_q_wall = need("walls", "roughness");
+  m.roughness_cv = t["particles"]["roughness_cv"].value_or(0.0);
+  m.roughness_accuracy =
+      t["particles"]["roughness_accuracy"].value_or(rough::Material::default_roughness_accuracy);
   const std::string model = t["law"]["model"].value_or<std::string>("rough");
   if (model == "rough/cavarretta") {
     m.cavarretta = true;

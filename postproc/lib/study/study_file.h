@@ -103,7 +103,7 @@ inline std::string where(const std::string &file, const toml::node &n) {
 inline const std::map<std::string, std::set<std::string>> &schema() {
   static const std::map<std::string, std::set<std::string>> keys = {
       {"material", {"shear_modulus", "poisson_ratio", "density"}},
-      {"particles", {"diameter", "roughness"}},
+      {"particles", {"diameter", "roughness", "roughness_cv", "roughness_accuracy"}},
       {"walls", {"roughness"}},
       {"law",
        {"model", "delta_1_coefficient", "delta_2_coefficient", "cavarretta_delta_2",
@@ -346,6 +346,26 @@ inline Study read_study(const std::string &path) {
       if (w == v) r.fail(n, "particles.roughness", readable(v) + " m is listed twice");
     s.roughness.push_back(v);
   }
+  // A log-normal spread of S_q over the spheres (mean: each particles.roughness), as atom types.
+  m.roughness_cv = r.number_or("particles.roughness_cv", 0.0, 0, 3, "[0, 3]");
+  const toml::node *accuracy = r.find("particles.roughness_accuracy");
+  m.roughness_accuracy = r.number_or("particles.roughness_accuracy",
+                                     rough::Material::default_roughness_accuracy, 1e-3, 0.2,
+                                     "[0.001, 0.2]");
+  for (double mean : s.roughness) {
+    rough::RoughnessTypes types;
+    try {
+      types = rough::lognormal_types(mean, m.roughness_cv, m.roughness_accuracy);
+    } catch (const std::invalid_argument &e) {
+      r.fail(accuracy ? accuracy : r.find("particles.roughness_cv"),
+             accuracy ? "particles.roughness_accuracy" : "particles.roughness_cv",
+             std::string(e.what()) + " (S_q = " + readable(mean) + " m)");
+    }
+    if (types.S_q.back() > 0.1 * m.D)
+      r.fail(r.find("particles.roughness_cv"), "particles.roughness_cv",
+             "the roughest type of S_q = " + readable(mean) + " m is " +
+                 readable(types.S_q.back()) + " m, above D/10");
+  }
   {
     const toml::node &w = r.require("walls.roughness", "\"particles\" or a number in m");
     if (const auto t = w.value_exact<std::string>()) {
@@ -461,6 +481,20 @@ inline Study read_study(const std::string &path) {
     }
   }
   s.shared_start = r.boolean("samples.shared_start", false);
+  // A spread of roughness lives in atom types that only the random preparation assigns: the FCC
+  // lattice is built at the overlaps of one law (docs/fcc_prestress.md), and a shared start would
+  // hand one roughness' types to another.
+  if (m.roughness_cv > 0) {
+    const toml::node *cv = r.find("particles.roughness_cv");
+    if (s.has_packing("fcc"))
+      r.fail(cv, "particles.roughness_cv",
+             "a spread of roughness needs random packings: the FCC lattice is built at the overlaps "
+             "of one law (docs/fcc_prestress.md); remove \"fcc\" from samples.packings");
+    if (s.shared_start)
+      r.fail(cv, "particles.roughness_cv",
+             "a spread of roughness gives each roughness its own atom types; samples.shared_start "
+             "must be false");
+  }
   // The measured critical step of the random states is 0.36-0.58 sqrt(m / k_N(10 N)) (README, time
   // step: 2.4-3.9 times 0.15), and the servo's contact damping (ratio 0.5) lowers velocity Verlet's
   // critical step by sqrt(1 + z^2) - z = 0.62, to 0.22-0.36: 0.2 is the largest fraction allowed
