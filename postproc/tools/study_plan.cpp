@@ -409,6 +409,26 @@ int random_stage(const StateOptions &o) {
       o.stage.size() > 13 && o.stage.compare(o.stage.size() - 13, 13, "_frictionless") == 0;
   const double sigma =
       numbers_of(frictionless ? o.stage.substr(0, o.stage.size() - 13) : o.stage, "--stage").at(0);
+  // The path rises from its 1 kPa start: each stage above the one before, except RDP's frictional
+  // 1 kPa after the frictionless one. (A stress at or below the start would remake a state of the
+  // path under another name.)
+  {
+    std::istringstream words(o.path.empty() ? o.stage : o.path);
+    std::string word, before;
+    double sigma_before = 0;
+    bool frictionless_before = false;
+    for (; words >> word; before = word) {
+      const bool f =
+          word.size() > 13 && word.compare(word.size() - 13, 13, "_frictionless") == 0;
+      const double v = numbers_of(f ? word.substr(0, word.size() - 13) : word, "--path").at(0);
+      if (!before.empty() && !(v > sigma_before || (frictionless_before && !f && v == sigma_before)))
+        throw study::Error("--path '" + o.path + "': stage " + word + " follows " + before +
+                           "; a random path rises from its 1 kPa start, so its stresses must lie "
+                           "above 1e3 Pa and rise");
+      sigma_before = v;
+      frictionless_before = f;
+    }
+  }
   const bool first = o.previous.empty();
   const long n = o.n != -1 ? o.n : s.random_particles;
   const double aspect = o.aspect != -1 ? o.aspect : s.random_aspect;

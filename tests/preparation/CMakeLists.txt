@@ -36,6 +36,13 @@ set_tests_properties(bad_input.postproc_files PROPERTIES FIXTURES_REQUIRED fcc_s
 add_test(NAME bad_input.rough_law_negative_roughness COMMAND ${EXPECT_ERROR} "--S_q: Value -1e-6 not in range" ${ROUGH_LAW} stages --S_q -1e-6)
 add_test(NAME bad_input.fcc_impossible_stress COMMAND ${EXPECT_ERROR} "--sigma: Value -5 not in range" ${ROUGH_LAW} fcc-state --S_q 0 --sigma -5 --layers-z 40)
 add_test(NAME bad_input.prepare_fcc_bad_option COMMAND ${EXPECT_ERROR} "--layers-z: Value 1 not in range" ${SCRIPTS}/prepare-fcc.sh --layers-z 1)
+# A random path rises from its 1 kPa start: a stage at or below the one before is refused by the planner
+# before anything is made (prepare-random.sh --sigma 1e3 used to plan a second 1 kPa stage and then refuse
+# it as another path).
+add_test(NAME bad_input.random_path_must_rise COMMAND ${EXPECT_ERROR} "stage 1e3 follows 1e3; a random path rises from its 1 kPa start"
+  $<TARGET_FILE:study-plan> random-stage --study ${CMAKE_SOURCE_DIR}/studies/paper.toml --packing rdp --S_q 0 --stage 1e3
+  --path "1e3_frictionless 1e3 1e3" --out ${WORK}/bad_input.random_path_must_rise/rdp_sigma1e3)
+set_tests_properties(bad_input.random_path_must_rise PROPERTIES LABELS bad_input)
 add_test(NAME bad_input.prepare_random_seed_not_prime COMMAND ${EXPECT_ERROR} "--seed must be a prime above 10000" ${SCRIPTS}/prepare-random.sh --packing rdp --seed 10001)
 add_test(NAME bad_input.prepare_random_seed_taken COMMAND ${EXPECT_ERROR} "--seed 32452843 is used by the deck" ${SCRIPTS}/prepare-random.sh --packing rdp --seed 32452843)
 add_test(NAME bad_input.prepare_random_aspect COMMAND ${EXPECT_ERROR} "--aspect must be a number in \\[0.5, 100\\]" ${SCRIPTS}/prepare-random.sh --packing rdp --aspect 0)
