@@ -6,19 +6,9 @@
 #   bench/compare_laws.sh [--np 2] [--out runs/compare-laws]
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-np=2; out=$ROOT/runs/compare-laws
-while [ $# -gt 0 ]; do
-  [ $# -ge 2 ] || die "option $1 needs a value"
-  case $1 in
-    --np) np=$2 ;; --out) out=$2 ;;
-    *) die "unknown option $1 (bench/compare_laws.sh [--np N] [--out DIR])" ;;
-  esac
-  shift 2
-done
-mkdir -p "$out"
+source "$ROOT/bench/compare_studies.sh"
+compare_options "$ROOT/runs/compare-laws" "bench/compare_laws.sh [--np N] [--out DIR]" "$@"
 for law in main-job cavarretta; do
-  echo "== studies/$law.toml ($(date +%T))"
-  child bash "$ROOT/scripts/study.sh" "$ROOT/studies/$law.toml" --np "$np" --out "$out/$law" > "$out/$law.txt" 2>&1 ||
-    die "studies/$law.toml failed (see $out/$law.txt)"
+  compare_run "$law" "studies/$law.toml" "$ROOT/studies/$law.toml"
 done
 "$BUILD/results-compare" --a "$out/main-job" --a-label paper --b "$out/cavarretta" --b-label Cavarretta --out "$out/comparison"

@@ -6,22 +6,10 @@
 #   bench/compare_roughness_spread.sh [--np 2] [--out runs/compare-roughness-spread]
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-np=2; out=$ROOT/runs/compare-roughness-spread
-while [ $# -gt 0 ]; do
-  [ $# -ge 2 ] || die "option $1 needs a value"
-  case $1 in
-    --np) np=$2 ;; --out) out=$2 ;;
-    *) die "unknown option $1 (bench/compare_roughness_spread.sh [--np N] [--out DIR])" ;;
-  esac
-  shift 2
-done
-mkdir -p "$out"
-for variant in spread uniform; do
-  set_cv=(); [ $variant = uniform ] && set_cv=(--set particles.roughness_cv=0.0)
-  echo "== studies/roughness-spread.toml, $variant ($(date +%T))"
-  child bash "$ROOT/scripts/study.sh" "$ROOT/studies/roughness-spread.toml" --np "$np" --out "$out/$variant" "${set_cv[@]}" \
-    > "$out/$variant.txt" 2>&1 || die "the $variant study failed (see $out/$variant.txt)"
-done
+source "$ROOT/bench/compare_studies.sh"
+compare_options "$ROOT/runs/compare-roughness-spread" "bench/compare_roughness_spread.sh [--np N] [--out DIR]" "$@"
+compare_run spread "studies/roughness-spread.toml, spread" "$ROOT/studies/roughness-spread.toml"
+compare_run uniform "studies/roughness-spread.toml, uniform" "$ROOT/studies/roughness-spread.toml" --set particles.roughness_cv=0.0
 "$BUILD/results-compare" --a "$out/uniform" --a-label uniform --b "$out/spread" --b-label spread --out "$out/comparison"
 for state in "$out"/spread/states/*/*.manifest.toml; do
   "$BUILD/roughness-types" --state "${state%.manifest.toml}"

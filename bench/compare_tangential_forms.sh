@@ -7,19 +7,10 @@
 #   bench/compare_tangential_forms.sh [--np 2] [--out runs/compare-tangential-forms]
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-np=2; out=$ROOT/runs/compare-tangential-forms
-while [ $# -gt 0 ]; do
-  [ $# -ge 2 ] || die "option $1 needs a value"
-  case $1 in
-    --np) np=$2 ;; --out) out=$2 ;;
-    *) die "unknown option $1 (bench/compare_tangential_forms.sh [--np N] [--out DIR])" ;;
-  esac
-  shift 2
-done
-mkdir -p "$out"
+source "$ROOT/bench/compare_studies.sh"
+compare_options "$ROOT/runs/compare-tangential-forms" "bench/compare_tangential_forms.sh [--np N] [--out DIR]" "$@"
 for form in incremental total; do
-  echo "== studies/tangential-form.toml, law.tangential_form = $form ($(date +%T))"
-  child bash "$ROOT/scripts/study.sh" "$ROOT/studies/tangential-form.toml" --np "$np" --out "$out/$form" \
-    --set "law.tangential_form=\"$form\"" > "$out/$form.txt" 2>&1 || die "the $form study failed (see $out/$form.txt)"
+  compare_run "$form" "studies/tangential-form.toml, law.tangential_form = $form" "$ROOT/studies/tangential-form.toml" \
+    --set "law.tangential_form=\"$form\""
 done
 "$BUILD/results-compare" --a "$out/incremental" --a-label incremental --b "$out/total" --b-label total --out "$out/comparison"
