@@ -28,13 +28,14 @@ safe_path --out "$out"
 "$BUILD/study-plan" check "$study" > /dev/null || exit 2
 [ -n "$roughness" ] || roughness=$("$BUILD/study-plan" get "$study" particles.roughness)
 [ -n "$stresses" ] || stresses=$("$BUILD/study-plan" get "$study" stress.mean)
+read -r -a ratios <<< "$("$BUILD/study-plan" get "$study" stress.ratios)"   # sigma_x / sigma_z, sigma_y / sigma_z
 for S_q in $roughness; do
   for sigma in $stresses; do
     state=$out/fcc_Sq$("$BUILD/study-plan" name "$S_q")_sigma$("$BUILD/study-plan" name "$sigma")
     decision=$("$BUILD/study-plan" fcc-state --study "$study" --S_q "$S_q" --sigma "$sigma" "${layer_args[@]}" "${replace[@]}" --out "$state") || exit 2
     if [ "$decision" = keep ]; then echo "kept   $state"; continue; fi
     run_liggghts "$np" "$state.log" "$DECKS/prepare_fcc.liggghts" -var inputs "$state.inputs.liggghts" -var state "$state"
-    "$BUILD/packing-state" --state "$state" --sigma "$sigma" --label "fcc S_q=$S_q sigma=$sigma" --summary "$state.summary.tmp" \
+    "$BUILD/packing-state" --state "$state" --sigma "$sigma" --ratios "${ratios[@]}" --label "fcc S_q=$S_q sigma=$sigma" --summary "$state.summary.tmp" \
       || { echo "state $state is not in equilibrium at sigma' = $sigma" >&2; exit 1; }
     mv "$state.summary.tmp" "$state.summary.csv"
     "$BUILD/study-plan" finish --result "$state"

@@ -40,7 +40,7 @@ echo "study started $(date +%T)"
 # each preparation, then the waves through its states (study-plan jobs --kind run)
 folders=()   # the preparations' folders, for the state table
 while IFS= read -r -u 3 job; do
-  eval "$job"   # step, packing, S_q, folder, start | number, total, sigma, f, state, wave
+  eval "$job"   # step, packing, S_q, folder, start | number, total, sigma, f, kind, direction, state, wave
   [ "$step" = prepare ] && folders+=("$folder")
   if [ "$step" = prepare ] && [ "$packing" = fcc ]; then
     child bash "$ROOT/scripts/prepare-fcc.sh" --study "$effective" --out "$folder" --S_q "$S_q" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
@@ -48,8 +48,8 @@ while IFS= read -r -u 3 job; do
     shared=(); [ -n "$start" ] && shared=(--start "$start")
     child bash "$ROOT/scripts/prepare-random.sh" --study "$effective" --packing "$packing" --S_q "$S_q" --out "$folder" --np "$np" "${shared[@]}" "${replace[@]}" | sed -u 's/^/  /'
   else
-    echo "[$number/$total] $packing S_q = $S_q m, sigma' = $sigma Pa, f = $f Hz ($(date +%T))"
-    child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --f "$f" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
+    echo "[$number/$total] $packing S_q = $S_q m, sigma' = $sigma Pa, $kind-wave, f = $f Hz ($(date +%T))"
+    child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --f "$f" --direction "$direction" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
   fi
   [ "${PIPESTATUS[0]}" -eq 0 ] || exit 1
 done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind run)

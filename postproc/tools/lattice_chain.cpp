@@ -22,6 +22,7 @@ struct Options {
   double S_q = 0, sigma = 0, f = -1, A = -1, dt = 1e-9, t_end = -1, record_dt = 1e-7,
          line_dt = 2e-7;
   int layers = -1, cycles = 3;
+  std::vector<double> ratios;  // sigma_x / sigma_z, sigma_y / sigma_z (default: the study's)
   bool long_wave_only = false;
 };
 
@@ -32,13 +33,17 @@ int run(const Options &o) {
   if (o.layers < 0 && st.fcc_layers[2] == 0)
     throw tool::UsageError("--layers-z is required: " + o.study + " has no FCC lattice");
   const int layers = o.layers > 0 ? o.layers : st.fcc_layers[2];
-  const wave::FccChain k = wave::fcc_chain(m, sigma, layers);
+  packing::StressRatios ratios = st.ratios;
+  if (!o.ratios.empty()) ratios = {o.ratios[0], o.ratios[1]};
+  const wave::FccChain k =
+      wave::fcc_chain(m, sigma, layers, 4, ratios, o.direction == "y" ? 'y' : 'x');
   const wave::LongWave lw = wave::fcc_long_wave(k);
   std::printf(
-      "lattice-chain: S_q %.3g m, sigma' %.6g Pa, %d layers: long-wave V_S %.6g m/s, V_P %.6g m/s, "
-      "G %.6g Pa, "
+      "lattice-chain: S_q %.3g m, sigma' %.6g Pa (sigma_x %.6g, sigma_y %.6g, sigma_z %.6g), %d "
+      "layers: long-wave V_S %.6g m/s (polarised in %c), V_P %.6g m/s, G %.6g Pa, "
       "rho %.6g kg/m^3 (theta/gamma %.4f)\n",
-      m.S_q, sigma, layers, lw.V_S, lw.V_P, lw.G, lw.rho, lw.theta_per_gamma);
+      m.S_q, sigma, k.geometry.sigma[0], k.geometry.sigma[1], k.geometry.sigma[2], layers, lw.V_S,
+      o.direction == "y" ? 'y' : 'x', lw.V_P, lw.G, lw.rho, lw.theta_per_gamma);
   if (o.long_wave_only) return 0;
 
   wave::Pulse p;
@@ -48,7 +53,7 @@ int run(const Options &o) {
   p.cycles = o.cycles;
   p.check();
   const std::string direction = o.direction;
-  const bool shear = direction == "x";
+  const bool shear = direction != "z";
   // the chain's dispersion at the pulse's frequency (docs/wave_analytic.md, "Dispersion")
   const wave::Dispersion disp = wave::fcc_dispersion(k, shear, p.f);
   std::printf(
@@ -102,8 +107,11 @@ int run(const Options &o) {
     const double t = step * dt;
     if (step % record_every == 0) {
       const double fb = spheres * loads.F_bottom_wall, ft = spheres * loads.F_top_wall;
-      if (shear)
+      if (direction == "x")
         std::fprintf(walls, "%.10g %.10g %.10g 0 %.10g %.10g 0 %.10g\n", t, p.X(t), fb,
+                     -N_wall_total, ft, N_wall_total);
+      else if (direction == "y")
+        std::fprintf(walls, "%.10g %.10g 0 %.10g %.10g 0 %.10g %.10g\n", t, p.X(t), fb,
                      -N_wall_total, ft, N_wall_total);
       else
         std::fprintf(walls, "%.10g %.10g 0 0 %.10g 0 0 %.10g\n", t, p.X(t), -N_wall_total + fb,
@@ -114,10 +122,11 @@ int run(const Options &o) {
                    "ITEM: TIMESTEP\n%ld\nITEM: NUMBER OF ATOMS\n%d\nITEM: BOX BOUNDS pp pp ff\n0 "
                    "%.10g\n0 %.10g\n0 %.10g\n"
                    "ITEM: ATOMS id z c_disp[1] c_disp[2] c_disp[3]\n",
-                   step, layers, n_xy * k.geometry.d_xy, n_xy * k.geometry.d_xy, H);
+                   step, layers, n_xy * k.geometry.d_x, n_xy * k.geometry.d_y, H);
       for (int n = 0; n < layers; ++n)
-        std::fprintf(line, "%d %.10g %.10g 0 %.10g\n", n + 1, k.geometry.z_first + n * k.geometry.h,
-                     shear ? s.u[n] : 0.0, shear ? 0.0 : s.u[n]);
+        std::fprintf(line, "%d %.10g %.10g %.10g %.10g\n", n + 1,
+                     k.geometry.z_first + n * k.geometry.h, direction == "x" ? s.u[n] : 0.0,
+                     direction == "y" ? s.u[n] : 0.0, shear ? 0.0 : s.u[n]);
     }
   };
   // velocity Verlet, the integrator of LIGGGHTS' nve/sphere
@@ -158,14 +167,18 @@ int main(int argc, char **argv) {
   Options o;
   app.add_option("--study", o.study,
                  "study file: material, pulse, layers (default studies/paper.toml)");
-  app.add_option("--sigma", o.sigma, "isotropic stress [Pa]")
+  app.add_option("--sigma", o.sigma, "mean stress p' [Pa] (isotropic: sigma')")
       ->required()
       ->check(CLI::Range(1e-3, 1e12));
   app.add_option("--layers-z", o.layers, "(001) layers (default: the study's)")
       ->check(CLI::Range(2, 1000000));
   app.add_option("--S_q", o.S_q, "RMS roughness of each surface [m]")->check(CLI::Range(0.0, 1e-3));
-  app.add_option("--direction", o.direction, "x: S-wave, z: P-wave")
-      ->check(CLI::IsMember({"x", "z"}));
+  app.add_option("--direction", o.direction, "x: S-wave, y: S-wave polarised in y, z: P-wave")
+      ->check(CLI::IsMember({"x", "y", "z"}));
+  app.add_option("--ratios", o.ratios,
+                 "sigma_x / sigma_z and sigma_y / sigma_z (default: the study's stress.ratios)")
+      ->expected(2)
+      ->check(CLI::Range(0.2, 5.0));
   app.add_option("--f", o.f, "pulse frequency [Hz] (default: the study's)")
       ->check(CLI::Range(1.0, 1e9));
   app.add_option("--A", o.A, "half the double amplitude [m] (default: the study's)")

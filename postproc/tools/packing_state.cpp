@@ -23,10 +23,16 @@ int main(int argc, char **argv) {
   app.name("packing-state");
   std::string prefix, summary, forces, label, acceptance;
   double target = -1, tol = 0.01, max_unbalanced = 1e-3, max_ke = 1e-4;
+  std::vector<double> ratios;  // --ratios: sigma_x / sigma_z, sigma_y / sigma_z
   int rattler_contacts = 2;
   app.add_option("--state", prefix, "prefix of the saved state")->required();
   app.add_option("--sigma", target, "check equilibrium at this isotropic stress [Pa]")
       ->check(CLI::PositiveNumber);
+  app.add_option("--ratios", ratios,
+                 "with --sigma (the mean stress): sigma_x / sigma_z and sigma_y / sigma_z "
+                 "(stress.ratios; default 1 1)")
+      ->expected(2)
+      ->check(CLI::Range(0.2, 5.0));
   app.add_option("--tolerance", tol, "relative error allowed of every principal and wall stress")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-unbalanced", max_unbalanced, "largest net force / mean contact force")
@@ -49,6 +55,8 @@ int main(int argc, char **argv) {
       const toml::table t = study::parse_toml(acceptance);
       equilibrium = t["acceptance"]["equilibrium"].value_or(false);
       target = t["stress"]["mean"].value_or(0.0);
+      const packing::StressRatios k = study::state_ratios(t, acceptance);
+      ratios = {k.x, k.y};
       tol = t["acceptance"]["tolerance"].value_or(tol);
       max_unbalanced = t["acceptance"]["max_unbalanced"].value_or(max_unbalanced);
       if (equilibrium) {  // the deck's hold: the saved state kept its stresses over undamped steps
@@ -111,15 +119,22 @@ int main(int argc, char **argv) {
         s.kinetic_energy, s.kinetic_energy_ratio, s.unbalanced_force_ratio, s.mean_N);
     if (!equilibrium) return 0;
     bool ok = true;
-    const std::pair<const char *, double> stresses[] = {{"sigma_xx", s.sigma[0][0]},
-                                                        {"sigma_yy", s.sigma[1][1]},
-                                                        {"sigma_zz", s.sigma[2][2]},
-                                                        {"sigma_wall_bottom", s.sigma_wall_bottom},
-                                                        {"sigma_wall_top", s.sigma_wall_top}};
+    // each principal stress against its own target (walls: sigma_z)
+    packing::StressRatios k;
+    if (!ratios.empty()) k = {ratios[0], ratios[1]};
+    const std::array<double, 3> goal = packing::principal_stresses(target, k);
+    const struct {
+      const char *name;
+      double value, target;
+    } stresses[] = {{"sigma_xx", s.sigma[0][0], goal[0]},
+                    {"sigma_yy", s.sigma[1][1], goal[1]},
+                    {"sigma_zz", s.sigma[2][2], goal[2]},
+                    {"sigma_wall_bottom", s.sigma_wall_bottom, goal[2]},
+                    {"sigma_wall_top", s.sigma_wall_top, goal[2]}};
     for (const auto &p : stresses)
-      if (std::fabs(p.second / target - 1.0) > tol) {
-        std::printf("  FAIL %s = %.6g Pa is %.3g %% from sigma' = %.6g Pa (tolerance %.3g %%)\n",
-                    p.first, p.second, 100 * (p.second / target - 1), target, 100 * tol);
+      if (std::fabs(p.value / p.target - 1.0) > tol) {
+        std::printf("  FAIL %s = %.6g Pa is %.3g %% from its target %.6g Pa (tolerance %.3g %%)\n",
+                    p.name, p.value, 100 * (p.value / p.target - 1), p.target, 100 * tol);
         ok = false;
       }
     if (s.unbalanced_force_ratio > max_unbalanced)
@@ -129,7 +144,11 @@ int main(int argc, char **argv) {
     if (s.kinetic_energy_ratio > max_ke)
       std::printf("  FAIL kinetic energy ratio %.3g > %.3g\n", s.kinetic_energy_ratio, max_ke),
           ok = false;
-    std::printf("  equilibrium at sigma' = %.6g Pa: %s\n", target, ok ? "yes" : "NO");
+    if (k.isotropic())
+      std::printf("  equilibrium at sigma' = %.6g Pa: %s\n", target, ok ? "yes" : "NO");
+    else
+      std::printf("  equilibrium at sigma_x %.6g sigma_y %.6g sigma_z %.6g Pa (mean %.6g): %s\n",
+                  goal[0], goal[1], goal[2], target, ok ? "yes" : "NO");
     return ok ? 0 : 1;
   } catch (const std::exception &e) {
     std::fprintf(stderr, "packing-state: %s\n", e.what());

@@ -40,7 +40,7 @@ int run(const Options &o) {
       wave_view::nearest(series, o.time >= 0 ? o.time : wave_view::moment(r, series, 0.5, wave_view::run_velocity(r)));
   const double t = series[shown].t;
   const wave_view::Camera cam = wave_view::across_sample(first, o.width, o.height, 0.65);
-  const int component = r.direction == "x" ? 0 : 2;
+  const int component = r.component();
   const double peak = wave_view::pulse_peak(r);
 
   pvsm::State s;

@@ -257,18 +257,22 @@ int fcc_state(const Options &o, const Contact &c) {
   std::fprintf(f, "# S_q = %.6g m per surface, %d x %d x %d spheres, %d fixed-point iterations\n",
                c.stages.S_q / std::sqrt(2.0), in.layers_xy, in.layers_xy, in.layers_z,
                s.iterations);
-  std::fprintf(f, "variable fcc_d_xy       equal %.17g   # in-layer centre distance [m]\n", s.d_xy);
+  std::fprintf(f, "variable fcc_d_x        equal %.17g   # in-layer centre distance, x rows [m]\n", s.d_x);
+  std::fprintf(f, "variable fcc_d_y        equal %.17g   # in-layer centre distance, y rows [m]\n", s.d_y);
   std::fprintf(f, "variable fcc_h          equal %.17g   # layer spacing [m]\n", s.h);
   std::fprintf(
       f, "variable fcc_z_first    equal %.17g   # first layer centre above the bottom wall [m]\n",
       s.z_first);
   std::fprintf(f, "variable fcc_H          equal %.17g   # wall separation [m]\n", s.H);
-  std::fprintf(f, "variable fcc_L_xy       equal %.17g   # periodic box side [m]\n", s.L_xy);
-  std::fprintf(f, "variable fcc_N_in       equal %.17g   # in-layer contact force [N]\n", s.N_in);
+  std::fprintf(f, "variable fcc_L_x        equal %.17g   # periodic box side in x [m]\n", s.L_x);
+  std::fprintf(f, "variable fcc_L_y        equal %.17g   # periodic box side in y [m]\n", s.L_y);
+  std::fprintf(f, "variable fcc_N_x        equal %.17g   # in-layer contact force, x rows [N]\n", s.N_x);
+  std::fprintf(f, "variable fcc_N_y        equal %.17g   # in-layer contact force, y rows [N]\n", s.N_y);
   std::fprintf(f, "variable fcc_N_out      equal %.17g   # inter-layer contact force [N]\n",
                s.N_out);
   std::fprintf(f, "variable fcc_N_wall     equal %.17g   # wall contact force [N]\n", s.N_wall);
-  std::fprintf(f, "variable fcc_delta_in   equal %.17g   # [m]\n", s.delta_in);
+  std::fprintf(f, "variable fcc_delta_x    equal %.17g   # [m]\n", s.delta_x);
+  std::fprintf(f, "variable fcc_delta_y    equal %.17g   # [m]\n", s.delta_y);
   std::fprintf(f, "variable fcc_delta_out  equal %.17g   # [m]\n", s.delta_out);
   std::fprintf(f, "variable fcc_delta_wall equal %.17g   # [m]\n", s.delta_wall);
   std::fprintf(

@@ -111,7 +111,7 @@ class Include {
 // ------------------------------------------------------------------------
 toml::table state_inputs(const std::string &made_by, const std::string &study_path,
                          const rough::Material &m, double mu, const toml::table &sample,
-                         double sigma) {
+                         double sigma, const packing::StressRatios &ratios) {
   toml::table t;
   toml::table head = study::header("state", made_by);
   head.insert("study_file", study_path);
@@ -122,7 +122,7 @@ toml::table state_inputs(const std::string &made_by, const std::string &study_pa
   t.insert("law", study::law_table(m));
   t.insert("friction", toml::table{{"preparation", mu}});
   t.insert("sample", sample);
-  t.insert("stress", toml::table{{"mean", sigma}});
+  t.insert("stress", study::stress_table(sigma, ratios));
   return t;
 }
 
@@ -273,6 +273,8 @@ int get(const std::string &path, const std::string &key) {
     v = join(s.roughness);
   else if (key == "stress.mean")
     v = join(s.stresses);
+  else if (key == "stress.ratios")
+    v = short_number(s.ratios.x) + " " + short_number(s.ratios.y);
   else if (key == "samples.packings") {
     for (const auto &p : s.packings) v += (v.empty() ? "" : " ") + p;
   } else if (key == "samples.fcc_layers")
@@ -357,6 +359,7 @@ int fcc_state(const StateOptions &o) {
   in.pp = m.stages_pair();
   in.pw = m.stages_wall();
   in.sigma = o.sigma;
+  in.ratios = s.ratios;
   in.layers_z = o.layers_z > 0 ? o.layers_z : s.fcc_layers[2];
   in.layers_xy = o.layers_xy > 0 ? o.layers_xy : s.fcc_layers[0];
   if (!(o.sigma > 0 && o.sigma <= 0.01 * m.G_p))
@@ -365,7 +368,7 @@ int fcc_state(const StateOptions &o) {
       state_inputs("scripts/prepare-fcc.sh", o.study, m, s.mu_preparation,
                    toml::table{{"packing", "fcc"},
                                {"layers", toml::array{in.layers_xy, in.layers_xy, in.layers_z}}},
-                   o.sigma);
+                   o.sigma, s.ratios);
   const study::Decision d = study::decide(o.out, inputs, o.replace, "FCC state");
   if (d == study::Decision::make) {
     make_parent(o.out);
@@ -375,23 +378,32 @@ int fcc_state(const StateOptions &o) {
     inc.material(m);
     inc.number("mu", s.mu_preparation, "friction during preparation [-]");
     inc.text(study::type_variables(m, s.mu_preparation, 0));
-    inc.number("sigma", o.sigma, "target isotropic stress [Pa]");
+    inc.number("sigma", o.sigma, "target mean stress p' [Pa]");
+    inc.number("sigma_x", g.sigma[0], "principal stresses carried (stress.ratios) [Pa]");
+    inc.number("sigma_y", g.sigma[1], "[Pa]");
+    inc.number("sigma_z", g.sigma[2], "[Pa]");
     inc.number("layers_xy", in.layers_xy, "spheres per row in x and y");
     inc.number("layers_z", in.layers_z, "(001) layers");
     inc.line("# --- geometry (" + std::to_string(g.iterations) + " fixed-point iterations)");
-    inc.formula("fcc_d_xy", g.d_xy, "in-layer centre distance [m]");
+    inc.formula("fcc_d_x", g.d_x, "in-layer centre distance, x rows [m]");
+    inc.formula("fcc_d_y", g.d_y, "in-layer centre distance, y rows [m]");
     inc.formula("fcc_h", g.h, "layer spacing [m]");
     inc.formula("fcc_z_first", g.z_first, "first layer centre above the bottom wall [m]");
     inc.formula("fcc_H", g.H, "wall separation [m]");
-    inc.formula("fcc_L_xy", g.L_xy, "periodic box side [m]");
-    inc.formula("fcc_N_in", g.N_in, "in-layer contact force [N]");
+    inc.formula("fcc_L_x", g.L_x, "periodic box side in x [m]");
+    inc.formula("fcc_L_y", g.L_y, "periodic box side in y [m]");
+    inc.formula("fcc_N_x", g.N_x, "in-layer contact force, x rows [N]");
+    inc.formula("fcc_N_y", g.N_y, "in-layer contact force, y rows [N]");
     inc.formula("fcc_N_out", g.N_out, "inter-layer contact force [N]");
     inc.formula("fcc_N_wall", g.N_wall, "wall contact force [N]");
-    inc.formula("fcc_delta_in", g.delta_in, "[m]");
+    inc.formula("fcc_delta_x", g.delta_x, "[m]");
+    inc.formula("fcc_delta_y", g.delta_y, "[m]");
     inc.formula("fcc_delta_out", g.delta_out, "[m]");
     inc.formula("fcc_delta_wall", g.delta_wall, "[m]");
     inc.formula("fcc_sigma_xx", packing::fcc_sigma_xx(in, g),
                 "Love-Weber sigma_xx of the construction [Pa]");
+    inc.formula("fcc_sigma_yy", packing::fcc_sigma_yy(in, g),
+                "Love-Weber sigma_yy of the construction [Pa]");
     inc.write(o.out + ".inputs.liggghts");
     study::write_toml(o.out + ".inputs.toml", inputs,
                       "inputs of an unfinished state (study-plan finish makes it the manifest)");
@@ -525,7 +537,12 @@ int random_stage(const StateOptions &o) {
     z_top_text =
         keyvalue::File(o.previous + ".walls.txt").text("z_top");  // as written, to all its digits
   }
-  toml::table inputs = state_inputs("scripts/prepare-random.sh", o.study, m, mu, sample, sigma);
+  // The path's 1 kPa start is isotropic (the paper's jamming); the study's stress.ratios shape every
+  // stage above it.
+  const packing::StressRatios ratios = sigma > 1e3 ? s.ratios : packing::StressRatios{};
+  const std::array<double, 3> principal = packing::principal_stresses(sigma, ratios);
+  toml::table inputs =
+      state_inputs("scripts/prepare-random.sh", o.study, m, mu, sample, sigma, ratios);
   const study::Decision d = study::decide(o.out, inputs, o.replace, "random state");
   if (d == study::Decision::make) {
     make_parent(o.out);
@@ -541,7 +558,10 @@ int random_stage(const StateOptions &o) {
     inc.material(m);
     inc.number("mu", mu, "friction in this stage [-]");
     inc.text(study::type_variables(m, mu, seed));
-    inc.number("sigma", sigma, "target isotropic stress [Pa]");
+    inc.number("sigma", sigma, "target mean stress p' [Pa]");
+    inc.number("sigma_x", principal[0], "the servo's principal stress targets (stress.ratios) [Pa]");
+    inc.number("sigma_y", principal[1], "[Pa]");
+    inc.number("sigma_z", principal[2], "[Pa]");
     inc.number("n_particles", n, "spheres");
     inc.number("aspect", aspect, "cloud length / width");
     inc.number("seed", seed, "insertion seed (a prime > 10000)");
@@ -633,8 +653,8 @@ int wave(const WaveOptions &o) {
     return v;
   };
   const std::string direction = o.direction.empty() ? s.direction() : o.direction;
-  if (direction != "x" && direction != "z")
-    throw study::Error("--direction must be x (S-wave) or z (P-wave), got '" + direction + "'");
+  if (direction != "x" && direction != "y" && direction != "z")
+    throw study::Error("--direction must be x or y (S-wave) or z (P-wave), got '" + direction + "'");
   const std::string pulse = o.pulse.empty() ? s.pulse : o.pulse;
   if (pulse != "cosine" && pulse != "hann")
     throw study::Error("--pulse must be cosine or hann, got '" + pulse + "'");
@@ -669,7 +689,7 @@ int wave(const WaveOptions &o) {
   t.insert("walls", toml::table{{"roughness", m.S_q_wall}});
   t.insert("law", study::law_table(m));
   t.insert("sample", toml::table{{"packing", packing}});
-  t.insert("stress", toml::table{{"mean", sigma}});
+  t.insert("stress", study::stress_table(sigma, study::state_ratios(state, state_manifest)));
   t.insert("wave", toml::table{{"direction", direction},
                                {"frequency", f},
                                {"amplitude", A},
@@ -728,18 +748,25 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
                   j.sigma.c_str(), shell_quote(j.state).c_str(), shell_quote(j.wave).c_str());
   } else if (kind == "run") {
     std::size_t number = 0;
-    const std::size_t total = all.size() * s.frequencies.size();
+    const std::size_t total = all.size() * (s.frequencies.size() + s.wave_kinds.size() - 1);
     for (const auto &p : all) {
       if (p.sigma != short_number(s.stresses.front())) continue;
       std::printf("step=prepare packing=%s S_q=%s folder=%s start=%s\n", p.packing.c_str(),
                   p.S_q.c_str(), shell_quote(p.folder).c_str(), shell_quote(p.start).c_str());
+      const auto wave_line = [&](const Job &j, double f, const std::string &kind,
+                                 const std::string &wave) {
+        std::printf(
+            "step=wave number=%zu total=%zu packing=%s S_q=%s sigma=%s f=%s kind=%s direction=%s "
+            "state=%s wave=%s\n",
+            ++number, total, j.packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
+            short_number(f).c_str(), kind.c_str(), study::Study::direction_of(kind).c_str(),
+            shell_quote(j.state).c_str(), shell_quote(wave).c_str());
+      };
       for (const auto &j : all)
-        if (j.packing == p.packing && j.S_q == p.S_q)
-          for (const auto &[f, wave] : j.sweep)
-            std::printf(
-                "step=wave number=%zu total=%zu packing=%s S_q=%s sigma=%s f=%s state=%s wave=%s\n",
-                ++number, total, j.packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
-                short_number(f).c_str(), shell_quote(j.state).c_str(), shell_quote(wave).c_str());
+        if (j.packing == p.packing && j.S_q == p.S_q) {
+          for (const auto &[f, wave] : j.sweep) wave_line(j, f, s.wave_kind, wave);
+          for (const auto &[kind, wave] : j.kinds) wave_line(j, s.frequency, kind, wave);
+        }
     }
   } else if (kind == "forces") {
     std::string states, labels;
@@ -872,7 +899,7 @@ int main(int argc, char **argv) {
   w->add_option("--packing", wo.packing, "fcc|random: checked against the state");
   w->add_option("--S_q", wo.S_q, "checked against the state");
   w->add_option("--sigma", wo.sigma, "checked against the state");
-  w->add_option("--direction", wo.direction, "x (S-wave) or z (P-wave)");
+  w->add_option("--direction", wo.direction, "x or y (S-wave) or z (P-wave)");
   w->add_option("--dt", wo.dt, "time step: auto (critical step / 4) or s");
   w->add_option("--vtk-dt", wo.vtk_dt, "snapshot interval: auto, s, or 0 for none");
   w->add_option("--pulse", wo.pulse, "cosine or hann");

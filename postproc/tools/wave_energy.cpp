@@ -108,7 +108,7 @@ int run(const Options &o) {
 
   // work of the transmitter along its motion
   const auto rows = wave::read_wall_rows(info);
-  const int c = info.shear() ? 0 : 2;
+  const int c = info.component();
   std::vector<wave::WallRecord> records;
   for (const auto &r : rows) records.push_back({r[0], r[1], r[2 + c]});
   // the records start one interval after the pulse's start (fix print writes after a step), unless

@@ -32,7 +32,8 @@ struct Plan {
 };
 
 Plan plan_run(const std::string &state, const rough::Material &m, const std::string &packing,
-              double sigma, const std::string &direction, const wave::Pulse &p) {
+              double sigma, const packing::StressRatios &ratios, const std::string &direction,
+              const wave::Pulse &p) {
   Plan out;
   const keyvalue::File walls(state + ".walls.txt");
   out.z_bottom = walls.number("z_bottom");
@@ -66,11 +67,12 @@ Plan plan_run(const std::string &state, const rough::Material &m, const std::str
     const double n_xy = std::round((f.box[0][1] - f.box[0][0]) /
                                    m.D);  // spheres per row (d_xy is within 0.1 % of D)
     const int layers = static_cast<int>(std::lround(f.atoms.size() / (n_xy * n_xy)));
-    const wave::LongWave lw = wave::fcc_long_wave(wave::fcc_chain(m, sigma, layers));
-    out.V = direction == "x" ? lw.V_S : lw.V_P;
+    const wave::LongWave lw = wave::fcc_long_wave(
+        wave::fcc_chain(m, sigma, layers, 4, ratios, direction == "y" ? 'y' : 'x'));
+    out.V = direction == "z" ? lw.V_P : lw.V_S;
   } else {
     const wave::RandomAnalytic ra = wave::random_isotropic(m, sigma, e, C_N);
-    out.V = direction == "x" ? ra.V_S : ra.V_P;
+    out.V = direction == "z" ? ra.V_P : ra.V_S;  // (isotropic at the mean stress: an estimate)
   }
   const double H = out.z_top - out.z_bottom;
   out.t_end =
@@ -118,7 +120,9 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   p.cycles = static_cast<int>(need("cycles"));
   p.check();
   const std::string direction = w["direction"].value_or<std::string>("");
-  const Plan plan = plan_run(state, m, packing == "fcc" ? "fcc" : "random", sigma, direction, p);
+  const Plan plan =
+      plan_run(state, m, packing == "fcc" ? "fcc" : "random", sigma,
+               study::state_ratios(state_manifest, state + ".manifest.toml"), direction, p);
 
   const double dt_crit = csv::Table(critical_path).number(0, "dt_critical");
   const std::string dt_request = w["time_step"].value_or<std::string>("");
@@ -179,7 +183,7 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   number("cavarretta_delta_2", m.cavarretta_delta_2, "delta_2 of rough/cavarretta [m] (Eq. 8)");
   number("mu_wave", need("friction"), "friction during the wave [-]");
   f << study::type_variables(m, need("friction"), 0);
-  word("direction", direction, "x: S-wave, z: P-wave");
+  word("direction", direction, "x: S-wave, y: S-wave polarised in y, z: P-wave");
   number("f", p.f, "pulse frequency [Hz]");
   number("A", p.A, "half the double amplitude [m]");
   word("pulse", p.shape, "cosine (paper) or hann");
@@ -225,7 +229,7 @@ int main(int argc, char **argv) {
       ->check(CLI::IsMember({"fcc", "random"}));
   app.add_option("--sigma", sigma, "checked against the state [Pa]");
   app.add_option("--S_q", S_q, "checked against the state [m]");
-  app.add_option("--direction", direction, "x or z")->check(CLI::IsMember({"x", "z"}));
+  app.add_option("--direction", direction, "x, y or z")->check(CLI::IsMember({"x", "y", "z"}));
   app.add_option("--f", f, "pulse frequency [Hz]")->check(CLI::Range(1.0, 1e9));
   app.add_option("--pulse", pulse, "cosine or hann")->check(CLI::IsMember({"cosine", "hann"}));
   app.add_option("--cycles", cycles, "periods under the Hann window")->check(CLI::Range(1, 100));
@@ -253,7 +257,8 @@ int main(int argc, char **argv) {
     p.f = f > 0 ? f : study::read_study(study::paper_study()).frequency;
     p.cycles = cycles;
     p.check();
-    const Plan plan = plan_run(state, m, kind, state_sigma, direction, p);
+    const Plan plan = plan_run(state, m, kind, state_sigma,
+                               study::state_ratios(manifest, state + ".manifest.toml"), direction, p);
     std::printf(
         "z_bottom=%.17g\nz_top=%.17g\nline_x=%.17g\nline_y=%.17g\nline_radius=%.17g\nV_estimate=%."
         "6g\nt_end=%.6g\n",

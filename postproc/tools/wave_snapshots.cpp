@@ -56,7 +56,7 @@ int run(const Options &o) {
   const wave::RunInfo r = wave::read_info(o.run);
   const std::string out = o.out.empty() ? o.run + ".snapshots.png" : o.out;
   const auto series = snapshots::read_pvd(o.run + ".pvd");
-  const int component = r.direction == "x" ? 0 : 2;
+  const int component = r.component();
   const double peak = wave_view::pulse_peak(r), V = wave_view::run_velocity(r);
 
   auto window = Ptr<vtkRenderWindow>::New();

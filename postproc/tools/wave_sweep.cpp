@@ -71,7 +71,8 @@ int main(int argc, char **argv) {
       const wave::Material m = s.material_for(j.S_q_m);
       const bool lattice = j.packing == "fcc";
       const wave::FccChain chain =
-          lattice ? wave::fcc_chain(m, j.sigma_Pa, s.fcc_layers[2], s.fcc_layers[0])
+          lattice ? wave::fcc_chain(m, j.sigma_Pa, s.fcc_layers[2], s.fcc_layers[0], s.ratios,
+                                    s.direction() == "y" ? 'y' : 'x')
                   : wave::FccChain{};
       for (const auto &[freq, wave_prefix] : j.sweep) {
         study::read_manifest(wave_prefix);  // finished, or an error naming it
@@ -80,7 +81,7 @@ int main(int argc, char **argv) {
                      xc = velocity_of(velocity, "xcorr");
         const wave::PhaseVelocity ph = wave::run_phase_velocity(wave::read_info(wave_prefix), freq);
         wave::Dispersion d;
-        if (lattice) d = wave::fcc_dispersion(chain, s.direction() == "x", freq);
+        if (lattice) d = wave::fcc_dispersion(chain, s.direction() != "z", freq);
         std::fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", j.packing.c_str(), j.S_q.c_str(),
                      j.sigma.c_str(), cell(freq).c_str(), cell(pp).c_str(), cell(dl).c_str(),
                      cell(xc).c_str(), cell(ph.V).c_str(), cell(d.phase).c_str(),

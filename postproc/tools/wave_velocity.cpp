@@ -142,7 +142,7 @@ void write_spacetime(const std::string &out, const wave::LineTraces &L, const wa
   plot::png(out + ".spacetime.png",
             std::string(settings) +
                 "set xlabel 't [ms]'\nset ylabel 'distance from the transmitter z [mm]'\n"
-                "set cblabel 'displacement u_" + (r.shear() ? "x" : "z") +
+                "set cblabel 'displacement u_" + r.direction +
                 " [nm]'\nset title 'Space-time: the wavefront along the line of spheres'\n"
                 "plot " + plot::quoted(out + ".spacetime.csv") + " using 1:2:3 with lines lw " +
                 std::to_string(width) + " palette notitle",
@@ -209,7 +209,8 @@ int run_series(const Options &o) {
     r = wave::read_info(base);  // a run of this project: its pulse and walls
   } else {
     if (!(o.f > 0)) throw tool::UsageError("--series of another run needs --f, the pulse's frequency [Hz]");
-    if (o.direction != "x" && o.direction != "z") throw tool::UsageError("--direction must be x or z");
+    if (o.direction != "x" && o.direction != "y" && o.direction != "z")
+      throw tool::UsageError("--direction must be x, y or z");
     r.direction = o.direction;
     r.f = o.f;
     r.T_pulse = 1 / o.f;
@@ -218,7 +219,7 @@ int run_series(const Options &o) {
                            : series_traces::read_pattern(o.series, o.step_time);
   const std::string displacement = o.displacement == "positions" ? "" : o.displacement;
   series_traces::Traces T =
-      series_traces::read(entries, o.id, displacement, r.shear() ? 0 : 2);
+      series_traces::read(entries, o.id, displacement, r.component());
   if (!pvd || r.z_top == 0) {  // the walls from the spheres: a radius beyond the outermost centres
     r.z_bottom = T.z_min - T.radius;
     r.z_top = T.z_max + T.radius;
@@ -279,7 +280,7 @@ int main(int argc, char **argv) {
   run_option->excludes(series_option);
   app.add_option("--out", o.out, "output prefix (default: the run's, the .pvd's or 'series')");
   app.add_option("--f", o.f, "--series of another run: the pulse's frequency [Hz]");
-  app.add_option("--direction", o.direction, "--series of another run: x (S-wave) or z (P-wave)");
+  app.add_option("--direction", o.direction, "--series of another run: x or y (S-wave) or z (P-wave)");
   app.add_option("--step-time", o.step_time, "--series NAME_*.vtu: the run's time step [s]");
   app.add_option("--displacement", o.displacement,
                  "--series: the displacement array (3 components), or 'positions'");

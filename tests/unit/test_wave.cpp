@@ -41,6 +41,50 @@ TEST(FccAnalytic, LongWaveMatchesIdealLattice) {
   EXPECT_NEAR(lw.V_P / V_P_ideal, 1.0, 1e-4);
 }
 
+// Anisotropic stress (docs/anisotropic_stress.md). The construction carries each principal stress
+// (its Love-Weber average), and the layer chain's S-wave along z feels the in-layer rows of its
+// polarisation only through their k_T in the rotation balance. Independent references: the
+// isotropic lattice at sigma' = sigma_z, whose every force equals the anisotropic lattice's N_out and
+// (for sigma_y = sigma_z) N_y, so V_S,zy must equal its V_S to the O(delta/D) change of geometry that
+// sigma_x leaves; and the mirror x <-> y, which swaps the polarisations exactly.
+TEST(FccAnisotropic, CarriesEachPrincipalStress) {
+  const wave::Material m = paper_material(1e-6);
+  packing::FccInput in;
+  in.D = m.D;
+  in.E_star_pp = in.E_star_pw = m.E_star();
+  in.pp = m.stages_pair();
+  in.pw = m.stages_wall();
+  in.sigma = 1e5;
+  in.ratios = {0.8, 1.25};
+  in.layers_z = 40;
+  const packing::FccState g = packing::fcc_prestress(in);
+  const double z = 3e5 / (1 + 0.8 + 1.25);
+  EXPECT_NEAR(g.sigma[2] / z, 1.0, 1e-15);
+  EXPECT_NEAR(packing::fcc_sigma_xx(in, g) / (0.8 * z), 1.0, 1e-12);
+  EXPECT_NEAR(packing::fcc_sigma_yy(in, g) / (1.25 * z), 1.0, 1e-12);
+  EXPECT_NEAR(packing::fcc_sigma_zz(g) / z, 1.0, 1e-12);
+  EXPECT_GT(g.N_y, 2.0 * g.N_x);  // the rows carry what the inter-layer contacts do not
+  in.ratios = {0.4, 1.0};         // below sigma_z / 2: no in-layer force in x can carry it
+  EXPECT_THROW(packing::fcc_prestress(in), std::invalid_argument);
+}
+
+TEST(FccAnisotropic, PolarisationFollowsItsInLayerRows) {
+  for (double S_q : {0.0, 1e-6}) {
+    const wave::Material m = paper_material(S_q);
+    const packing::StressRatios k{0.6, 1.0};
+    const double sigma_z = 3e5 / (1 + 0.6 + 1.0);
+    const wave::LongWave zx = wave::fcc_long_wave(wave::fcc_chain(m, 1e5, 200, 4, k, 'x'));
+    const wave::LongWave zy = wave::fcc_long_wave(wave::fcc_chain(m, 1e5, 200, 4, k, 'y'));
+    const wave::LongWave iso = wave::fcc_long_wave(wave::fcc_chain(m, sigma_z, 200));
+    EXPECT_NEAR(zy.V_S / iso.V_S, 1.0, 1e-4);  // measured 1.5e-5 (S_q 1 um, 40 layers)
+    EXPECT_LT(zx.V_S / zy.V_S, 0.95);          // sigma_x's weaker rows turn the spheres more
+    EXPECT_NEAR(zx.V_P / iso.V_P, 1.0, 1e-4);  // the P-wave sees the inter-layer contacts only
+    const wave::LongWave mirror =
+        wave::fcc_long_wave(wave::fcc_chain(m, 1e5, 200, 4, {1.0, 0.6}, 'y'));
+    EXPECT_NEAR(mirror.V_S / zx.V_S, 1.0, 1e-12);
+  }
+}
+
 // The layer chain without walls is a periodic lattice: its acoustic branch at small k gives the
 // long-wave velocity, and a uniform shear strain with theta = theta_per_gamma gamma is in
 // equilibrium.

@@ -27,6 +27,6 @@ state=$(dirname "$good")/fcc_Sq0_sigma1e5
 expect "S_q 1e-6 differs from the state.s 0" bash "$root/scripts/wave.sh" --state "$state" --packing fcc --S_q 1e-6 --sigma 1e5 --out "$work/x"
 expect "packing: hex not in" "$build/wave-plan" --state "$good" --packing hex --sigma 1e5
 expect "pulse: square not in" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --pulse square --out "$work/c"
-expect "direction: y not in" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --direction y --out "$work/c"
+expect "direction: w not in" "$build/lattice-chain" --sigma 1e5 --layers-z 10 --direction w --out "$work/c"
 expect "sigma: Value 0 not in range" "$build/lattice-chain" --sigma 0 --layers-z 10 --out "$work/c"
 exit $fails

@@ -18,7 +18,14 @@ struct Job {
   double S_q_m = 0, sigma_Pa = 0;
   // every wave through the state: (f, prefix) for each frequency of the study; the first is `wave`
   std::vector<std::pair<double, std::string>> sweep;
+  // the waves of the study's other kinds (wave.kind a list), at the main frequency: (kind, prefix)
+  std::vector<std::pair<std::string, std::string>> kinds;
 };
+
+// The wave of another kind than the main one: the main wave's name with _<kind> (_S_y, _P, _S).
+inline std::string kind_wave(const std::string &wave, const std::string &kind) {
+  return wave + "_" + kind;
+}
 
 // The wave at frequency f of a sweep: the main wave's name, with _f<f> unless f is the main one.
 inline std::string sweep_wave(const std::string &wave, double f, double main_f) {
@@ -41,6 +48,8 @@ inline std::vector<Job> jobs_of(const Study &s, const std::string &out) {
                              : j.folder + "/" + p + "_sigma" + j.sigma;
         j.wave = out + "/waves/" + p + "_Sq" + j.S_q + "_sigma" + j.sigma;
         for (double f : s.frequencies) j.sweep.emplace_back(f, sweep_wave(j.wave, f, s.frequency));
+        for (std::size_t k = 1; k < s.wave_kinds.size(); ++k)
+          j.kinds.emplace_back(s.wave_kinds[k], kind_wave(j.wave, s.wave_kinds[k]));
         // The shared start: the 1 kPa start of the first roughness' path (RDP: its frictionless
         // 1 kPa state, RLP: its 1 kPa state), named as scripts/prepare-random.sh names its stages.
         if (p != "fcc" && s.shared_start && q != s.roughness.front())

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -212,6 +213,25 @@ inline double state_stress(const toml::table &t, const std::string &path) {
   const auto v = t["stress"]["mean"].value<double>();
   if (!v || !(*v > 0 && *v < 1e12)) throw Error(path + ": manifest has no stress.mean in (0, 1e12) Pa");
   return *v;
+}
+
+// The shape of a state's stress: stress.ratios (written only for an anisotropic state).
+inline packing::StressRatios state_ratios(const toml::table &t, const std::string &path) {
+  packing::StressRatios k;
+  const toml::array *a = t["stress"]["ratios"].as_array();
+  if (!a) return k;
+  const auto x = a->size() == 2 ? a->get(0)->value<double>() : std::nullopt;
+  const auto y = a->size() == 2 ? a->get(1)->value<double>() : std::nullopt;
+  if (!x || !y || !(*x >= 0.2 && *x <= 5) || !(*y >= 0.2 && *y <= 5))
+    throw Error(path + ": stress.ratios must be two numbers in [0.2, 5]");
+  k.x = *x;
+  k.y = *y;
+  return k;
+}
+inline toml::table stress_table(double mean, const packing::StressRatios &k) {
+  toml::table t{{"mean", mean}};
+  if (!k.isotropic()) t.insert("ratios", toml::array{k.x, k.y});
+  return t;
 }
 
 inline toml::table read_manifest(const std::string &prefix) {

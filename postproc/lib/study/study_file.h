@@ -16,6 +16,8 @@
 #include <toml++/toml.h>
 
 #include "material.h"
+#include "packing/fcc_prestress.h"
+#include "packing/stress_state.h"
 #include "study/names.h"
 
 namespace study {
@@ -43,8 +45,15 @@ struct Study {
   long random_particles = 0;
   double random_aspect = 0.0;
   long random_seed = 0;
-  std::vector<double> stresses;  // stress.mean [Pa], rising
-  std::string wave_kind;         // "S" (transmitter moves in x) or "P" (in z)
+  std::vector<double> stresses;  // stress.mean [Pa], rising: the mean stress p' of each state
+  // stress.ratios: sigma_x / sigma_z, sigma_y / sigma_z of every state above a random path's 1 kPa
+  // start (isotropic: 1, 1; packing/stress_state.h)
+  packing::StressRatios ratios;
+  // wave.kind: "S" (along z, polarised in x: the transmitter moves in x), "S_y" (polarised in y)
+  // or "P" (moves in z), or a list of them: every state gets a wave of each; the first is the
+  // study's main wave (results, G0, the report's figures), the others named WAVE_<kind>.
+  std::string wave_kind;
+  std::vector<std::string> wave_kinds;
   double frequency = 0.0, double_amplitude = 0.0;  // frequency: the first of `frequencies`
   // wave.frequency: one number, or a sweep [f1, f2, ...] (rising): every state gets a wave at each;
   // the first is the study's main frequency (results, G0, the report's figures), the others are the
@@ -71,7 +80,10 @@ struct Study {
     return false;
   }
   bool has_random() const { return has_packing("rdp") || has_packing("rlp"); }
-  std::string direction() const { return wave_kind == "S" ? "x" : "z"; }
+  std::string direction() const { return direction_of(wave_kind); }
+  static std::string direction_of(const std::string &kind) {
+    return kind == "S" ? "x" : kind == "S_y" ? "y" : "z";
+  }
   // The material of one study row: particles of roughness S_q, walls as the study says.
   rough::Material material_for(double S_q) const {
     rough::Material m = material;
@@ -112,7 +124,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"samples",
        {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed",
         "shared_start", "preparation_step"}},
-      {"stress", {"mean"}},
+      {"stress", {"mean", "ratios"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
         "critical_fraction"}},
@@ -432,8 +444,41 @@ inline Study read_study(const std::string &path) {
     s.stresses.push_back(v);
     previous = v;
   }
+  // An anisotropic state: sigma_x / sigma_z and sigma_y / sigma_z, within [0.2, 5] (K0 of soils is
+  // 0.3-1; a passive state up to about 3-5).
+  if (const toml::node *n = r.find("stress.ratios")) {
+    const auto ratios = r.array("stress.ratios");
+    if (ratios.size() != 2)
+      r.fail(n, "stress.ratios", "must be [sigma_x / sigma_z, sigma_y / sigma_z], two numbers");
+    s.ratios.x = r.in_range(*ratios[0], "stress.ratios", r.as_number(*ratios[0], "stress.ratios"),
+                            0.2, 5, "[0.2, 5]");
+    s.ratios.y = r.in_range(*ratios[1], "stress.ratios", r.as_number(*ratios[1], "stress.ratios"),
+                            0.2, 5, "[0.2, 5]");
+    for (double mean : s.stresses) {
+      const auto principal = packing::principal_stresses(mean, s.ratios);
+      for (int i = 0; i < 3; ++i)
+        if (!(principal[i] <= 0.01 * m.G_p))
+          r.fail(n, "stress.ratios",
+                 std::string("sigma_") + "xyz"[i] + " = " + readable(principal[i]) +
+                     " Pa of the mean " + readable(mean) + " Pa is above G_p/100");
+    }
+  }
 
-  s.wave_kind = r.text("wave.kind", {"S", "P"}, true, "");
+  {
+    const std::set<std::string> kinds = {"S", "S_y", "P"};
+    const toml::node &kn = r.require("wave.kind", "\"S\", \"S_y\" or \"P\", or a list of them");
+    std::vector<const toml::node *> values{&kn};
+    if (kn.is_array()) values = r.array("wave.kind");
+    for (const toml::node *n : values) {
+      const auto v = n->value_exact<std::string>();
+      if (!v) r.fail(n, "wave.kind", "must be a string ('S', 'S_y' or 'P'), got " + r.type_name(*n));
+      if (!kinds.count(*v)) r.fail(n, "wave.kind", "'" + *v + "' is not one of " + r.list(kinds));
+      for (const auto &k : s.wave_kinds)
+        if (k == *v) r.fail(n, "wave.kind", "'" + *v + "' is listed twice");
+      s.wave_kinds.push_back(*v);
+    }
+    s.wave_kind = s.wave_kinds.front();
+  }
   {
     const toml::node &fn = r.require("wave.frequency", "a number in Hz, or a rising list of them");
     std::vector<const toml::node *> values{&fn};
@@ -495,6 +540,29 @@ inline Study read_study(const std::string &path) {
              "a spread of roughness gives each roughness its own atom types; samples.shared_start "
              "must be false");
   }
+  // The FCC lattice carries lateral stress by its in-layer rows only above what the inter-layer
+  // contacts give (about sigma_z / 2, docs/anisotropic_stress.md): refused here, not in the deck.
+  if (s.has_packing("fcc") && !s.ratios.isotropic())
+    for (double S_q : s.roughness)
+      for (double mean : s.stresses) {
+        const rough::Material mq = s.material_for(S_q);
+        packing::FccInput in;
+        in.D = mq.D;
+        in.E_star_pp = in.E_star_pw = mq.E_star();
+        in.pp = mq.stages_pair();
+        in.pw = mq.stages_wall();
+        in.sigma = mean;
+        in.ratios = s.ratios;
+        in.layers_xy = s.fcc_layers[0];
+        in.layers_z = s.fcc_layers[2];
+        try {
+          packing::fcc_prestress(in);
+        } catch (const std::invalid_argument &e) {
+          r.fail(r.find("stress.ratios"), "stress.ratios",
+                 std::string(e.what()) + " (S_q = " + readable(S_q) + " m, mean " +
+                     readable(mean) + " Pa); raise the ratio or remove \"fcc\"");
+        }
+      }
   // The measured critical step of the random states is 0.36-0.58 sqrt(m / k_N(10 N)) (README, time
   // step: 2.4-3.9 times 0.15), and the servo's contact damping (ratio 0.5) lowers velocity Verlet's
   // critical step by sqrt(1 + z^2) - z = 0.62, to 0.22-0.36: 0.2 is the largest fraction allowed

@@ -35,20 +35,26 @@ inline ContactStiffness contact_at(const Material &m, const rough::Stages &s, do
 }
 
 // The FCC lattice of the paper ([001] along z), linearised about its pre-stressed state: the
-// per-sphere stiffnesses of the layer chain (docs/wave_analytic.md, "FCC layer chain").
+// per-sphere stiffnesses of the layer chain (docs/wave_analytic.md, "FCC layer chain") for the
+// S-wave polarised along `polarisation` (x or y; the P-wave's K_z does not depend on it). Under
+// anisotropic stress (docs/anisotropic_stress.md) the polarisation picks the inter-layer normal's
+// component a = d_p / (2 d_out) and the in-layer rows along p, whose k_T resists the rotation.
 struct FccChain {
   packing::FccState geometry;
   double m = 0, I = 0, r = 0;  // sphere mass, moment of inertia, contact arm (R)
-  double a = 0, c = 0;         // inter-layer contact normal (+-a, +-a, c)
+  double a = 0, c = 0;         // inter-layer contact normal: a along the polarisation, c along z
   double K_x = 0, K_z = 0;  // inter-layer translational stiffness per sphere, x and z motion [N/m]
   double k_T_out = 0;       // one inter-layer contact's k_T [N/m]
-  double k_T_in = 0;        // one in-layer contact's k_T [N/m]
+  double k_T_in = 0;        // k_T of one in-layer contact of the rows along the polarisation [N/m]
   double k_T_wall = 0, k_N_wall = 0;
-  double area = 0;  // sample area per sphere of a layer, d_xy^2 [m^2]
+  double area = 0;  // sample area per sphere of a layer, d_x d_y [m^2]
   int layers = 0;
 };
 
-inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int layers_xy = 4) {
+inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int layers_xy = 4,
+                          const packing::StressRatios &ratios = {}, char polarisation = 'x') {
+  if (polarisation != 'x' && polarisation != 'y')
+    throw std::invalid_argument("fcc_chain: the polarisation must be x or y");
   m.check();
   packing::FccInput in;
   in.D = m.D;
@@ -56,6 +62,7 @@ inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int lay
   in.pp = m.stages_pair();
   in.pw = m.stages_wall();
   in.sigma = sigma;
+  in.ratios = ratios;
   in.layers_z = layers_z;
   in.layers_xy = layers_xy;
   FccChain k;
@@ -65,11 +72,12 @@ inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int lay
   k.m = m.mass();
   k.I = m.inertia();
   k.r = m.R();
-  k.a = g.d_xy / (2.0 * g.d_out);
+  const bool along_x = polarisation == 'x';
+  k.a = (along_x ? g.d_x : g.d_y) / (2.0 * g.d_out);
   k.c = g.h / g.d_out;
   const rough::Stages pair = m.stages_pair(), wall_law = m.stages_wall();
   const ContactStiffness out = contact_at(m, pair, m.R_star_pair(), g.N_out),
-                         in_layer = contact_at(m, pair, m.R_star_pair(), g.N_in),
+                         in_layer = contact_at(m, pair, m.R_star_pair(), along_x ? g.N_x : g.N_y),
                          wall = contact_at(m, wall_law, m.R_star_wall(), g.N_wall);
   k.k_T_out = out.k_T;
   k.k_T_in = in_layer.k_T;
@@ -80,12 +88,12 @@ inline FccChain fcc_chain(const Material &m, double sigma, int layers_z, int lay
   const double geo = g.N_out / g.d_out;
   k.K_x = 4.0 * (out.k_N * k.a * k.a + (out.k_T + geo) * (1.0 - k.a * k.a));
   k.K_z = 4.0 * (out.k_N * k.c * k.c + (out.k_T + geo) * (1.0 - k.c * k.c));
-  k.area = g.d_xy * g.d_xy;
+  k.area = g.d_x * g.d_y;
   return k;
 }
 
 // Long-wave (static) shear modulus along [001] with the rotations in moment equilibrium, and the
-// wave velocities; rho_bulk = m / (d_xy^2 h).
+// wave velocities; rho_bulk = m / (d_x d_y h).
 struct LongWave {
   double G = 0, M = 0, rho = 0, V_S = 0, V_P = 0, theta_per_gamma = 0;
 };

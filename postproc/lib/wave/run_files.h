@@ -2,7 +2,7 @@
 // PREFIX.walls.txt (forces on both walls) and PREFIX.line.dump (displacements along the line), and
 // turns wall forces into the stress changes the paper plots (Figs. 6-7).
 //   Sign convention: both wall signals are the stress component sigma_z<d> of the sample at that
-//   wall, tension positive (d = x for S-waves, z for P-waves): sigma_T = dF_bottom / A, sigma_R =
+//   wall, tension positive (d = x or y for S-waves, z for P-waves): sigma_T = dF_bottom / A, sigma_R =
 //   -dF_top / A with F the force on the wall from the spheres and d the change from the first
 //   record. A pulse that starts with positive X gives a negative first peak at both walls.
 #ifndef LIGGGHTS_ROUGH_WAVE_RUN_FILES_H
@@ -36,7 +36,9 @@ struct RunInfo {
     return (last - step0) * dt;
   }
   double length() const { return z_top - z_bottom; }  // transmitter-to-receiver wall distance
-  bool shear() const { return direction == "x"; }
+  bool shear() const { return direction != "z"; }
+  // the component of forces and displacements along the transmitter's motion: 0, 1, 2 for x, y, z
+  int component() const { return direction == "x" ? 0 : direction == "y" ? 1 : 2; }
 };
 
 // The transmitter's pulse of a run (a Hann pulse's periods from its duration).
@@ -55,8 +57,8 @@ inline RunInfo read_info(const std::string &prefix) {
   RunInfo r;
   r.prefix = prefix;
   r.direction = f.text("direction");
-  if (r.direction != "x" && r.direction != "z")
-    throw std::runtime_error(prefix + ".wave.txt: direction must be x or z, got '" + r.direction +
+  if (r.direction != "x" && r.direction != "y" && r.direction != "z")
+    throw std::runtime_error(prefix + ".wave.txt: direction must be x, y or z, got '" + r.direction +
                              "'");
   r.pulse = f.text("pulse");
   r.area = f.number("area");
@@ -122,7 +124,7 @@ inline std::vector<std::vector<double>> read_wall_rows(const RunInfo &r) {
 
 inline WallSignals read_walls(const RunInfo &r) {
   const auto rows = read_wall_rows(r);
-  const int c = r.shear() ? 0 : 2;  // force component along the motion
+  const int c = r.component();  // force component along the motion
   WallSignals w;
   const double fb0 = rows[0][2 + c], ft0 = rows[0][5 + c];
   for (const auto &row : rows) {
@@ -175,7 +177,7 @@ inline LineTraces read_line(const RunInfo &r) {
                               std::to_string(f.atoms.size()) + " spheres, the first " +
                               std::to_string(L.id.size()));
     L.t.push_back((f.step - r.step0) * r.dt);
-    const int fid = f.column("id"), fu = f.column(r.shear() ? "c_disp[1]" : "c_disp[3]");
+    const int fid = f.column("id"), fu = f.column("c_disp[" + std::to_string(r.component() + 1) + "]");
     for (const auto &a : f.atoms) {
       auto it = index.find(static_cast<long>(a[fid]));
       if (it == index.end())
