@@ -68,6 +68,10 @@ add_executable(critical-timestep postproc/tools/critical_timestep.cpp)
 target_include_directories(critical-timestep PRIVATE ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(critical-timestep PRIVATE liggghts_rough_lib Eigen3::Eigen)
 target_compile_options(critical-timestep PRIVATE -Wall -Wextra)
+# V_S's stress exponents over the waves of several polarisations (a least-squares fit with Eigen).
+add_executable(wave-directions postproc/tools/wave_directions.cpp)
+target_link_libraries(wave-directions PRIVATE liggghts_rough_lib Eigen3::Eigen)
+target_compile_options(wave-directions PRIVATE -Wall -Wextra)
 
 # The tools that read or render VTK: vtk-series (the ParaView index of a run's snapshots, checked with
 # VTK's XML reader), wave-velocity (also --series: V,dL/dt from the snapshots of any LIGGGHTS run),

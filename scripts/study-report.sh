@@ -11,7 +11,8 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
   echo "# liggghts-rough study report"
   echo
   echo "Generated $(date -u +%Y-%m-%dT%H:%MZ) by scripts/study.sh from study.toml: packings $(get samples.packings);"
-  echo "S_q = $(get particles.roughness) m; sigma' = $(get stress.mean) Pa."
+  echo "S_q = $(get particles.roughness) m; sigma' = $(get stress.mean) Pa (the mean stress p');"
+  echo "sigma_x / sigma_z, sigma_y / sigma_z = $(get stress.ratios) (stress.ratios; a random path's 1 kPa start is isotropic)."
   echo "Wave: $(get wave.kind)-wave, pulse $(get wave.pulse), f = $(get wave.frequency) Hz, 2A = $(get wave.double_amplitude) m;"
   echo "mu = $(get friction.wave) during the wave; no damping. Time step $(get wave.time_step)"
   echo "(auto: this fraction of each state's critical step: $(get wave.critical_fraction))."
@@ -63,6 +64,15 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
     cat "$dir/sweep.md"
     echo
     echo "![V against f](sweep.png) ![gain factor](sweep_gain.png)"
+    echo
+  fi
+  if [ -f "$dir/directions.md" ]; then
+    echo "## Waves along z of every kind (wave.kind): V_S polarised in x and in y, V_P"
+    echo
+    echo "Every state is also run with the study's other wave kinds (waves named ..._S_y, ..._P). Under"
+    echo "stress.ratios the principal stresses differ; the S-waves' velocities give V_S's stress exponents."
+    echo
+    cat "$dir/directions.md"
     echo
   fi
   echo "## Wave records"

@@ -67,5 +67,7 @@ eval "$("$BUILD/study-plan" jobs "$effective" --out "$out" --kind forces)"   # s
 "$BUILD/study-conclusions" --dir "$out" > "$out/conclusions.txt"
 # a frequency sweep (wave.frequency = [f1, f2, ...]): V_S and the gain factor against f (none: nothing)
 "$BUILD/wave-sweep" --study "$effective" --dir "$out" > "$out/sweep.txt"
+# waves of several kinds (wave.kind = ["S", "S_y", "P"]): a table and V_S's stress exponents (none: nothing)
+"$BUILD/wave-directions" --dir "$out" > "$out/directions.txt"
 bash "$ROOT/scripts/study-report.sh" "$out"
 echo "study finished $(date +%T); report $out/report.md"

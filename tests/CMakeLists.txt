@@ -15,6 +15,12 @@ target_compile_options(test_wave PRIVATE -Wall -Wextra)
 add_test(NAME unit.wave COMMAND test_wave)
 set_tests_properties(unit.wave PROPERTIES LABELS unit)
 
+add_executable(test_stress_exponents unit/test_stress_exponents.cpp)
+target_link_libraries(test_stress_exponents PRIVATE liggghts_rough_lib Eigen3::Eigen GTest::gtest_main)
+target_compile_options(test_stress_exponents PRIVATE -Wall -Wextra)
+add_test(NAME unit.stress_exponents COMMAND test_stress_exponents)
+set_tests_properties(unit.stress_exponents PROPERTIES LABELS unit)
+
 add_executable(test_roughness_types unit/test_roughness_types.cpp)
 target_link_libraries(test_roughness_types PRIVATE liggghts_rough_lib GTest::gtest_main)
 target_compile_options(test_roughness_types PRIVATE -Wall -Wextra)

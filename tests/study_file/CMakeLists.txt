@@ -33,3 +33,9 @@ set_tests_properties(study_file.tangential_form PROPERTIES LABELS "study_file;wa
 
 add_test(NAME study_file.roughness_spread COMMAND ${STUDY_TESTS}/roughness_spread.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/roughness_spread)
 set_tests_properties(study_file.roughness_spread PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
+
+add_test(NAME study_file.anisotropic_fcc COMMAND ${STUDY_TESTS}/anisotropic_fcc.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/anisotropic_fcc)
+set_tests_properties(study_file.anisotropic_fcc PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
+
+add_test(NAME study_file.anisotropic_random COMMAND ${STUDY_TESTS}/anisotropic_random.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/anisotropic_random)
+set_tests_properties(study_file.anisotropic_random PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
