@@ -106,7 +106,10 @@ int run(const Options &o) {
     const rough::Material m = study_file.material_for(r.S_q);
     r.G0 = wave::bulk_density(m.rho_p, r.e) * r.V_pp * r.V_pp;  // the paper's Fig. 8 uses V_S,P-P
     if (r.packing == "fcc") {
-      const wave::LongWave lw = wave::fcc_long_wave(wave::fcc_chain(m, r.sigma, r.layers));
+      // the lattice under the study's stress.ratios, polarised as its main wave (isotropic: as before)
+      const wave::LongWave lw = wave::fcc_long_wave(
+          wave::fcc_chain(m, r.sigma, r.layers, 4, study_file.ratios,
+                          study_file.direction() == "y" ? 'y' : 'x'));
       r.V_analytic = lw.V_S;
       r.G0_analytic = wave::bulk_density(m.rho_p, r.e) * lw.V_S * lw.V_S;
     } else {
