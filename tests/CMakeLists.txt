@@ -21,6 +21,12 @@ target_compile_options(test_stress_exponents PRIVATE -Wall -Wextra)
 add_test(NAME unit.stress_exponents COMMAND test_stress_exponents)
 set_tests_properties(unit.stress_exponents PROPERTIES LABELS unit)
 
+add_executable(test_gradation unit/test_gradation.cpp)
+target_link_libraries(test_gradation PRIVATE liggghts_rough_lib GTest::gtest_main)
+target_compile_options(test_gradation PRIVATE -Wall -Wextra)
+add_test(NAME unit.gradation COMMAND test_gradation)
+set_tests_properties(unit.gradation PROPERTIES LABELS unit)
+
 add_executable(test_roughness_types unit/test_roughness_types.cpp)
 target_link_libraries(test_roughness_types PRIVATE liggghts_rough_lib GTest::gtest_main)
 target_compile_options(test_roughness_types PRIVATE -Wall -Wextra)
