@@ -411,6 +411,35 @@ int fcc_state(const StateOptions &o) {
   return print_decision(d);
 }
 
+// The cloud's sphere templates: one of diameter D, or one per size class of a gradation with its
+// mass fraction (LIGGGHTS' particledistribution/discrete weighs by mass). Seeds: the deck's for
+// the first template and the distribution, then the primes above them.
+void write_cloud_sizes(const std::string &path, const study::Study &s, const rough::Material &m,
+                       long insertion_seed) {
+  std::ofstream f(path);
+  f << "# the cloud's sphere templates (study-plan random-stage; docs/gradation.md)\n";
+  std::vector<std::pair<double, double>> classes;  // diameter, mass fraction
+  if (s.graded())
+    for (const auto &c : s.size_classes) classes.emplace_back(c.d, c.mass_fraction);
+  else
+    classes.emplace_back(m.D, 1.0);
+  long seed = study::deck_seeds[0];
+  std::string weights;
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    if (i > 0)
+      do ++seed;
+      while (!study::is_prime(seed) || seed == study::deck_seeds[1] || seed == insertion_seed);
+    const std::string id = i == 0 ? "cloud_template" : "cloud_template_" + std::to_string(i + 1);
+    f << "fix      " << id << " all particletemplate/sphere " << seed
+      << " atom_type 1 density constant ${rho_p} radius constant "
+      << (s.graded() ? study::exact_number(classes[i].first / 2) : std::string("${R}")) << "\n";
+    weights += " " + id + " " + (s.graded() ? study::exact_number(classes[i].second) : "1.0");
+  }
+  f << "fix      cloud_sizes all particledistribution/discrete " << study::deck_seeds[1] << " "
+    << classes.size() << weights << "\n";
+  if (!f) throw study::Error("cannot write " + path);
+}
+
 // random-stage: one stage of a random preparation path (scripts/prepare-random.sh).
 int random_stage(const StateOptions &o) {
   const study::Study s = study::read_study(o.study);
@@ -465,6 +494,12 @@ int random_stage(const StateOptions &o) {
   for (std::string w; stages >> w;) path.push_back(w);
   toml::table sample{
       {"packing", o.packing}, {"particles", n}, {"aspect", aspect}, {"seed", seed}, {"path", path}};
+  // a gradation's size classes (recorded only when graded, so states of one diameter stay valid)
+  if (s.graded()) {
+    toml::array classes;
+    for (const auto &c : s.size_classes) classes.push_back(toml::array{c.d, c.mass_fraction});
+    sample.insert("size_classes", classes);
+  }
   // recorded only when it is not the step every earlier state was made with, so those stay valid
   const double step_fraction = s.preparation_step;
   if (step_fraction != study::Study::default_preparation_step)
@@ -481,8 +516,8 @@ int random_stage(const StateOptions &o) {
   const double L_over_D = std::strtod(buffer, nullptr);
   // (at another step fraction f the same relaxation time takes 0.15 / f times the steps)
   const double per_step = study::Study::default_preparation_step / step_fraction;
-  const long chunk = std::max(static_cast<long>(1300 * per_step),
-                              static_cast<long>(23.5 * L_over_D * per_step));
+  long chunk = std::max(static_cast<long>(1300 * per_step),
+                        static_cast<long>(23.5 * L_over_D * per_step));
   // Servo reference overlap at N = sigma' D^2, and dt = 0.15 sqrt(m / k_N) with k_N at 10 sigma'
   // D^2. Margin: critical-timestep on the 2,000-sphere RLP state at 1 kPa gives 3.2e-6 s, 0.62 of
   // that with the contact damping ratio 0.5, against dt = 8.3e-7 s here; the margin lasts up to
@@ -505,7 +540,23 @@ int random_stage(const StateOptions &o) {
           : delta_high;
   const double k = rounded(
       "%.10g", rough::normal_contact(stiffest, m.E_star(), m.R_star_pair(), delta_stiffest).k_N);
-  const double dt = rounded("%.3g", step_fraction * std::sqrt(m.mass() / k));
+  double dt = rounded("%.3g", step_fraction * std::sqrt(m.mass() / k));
+  // A gradation: the smallest spheres set the step (their mass against the stiffness of a contact
+  // of two of them at the same force, the stiffest case: docs/gradation.md); the servo's relaxation
+  // per update keeps its physical length, so its steps grow by the same factor.
+  double steps_per_dt = 1.0;
+  if (s.graded()) {
+    const double d_min = s.size_classes.front().d, R_min = d_min / 4;
+    const double m_min = m.rho_p * M_PI * d_min * d_min * d_min / 6;
+    const double delta_min = rough::overlap_at(stiffest, m.E_star(), R_min, N_high);
+    const double k_min = rough::normal_contact(stiffest, m.E_star(), R_min, delta_min).k_N;
+    const double dt_min = rounded("%.3g", step_fraction * std::sqrt(m_min / k_min));
+    if (dt_min < dt) {
+      steps_per_dt = dt / dt_min;
+      dt = dt_min;
+      chunk = std::lround(chunk * steps_per_dt);
+    }
+  }
   // A compression from a saved, jammed state starts the servo at the affine Newton gain (derived in
   // docs/servo_gain.md): g = N / (k_N delta) at the target's mean contact force N = sigma' D^2 (2/3
   // for Hertz), the overlaps moved per unit relative stress error if every contact followed the strain
@@ -565,8 +616,15 @@ int random_stage(const StateOptions &o) {
     inc.number("n_particles", n, "spheres");
     inc.number("aspect", aspect, "cloud length / width");
     inc.number("seed", seed, "insertion seed (a prime > 10000)");
-    inc.number("cloud_template_seed", study::deck_seeds[0], "seed of the sphere template");
-    inc.number("cloud_distribution_seed", study::deck_seeds[1], "seed of the size distribution");
+    // the cloud's sphere templates and their distribution (decks/include/random_cloud.liggghts)
+    inc.word("cloud_sizes", o.out + ".cloud.liggghts", "the cloud's sphere templates (written here)");
+    // (one size: D's own text and the deck's R, so that the cloud is the one made before gradations)
+    inc.number("cloud_volume_D", s.graded() ? packing::volume_mean(s.size_classes) : m.D,
+               "diameter of the mean sphere volume (number mean of d^3, cube-rooted) [m]");
+    inc.word("cloud_margin",
+             s.graded() ? study::exact_number(s.size_classes.back().d / 2) : std::string("v_R"),
+             "largest radius: the cloud keeps this clear of the walls [m]");
+    if (first) write_cloud_sizes(o.out + ".cloud.liggghts", s, m, seed);
     inc.word("start", first ? "random_cloud" : "random_resume",
              "the cloud, or the previous saved state");
     inc.word("restart_in", first ? "none" : o.previous + ".restart", "previous state");
@@ -575,7 +633,7 @@ int random_stage(const StateOptions &o) {
                rough::Material::number(step_fraction) + " sqrt(m / k_N(10 sigma' D^2)) [s] (samples.preparation_step)");
     inc.number("chunk", chunk,
                "relaxation steps between servo updates (about 1.2 shear-wave transits)");
-    inc.number("chunk_loose", static_cast<double>(static_cast<long>(200 * per_step)),
+    inc.number("chunk_loose", static_cast<double>(static_cast<long>(200 * per_step * steps_per_dt)),
                "steps between servo updates before a contact network exists (200 at 0.15)");
     inc.number("delta_target", delta_target, "contact overlap at N = sigma' D^2 [m]");
     inc.number("tolerance", tolerance, "relative stress error accepted by the servo");

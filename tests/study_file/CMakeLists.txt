@@ -39,3 +39,6 @@ set_tests_properties(study_file.anisotropic_fcc PROPERTIES LABELS "study_file;wa
 
 add_test(NAME study_file.anisotropic_random COMMAND ${STUDY_TESTS}/anisotropic_random.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/anisotropic_random)
 set_tests_properties(study_file.anisotropic_random PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
+
+add_test(NAME study_file.gradation COMMAND ${STUDY_TESTS}/gradation.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/gradation)
+set_tests_properties(study_file.gradation PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)

@@ -1,7 +1,7 @@
 // A grading curve as a soils laboratory reports it (percent passing by mass at each sieve) realised as
 // discrete size classes for LIGGGHTS' `particledistribution/discrete`, whose templates have one radius
-// each (`particletemplate/sphere ... radius constant`, the only style of LIGGGHTS 3.8). Groundwork for
-// issue 15's `particles.gradation` (not yet read from study files; docs/notes.md, eleventh session).
+// each (`particletemplate/sphere ... radius constant`, the only style of LIGGGHTS 3.8). Read from a
+// study file's `particles.gradation` (study/study_file.h; docs/gradation.md).
 //   Between sieves the passing is linear in ln d (the semi-log plot of the laboratory), so the mass is
 // spread evenly over ln d. Each sieve interval is split into sub-classes of equal ln-width, as many as
 // keep each class's mass share at most `accuracy` percent: the realised staircase then lies within
@@ -87,6 +87,21 @@ inline std::vector<SizeClass> size_classes(const std::vector<Sieve> &curve, doub
     }
   }
   return out;
+}
+
+// Mean diameters of the classes from their mass fractions w_i (sum 1): the Sauter mean
+// d32 = sum n d^3 / sum n d^2 = 1 / sum(w_i / d_i), the diameter of the mean contact force under a
+// stress (N ~ sigma' d32^2 per contact, docs/gradation.md), and the volume mean by number
+// d_v = (sum n d^3 / sum n)^(1/3) = (1 / sum(w_i / d_i^3))^(1/3), that of the mean sphere volume.
+inline double sauter_mean(const std::vector<SizeClass> &classes) {
+  double s = 0;
+  for (const auto &c : classes) s += c.mass_fraction / c.d;
+  return 1.0 / s;
+}
+inline double volume_mean(const std::vector<SizeClass> &classes) {
+  double s = 0;
+  for (const auto &c : classes) s += c.mass_fraction / (c.d * c.d * c.d);
+  return std::cbrt(1.0 / s);
 }
 
 // The largest difference in percent passing between a set of spheres (diameters, equal density) and

@@ -251,7 +251,7 @@ inline const std::set<std::string> &result_suffixes() {
       // states (decks/include/save_state.liggghts, packing-state, the planner)
       "restart", "atoms.dump", "contacts.dump", "walls.txt", "summary.csv", "summary.tmp",
       "forces.csv", "undamped.txt", "strict.csv", "geometry.liggghts", "log", "log.screen",
-      "inputs.liggghts", "inputs.toml", "inputs.toml.part", "manifest.toml", "manifest.toml.part",
+      "inputs.liggghts", "cloud.liggghts", "inputs.toml", "inputs.toml.part", "manifest.toml", "manifest.toml.part",
       // waves (decks/wave.liggghts, wave-plan, the postprocessors)
       "wave.txt", "line.dump", "plan.liggghts", "critical.csv", "unstable.txt", "wall_bottom.stl",
       "wall_top.stl", "pvd", "pvsm", "snapshots.png", "spacetime.csv", "spacetime.png", "velocity.csv", "arrivals.csv", "signals.csv", "signals.png",

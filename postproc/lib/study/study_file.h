@@ -17,6 +17,7 @@
 
 #include "material.h"
 #include "packing/fcc_prestress.h"
+#include "packing/gradation.h"
 #include "packing/stress_state.h"
 #include "study/names.h"
 
@@ -37,6 +38,13 @@ struct Study {
   std::string path;
   rough::Material material;          // S_q unset: one study row per value of `roughness`
   std::vector<double> roughness;     // particles.roughness [m]
+  // particles.gradation: the grading curve and its size classes (empty: one diameter); the
+  // material's D is then the classes' Sauter mean d32 (packing/gradation.h, docs/gradation.md)
+  std::vector<packing::Sieve> gradation;
+  std::vector<packing::SizeClass> size_classes;
+  double gradation_accuracy = default_gradation_accuracy;
+  static constexpr double default_gradation_accuracy = 2.0;  // percent passing
+  bool graded() const { return !size_classes.empty(); }
   bool walls_like_particles = true;  // walls.roughness = "particles"
   double wall_roughness = 0.0;       // walls.roughness as a number [m]
   double mu_preparation = 0.0, mu_wave = 0.0;
@@ -115,7 +123,9 @@ inline std::string where(const std::string &file, const toml::node &n) {
 inline const std::map<std::string, std::set<std::string>> &schema() {
   static const std::map<std::string, std::set<std::string>> keys = {
       {"material", {"shear_modulus", "poisson_ratio", "density"}},
-      {"particles", {"diameter", "roughness", "roughness_cv", "roughness_accuracy"}},
+      {"particles",
+       {"diameter", "gradation", "gradation_accuracy", "roughness", "roughness_cv",
+        "roughness_accuracy"}},
       {"walls", {"roughness"}},
       {"law",
        {"model", "delta_1_coefficient", "delta_2_coefficient", "cavarretta_delta_2",
@@ -302,7 +312,41 @@ inline Study read_study(const std::string &path) {
   if (!(m.nu_p > -1 && m.nu_p < 0.5))
     r.fail(&nu, "material.poisson_ratio", readable(m.nu_p) + " is outside (-1, 0.5)");
   m.rho_p = r.number("material.density", 1e-300, 1e6, "(0, 1e6] kg/m^3");
-  m.D = r.number("particles.diameter", 1e-300, 1e3, "(0, 1e3] m");
+  // One diameter, or a grading curve [[d, percent passing by mass], ...] (random packings): D is then
+  // the classes' Sauter mean d32, the diameter of the mean contact force.
+  if (const toml::node *g = r.find("particles.gradation")) {
+    if (const toml::node *d = r.find("particles.diameter"))
+      r.fail(d, "particles.diameter",
+             "give either particles.diameter or particles.gradation, not both (with a gradation D is "
+             "its Sauter mean d32)");
+    for (const toml::node *row : r.array("particles.gradation")) {
+      const toml::array *pair = row->as_array();
+      if (!pair || pair->size() != 2)
+        r.fail(row, "particles.gradation",
+               "each entry must be [sieve size in m, percent passing by mass]");
+      const double d = r.as_number(*pair->get(0), "particles.gradation"),
+                   passing = r.as_number(*pair->get(1), "particles.gradation");
+      if (!(d > 0 && d <= 1e3))
+        r.fail(row, "particles.gradation", readable(d) + " m is not a sieve size in (0, 1e3] m");
+      s.gradation.push_back({d, passing});
+    }
+    s.gradation_accuracy = r.number_or("particles.gradation_accuracy",
+                                       Study::default_gradation_accuracy, 0.1, 20,
+                                       "[0.1, 20] percent passing");
+    try {
+      s.size_classes = packing::size_classes(s.gradation, s.gradation_accuracy);
+    } catch (const std::invalid_argument &e) {
+      r.fail(g, "particles.gradation", e.what());
+    }
+    if (s.size_classes.size() > 200)
+      r.fail(r.find("particles.gradation_accuracy"), "particles.gradation_accuracy",
+             std::to_string(s.size_classes.size()) + " size classes: more than 200; raise it");
+    m.D = packing::sauter_mean(s.size_classes);
+  } else {
+    m.D = r.number("particles.diameter", 1e-300, 1e3, "(0, 1e3] m");
+    if (const toml::node *a = r.find("particles.gradation_accuracy"))
+      r.fail(a, "particles.gradation_accuracy", "is read only with particles.gradation; remove it");
+  }
   // The law: the paper's (offsets delta_1, delta_2 = coefficient x S_q*) or its reduction to
   // Cavarretta et al.'s (below Eq. 14), whose delta_2 is given, or follows from Eq. 8 with the shape
   // length r and the surface hardness H. Keys of the other law are refused, not ignored.
@@ -540,6 +584,10 @@ inline Study read_study(const std::string &path) {
              "a spread of roughness gives each roughness its own atom types; samples.shared_start "
              "must be false");
   }
+  if (s.graded() && s.has_packing("fcc"))
+    r.fail(r.find("particles.gradation"), "particles.gradation",
+           "a gradation needs random packings: the FCC lattice is of one diameter; remove \"fcc\" "
+           "from samples.packings");
   // The FCC lattice carries lateral stress by its in-layer rows only above what the inter-layer
   // contacts give (about sigma_z / 2, docs/anisotropic_stress.md): refused here, not in the deck.
   if (s.has_packing("fcc") && !s.ratios.isotropic())
