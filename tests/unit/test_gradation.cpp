@@ -74,6 +74,18 @@ TEST(Gradation, PassingDifferenceOfSpheres) {
   EXPECT_NEAR(packing::largest_passing_difference(sand, std::vector<double>(100, 0.5e-3)), 50.0, 1e-9);
 }
 
+// The means from mass fractions against the same means counted sphere by sphere.
+TEST(Gradation, MeansFromMassFractions) {
+  const std::vector<packing::SizeClass> classes = {{1e-3, 1e-3, 1e-3, 0.25}, {2e-3, 2e-3, 2e-3, 0.75}};
+  // per unit mass: n_i = w_i / d_i^3 (equal density)
+  const double n1 = 0.25 / 1e-9, n2 = 0.75 / 8e-9;
+  const double d32 = (n1 * 1e-9 + n2 * 8e-9) / (n1 * 1e-6 + n2 * 4e-6);
+  const double dv = std::cbrt((n1 * 1e-9 + n2 * 8e-9) / (n1 + n2));
+  EXPECT_NEAR(packing::sauter_mean(classes) / d32, 1.0, 1e-14);
+  EXPECT_NEAR(packing::volume_mean(classes) / dv, 1.0, 1e-14);
+  EXPECT_NEAR(packing::sauter_mean({{2e-3, 2e-3, 2e-3, 1.0}}), 2e-3, 1e-18);
+}
+
 TEST(Gradation, RefusesCurvesThatAreNotCurves) {
   EXPECT_THROW(packing::check_grading({{1e-3, 0}}), std::invalid_argument);
   EXPECT_THROW(packing::check_grading({{1e-3, 0}, {0.5e-3, 100}}), std::invalid_argument);
