@@ -12,20 +12,9 @@
 #include "common/csv_reader.h"
 #include "common/keyvalue.h"
 #include "common/tool.h"
+#include "wave/velocity_record.h"
 
-namespace {
-
-// The velocity of one method, or NaN when the method has no answer.
-double velocity_of(const std::string &prefix, const std::string &method) {
-  const std::string path = prefix + ".velocity.csv";
-  const csv::Table t(path);
-  for (std::size_t r = 0; r < t.rows(); ++r)
-    if (t.text(r, "method") == method)
-      return t.text(r, "status") == "ok" ? t.number(r, "V_m_per_s") : NAN;
-  throw std::runtime_error(path + ": no row for method '" + method + "'");
-}
-
-}  // namespace
+using wave::velocity_of;
 
 int main(int argc, char **argv) {
   CLI::App app{

@@ -17,26 +17,9 @@
 #include "study/jobs.h"
 #include "study/manifest.h"
 #include "wave/stress_exponents.h"
+#include "wave/velocity_record.h"
 
-namespace {
-
-std::string cell(double v, const char *format = "%.6g") {
-  if (!std::isfinite(v)) return "";
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
-
-double velocity_of(const std::string &wave, const std::string &method) {
-  study::read_manifest(wave);  // finished, or an error naming it
-  const csv::Table t(wave + ".velocity.csv");
-  for (std::size_t r = 0; r < t.rows(); ++r)
-    if (t.text(r, "method") == method)
-      return t.text(r, "status") == "ok" ? t.number(r, "V_m_per_s") : NAN;
-  throw std::runtime_error(t.path() + ": no row for method " + method);
-}
-
-}  // namespace
+using wave::cell;
 
 int main(int argc, char **argv) {
   CLI::App app{"wave-directions: V_S polarised in x and y and V_P along z, and V_S's stress exponents"};
@@ -75,7 +58,10 @@ int main(int argc, char **argv) {
         std::vector<std::pair<std::string, std::string>> waves{{s.wave_kind, j.wave}};
         waves.insert(waves.end(), j.kinds.begin(), j.kinds.end());
         for (const auto &[kind, prefix] : waves) {
-          const double v_pp = velocity_of(prefix, "p-p"), v_dl = velocity_of(prefix, "dl-dt");
+          study::read_manifest(prefix);  // finished, or an error naming it
+          const csv::Table velocity(prefix + ".velocity.csv");
+          const double v_pp = wave::velocity_of(velocity, "p-p"),
+                       v_dl = wave::velocity_of(velocity, "dl-dt");
           rows += j.packing + "," + j.S_q + "," + j.sigma + "," + cell(sigma[0], "%.10g") + "," +
                   cell(sigma[1], "%.10g") + "," + cell(sigma[2], "%.10g") + "," + kind + "," +
                   cell(v_pp) + "," + cell(v_dl) + "," + dir + "\n";

@@ -20,24 +20,10 @@
 #include "study/manifest.h"
 #include "wave/analytic.h"
 #include "wave/run_phase.h"
+#include "wave/velocity_record.h"
 
-namespace {
-
-std::string cell(double v, const char *format = "%.6g") {
-  if (!std::isfinite(v)) return "";
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
-
-double velocity_of(const csv::Table &t, const std::string &method) {
-  for (std::size_t r = 0; r < t.rows(); ++r)
-    if (t.text(r, "method") == method)
-      return t.text(r, "status") == "ok" ? t.number(r, "V_m_per_s") : NAN;
-  throw std::runtime_error(t.path() + ": no row for method " + method);
-}
-
-}  // namespace
+using wave::cell;
+using wave::velocity_of;
 
 int main(int argc, char **argv) {
   CLI::App app{"wave-sweep: V_S and the gain factor of a study's frequency sweep"};
