@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Copies the small records of the finished parts of the paper-scale run (bench/paper_scale.sh) into
-# docs/paper/records/ so that they can be committed while the run goes on: per state its summary and
-# manifest, per wave its velocities, cut-off, manifest and wave description (a few kB each; the
-# states and wave records themselves stay in runs/, tens of MB each). A part counts as finished when
-# its manifest exists (the drivers write it last). times.md: where the wall time went (run-times).
+# Copies the small records of the finished parts of a paper-scale run (bench/paper_scale.sh) into a
+# folder laid out as the run's own (states/<packing>_Sq<S_q>/, waves/), so that they can be committed
+# while the run goes on and scripts/study-postprocess.sh DIR --records makes the report from them: per
+# state its summary and manifest, per wave its velocities, cut-off, manifest and wave description (a few
+# kB each), and the contact forces of the states of the paper's Fig. 9 (the smooth states at the lowest
+# stress, about 1 MB each). The states and the waves' traces stay in runs/ (tens of MB each). A part
+# counts as finished when its manifest exists (the drivers write it last). times.md: where the wall time
+# went (run-times).
 #   bench/paper_records.sh [--run runs/paper-scale] [--to docs/paper/records]
-# (the first run, with the wave-side settings before issue 13's speed-ups, is in docs/paper/records; the
-# second, with them, in docs/paper/records-v2)
+# (the first run, with the wave-side settings before issue 13's speed-ups, is in docs/paper/records and
+# the second in docs/paper/records-v2, both in their first, flat layout: states/STATE.PACKING.SqS_q.*)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
 run=$ROOT/runs/paper-scale; to=$ROOT/docs/paper/records
@@ -15,17 +18,29 @@ while [ $# -gt 0 ]; do
   case $1 in --run) run=$2 ;; --to) to=$2 ;; *) die "usage: bench/paper_records.sh [--run DIR] [--to DIR]" ;; esac
   shift 2
 done
-mkdir -p "$to/states" "$to/waves"
-cp "$run/study.toml" "$to/study.toml"
+[ -f "$run/study.toml" ] || die "--run $run: no study.toml (not a study folder)"
+# a records folder holds one study: a run of a part of it (study.sh --packings/--S_q) adds to it
+if [ -f "$to/study.toml" ] && ! cmp -s "$run/study.toml" "$to/study.toml"; then
+  echo "paper_records.sh: $to holds another study's records; the run's study ($run/study.toml) is kept as $to/study.$(basename "$run").toml" >&2
+  cp "$run/study.toml" "$to/study.$(basename "$run").toml"
+else
+  mkdir -p "$to"; cp "$run/study.toml" "$to/study.toml"
+fi
+eval "$("$BUILD/study-plan" jobs "$run/study.toml" --out "$run" --kind forces)"   # states, labels
+IFS=, read -r -a forces_states <<< "$states"
+copy() {   # copy RUN_PREFIX SUFFIX...: RUN_PREFIX.SUFFIX to the same place under $to
+  local prefix=$1 suffix; shift
+  mkdir -p "$(dirname "$to/${prefix#"$run"/}")"
+  for suffix in "$@"; do cp "$prefix.$suffix" "$to/${prefix#"$run"/}.$suffix"; done
+}
 while IFS= read -r -u 3 job; do
   eval "$job"   # packing, S_q, sigma, state, wave
   if [ -f "$state.manifest.toml" ]; then
-    for s in summary.csv manifest.toml; do cp "$state.$s" "$to/states/$(basename "$state").$packing.Sq$S_q.$s"; done
+    copy "$state" summary.csv manifest.toml
+    for s in "${forces_states[@]}"; do [ "$s" = "$state" ] && copy "$state" forces.csv; done
   fi
-  if [ -f "$wave.manifest.toml" ]; then
-    for s in velocity.csv cutoff.csv manifest.toml wave.txt; do cp "$wave.$s" "$to/waves/$(basename "$wave").$s"; done
-  fi
+  if [ -f "$wave.manifest.toml" ]; then copy "$wave" velocity.csv cutoff.csv manifest.toml wave.txt; fi
 done 3< <("$BUILD/study-plan" jobs "$run/study.toml" --out "$run" --kind wave)
-cp "$run.log" "$to/paper-scale.log"
-"$BUILD/run-times" --study "$run/study.toml" --dir "$run" --out "$to/times" > /dev/null
-echo "records of $(ls "$to/waves" | grep -c 'manifest.toml$') finished waves in $to"
+if [ -f "$run.log" ]; then cp "$run.log" "$to/$(basename "$run").log"; fi   # the driver's time-stamped output
+"$BUILD/run-times" --study "$run/study.toml" --dir "$run" --out "$to/times.$(basename "$run")" > /dev/null
+echo "records of $(find "$to/waves" -name '*.manifest.toml' | wc -l) finished waves in $to"

@@ -52,7 +52,7 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
   cat "$dir/forces.txt"
   echo '```'
   echo
-  echo "![force distribution](forces.png)"
+  if [ -f "$dir/forces.png" ]; then echo "![force distribution](forces.png)"; fi
   echo
   if [ -f "$dir/sweep.md" ]; then
     echo "## Frequency sweep (wave.frequency): V_S and the gain factor against the pulse frequency"
@@ -82,10 +82,16 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
     w=$(basename "$wave")
     echo "### $w"
     echo
-    echo "![stresses](waves/$w.signals.png) ![line](waves/$w.line.png) ![spectrum](waves/$w.spectrum.png)"
-    echo
-    echo "![space-time](waves/$w.spacetime.png)"
-    echo
+    images=()
+    for figure in stresses:signals line:line spectrum:spectrum space-time:spacetime; do
+      [ -f "$wave.${figure#*:}.png" ] && images+=("![${figure%%:*}](waves/$w.${figure#*:}.png)")
+    done
+    if [ ${#images[@]} -gt 0 ]; then
+      echo "${images[*]:0:3}"; echo
+      if [ ${#images[@]} -gt 3 ]; then echo "${images[*]:3}"; echo; fi
+    else
+      echo "(figures of this wave not in this folder's records: see results.csv)"; echo
+    fi
     if [ -f "$wave.snapshots.png" ]; then echo "![wavefront](waves/$w.snapshots.png)"; echo; fi
     if [ -f "$wave.pvd" ]; then echo "ParaView: \`scripts/paraview.sh waves/$w\` (from this folder) opens it with the wavefront in view."; echo; fi
   done 3< <("$BUILD/study-plan" jobs "$effective" --out "$dir" --kind wave)

@@ -38,10 +38,8 @@ effective=$out/study.toml
 echo "study started $(date +%T)"
 
 # each preparation, then the waves through its states (study-plan jobs --kind run)
-folders=()   # the preparations' folders, for the state table
 while IFS= read -r -u 3 job; do
   eval "$job"   # step, packing, S_q, folder, start | number, total, sigma, f, kind, direction, state, wave
-  [ "$step" = prepare ] && folders+=("$folder")
   if [ "$step" = prepare ] && [ "$packing" = fcc ]; then
     child bash "$ROOT/scripts/prepare-fcc.sh" --study "$effective" --out "$folder" --S_q "$S_q" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
   elif [ "$step" = prepare ]; then
@@ -54,20 +52,5 @@ while IFS= read -r -u 3 job; do
   [ "${PIPESTATUS[0]}" -eq 0 ] || exit 1
 done 3< <("$BUILD/study-plan" jobs "$effective" --out "$out" --kind run)
 
-"$BUILD/study-plan" collect "$effective" --out "$out"
-"$BUILD/g0-table" --results "$out/results.csv" --study "$effective" --out "$out/g0"
-# contact forces at the lowest stress (paper Fig. 9: 100 kPa), smooth states of each packing
-eval "$("$BUILD/study-plan" jobs "$effective" --out "$out" --kind forces)"   # states, labels
-"$BUILD/force-distribution" --states "$states" --labels "$labels" --S_q "$("$BUILD/study-plan" get "$effective" particles.roughness)" \
-  --out "$out/forces" > "$out/forces.txt"
-# the paper's figures (Figs. 2, 3, 5-7), its Tables 1-2 over every state, and its conclusions held
-# against this study
-"$BUILD/paper-figures" --study "$effective" --dir "$out" > "$out/figures.txt"
-"$BUILD/state-table" "${folders[@]}" --out "$out/states" > /dev/null
-"$BUILD/study-conclusions" --dir "$out" > "$out/conclusions.txt"
-# a frequency sweep (wave.frequency = [f1, f2, ...]): V_S and the gain factor against f (none: nothing)
-"$BUILD/wave-sweep" --study "$effective" --dir "$out" > "$out/sweep.txt"
-# waves of several kinds (wave.kind = ["S", "S_y", "P"]): a table and V_S's stress exponents (none: nothing)
-"$BUILD/wave-directions" --dir "$out" > "$out/directions.txt"
-bash "$ROOT/scripts/study-report.sh" "$out"
+bash "$ROOT/scripts/study-postprocess.sh" "$out"
 echo "study finished $(date +%T); report $out/report.md"

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -33,7 +34,25 @@ namespace {
 
 struct Options {
   std::string study, dir;
-  bool no_plot = false;
+  bool no_plot = false, available = false;
+};
+
+// --available (a folder of records, bench/paper_records.sh): a wave record a figure needs and the
+// folder does not hold is left out of that figure and named in figures.md; otherwise its absence is
+// the reader's error, naming the file.
+struct Inputs {
+  bool only_available = false;
+  std::vector<std::string> missing;
+  bool have(const std::initializer_list<std::string> &paths) {
+    if (!only_available) return true;
+    bool all = true;
+    for (const auto &p : paths)
+      if (!std::filesystem::exists(p)) {
+        missing.push_back(p);
+        all = false;
+      }
+    return all;
+  }
 };
 
 FILE *open_out(const std::string &path) {
@@ -177,7 +196,7 @@ const study::Job &job_at(const std::vector<study::Job> &jobs, const std::string 
 }
 
 std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
-                     const std::string &dir, bool plots) {
+                     const std::string &dir, bool plots, Inputs &in) {
   const std::string packing = s.has_packing("rdp") ? "rdp" : s.packings.front();
   const double smooth = *std::min_element(s.roughness.begin(), s.roughness.end());
   const double rough_most = *std::max_element(s.roughness.begin(), s.roughness.end());
@@ -185,6 +204,8 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
   double t_max = 0;  // one time axis for both panels
   for (double q : {smooth, rough_most}) {
     const study::Job &j = job_at(jobs, packing, q, s.stresses.front());
+    if (!in.have({j.wave + ".line_traces.csv", j.wave + ".arrivals.csv", j.wave + ".velocity.csv"}))
+      continue;
     const csv::Table traces(j.wave + ".line_traces.csv"), arrivals(j.wave + ".arrivals.csv");
     const csv::Table velocity(j.wave + ".velocity.csv");
     std::string V = "no answer";
@@ -200,6 +221,7 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
               plot::quoted(j.wave + ".arrivals.csv") +
               " using 3:2 with points pt 7 ps 0.5 lc rgb 'blue' title 'maxima'\n";
   }
+  if (panels.empty()) return "";  // (--available: neither wave's record is in the folder)
   if (plots)
     plot::png(dir + "/fig5.png",
               "set multiplot layout 1,2\nset xlabel 't [ms]'\nset ylabel 'z [mm] (traces: "
@@ -212,8 +234,9 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
 
 // Figs. 6 and 7: long tables (packing, S_q, sigma, then the record) so that each panel and curve is
 // a filter on one file.
-void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, const std::string &dir,
-                 bool plots) {
+// Returns whether each figure has a panel.
+std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs,
+                                  const std::string &dir, bool plots, Inputs &in) {
   const std::vector<double> s6 = pick_stresses(s.stresses, {1e5, 3e5, 1e6});
   const std::vector<double> s7 = pick_stresses(s.stresses, {1e5, 1e6});
   FILE *f6 = open_out(dir + "/fig6.csv"), *f7 = open_out(dir + "/fig7.csv"),
@@ -221,7 +244,8 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
   std::fprintf(f6, "packing,S_q,sigma,t_ms,sigma_receiver_Pa\n");
   std::fprintf(f7, "packing,S_q,sigma,f_kHz,gain\n");
   std::fprintf(c7, "packing,S_q,sigma,cutoff_kHz,gain_at_cutoff\n");
-  std::string p6 = "set multiplot layout 1," + std::to_string(s.packings.size()) + "\n", p7 = p6;
+  std::string p6, p7;  // the panels (a packing without any of the curve's records has none)
+  int n6 = 0, n7 = 0;
   // one curve of a long table: its rows of this wave, colour by S_q, dash by stress
   const auto add_curve = [](std::string &plot_command, const std::string &table,
                             const study::Job &j, int colour, int dash) {
@@ -238,6 +262,7 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
       int dash = 1;
       for (double sigma : s6) {
         const study::Job &j = job_at(jobs, packing, q, sigma);
+        if (!in.have({j.wave + ".signals.csv"})) continue;
         const csv::Table t(j.wave + ".signals.csv");
         for (std::size_t r = 0; r < t.rows(); ++r)
           std::fprintf(f6, "%s,%s,%s,%.9g,%.9g\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
@@ -247,6 +272,7 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
       dash = 1;
       for (double sigma : s7) {
         const study::Job &j = job_at(jobs, packing, q, sigma);
+        if (!in.have({j.wave + ".spectrum.csv", j.wave + ".cutoff.csv"})) continue;
         const csv::Table t(j.wave + ".spectrum.csv"), cut(j.wave + ".cutoff.csv");
         // (no gain where the transmitted spectrum is too small to divide by: NaN breaks the line)
         for (std::size_t r = 0; r < t.rows(); ++r)
@@ -263,50 +289,74 @@ void figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs, con
       }
       ++colour;
     }
-    cc7 += ", " + plot::quoted(dir + "/fig7_cutoffs.csv") + " using 4:(strcol(1) eq '" + packing +
-           "' ? $5 : NaN) with points pt 7 ps 1.2 lc rgb 'black' title 'cut-off'";
-    p6 += "set title '" + packing + "'\n" + c6 + "\n";
-    p7 += "set title '" + packing + "'\n" + cc7 + "\n";
+    if (!c6.empty()) {
+      p6 += "set title '" + packing + "'\n" + c6 + "\n";
+      ++n6;
+    }
+    if (!cc7.empty()) {
+      cc7 += ", " + plot::quoted(dir + "/fig7_cutoffs.csv") + " using 4:(strcol(1) eq '" + packing +
+             "' ? $5 : NaN) with points pt 7 ps 1.2 lc rgb 'black' title 'cut-off'";
+      p7 += "set title '" + packing + "'\n" + cc7 + "\n";
+      ++n7;
+    }
   }
   std::fclose(f6);
   std::fclose(f7);
   std::fclose(c7);
-  if (!plots) return;
-  const int width = 600 * static_cast<int>(s.packings.size()) + 200;
-  plot::png(dir + "/fig6.png",
-            "set xlabel 't [ms]'\nset ylabel 'receiver stress change {/Symbol Ds}_x [Pa]'\nset key "
-            "top right "
-            "font ',8'\n" +
-                p6 + "unset multiplot",
-            width, 550);
-  plot::png(
-      dir + "/fig7.png",
-      "set xlabel 'f [kHz]'\nset ylabel 'gain factor |R| / |T|'\nset key top right font ',8'\n"
-      "set xrange [0:*]\n" +
-          p7 + "unset multiplot",
-      width, 550);
+  const auto layout = [](int panels) {
+    return "set multiplot layout 1," + std::to_string(panels) + "\n";
+  };
+  if (plots && n6 > 0)
+    plot::png(dir + "/fig6.png",
+              "set xlabel 't [ms]'\nset ylabel 'receiver stress change {/Symbol Ds}_x [Pa]'\nset key "
+              "top right font ',8'\n" +
+                  layout(n6) + p6 + "unset multiplot",
+              600 * n6 + 200, 550);
+  if (plots && n7 > 0)
+    plot::png(dir + "/fig7.png",
+              "set xlabel 'f [kHz]'\nset ylabel 'gain factor |R| / |T|'\nset key top right font "
+              "',8'\nset xrange [0:*]\n" +
+                  layout(n7) + p7 + "unset multiplot",
+              600 * n7 + 200, 550);
+  return {n6 > 0, n7 > 0};
 }
 
 int run(const Options &o) {
   const study::Study s = study::read_study(o.study);
   const std::vector<study::Job> jobs = study::jobs_of(s, o.dir);
   const bool plots = !o.no_plot;
+  Inputs in;
+  in.only_available = o.available;
   const std::string fit = figure_2(s, o.dir, plots);
   figure_3(s, o.dir, plots);
-  const std::string packing = figure_5(s, jobs, o.dir, plots);
-  figures_6_7(s, jobs, o.dir, plots);
+  const std::string packing = figure_5(s, jobs, o.dir, plots, in);
+  const auto [has_6, has_7] = figures_6_7(s, jobs, o.dir, plots, in);
   FILE *md = open_out(o.dir + "/figures.md");
-  std::fprintf(
-      md,
-      "## The contact law (paper Figs. 2-3)\n\n![contact radius ratio](fig2.png)\n\n"
-      "The law's a_rough/a_smooth against Eq. 14: %s (fig2.csv).\n\n![N and k_N](fig3.png)\n\n"
-      "## Waves (paper Figs. 5-7)\n\nDisplacements along the line, smooth and roughest state of %s "
-      "at "
-      "the lowest stress (Fig. 5):\n\n![traces](fig5.png)\n\nReceived stress (Fig. 6):\n\n"
-      "![received](fig6.png)\n\nGain factors, cut-offs marked (Fig. 7):\n\n![gain](fig7.png)\n",
-      fit.c_str(), packing.c_str());
+  std::fprintf(md,
+               "## The contact law (paper Figs. 2-3)\n\n![contact radius ratio](fig2.png)\n\n"
+               "The law's a_rough/a_smooth against Eq. 14: %s (fig2.csv).\n\n![N and k_N](fig3.png)\n\n"
+               "## Waves (paper Figs. 5-7)\n\n",
+               fit.c_str());
+  if (!packing.empty())
+    std::fprintf(md,
+                 "Displacements along the line, smooth and roughest state of %s at the lowest stress "
+                 "(Fig. 5):\n\n![traces](fig5.png)\n\n",
+                 packing.c_str());
+  if (has_6) std::fprintf(md, "Received stress (Fig. 6):\n\n![received](fig6.png)\n\n");
+  if (has_7) std::fprintf(md, "Gain factors, cut-offs marked (Fig. 7):\n\n![gain](fig7.png)\n\n");
+  if (!in.missing.empty()) {
+    std::fprintf(md,
+                 "Not in this folder's records, so left out of the figures above (%zu files; the "
+                 "run's own folder held them):\n\n",
+                 in.missing.size());
+    for (const auto &m : in.missing)
+      std::fprintf(md, "- `%s`\n", std::filesystem::path(m).filename().c_str());
+  }
   std::fclose(md);
-  std::printf("paper-figures: %s; figures 2, 3, 5, 6, 7 in %s\n", fit.c_str(), o.dir.c_str());
+  std::printf("paper-figures: %s; figures 2, 3%s%s%s in %s%s\n", fit.c_str(),
+              packing.empty() ? "" : ", 5", has_6 ? ", 6" : "", has_7 ? ", 7" : "", o.dir.c_str(),
+              in.missing.empty() ? "" : (" (" + std::to_string(in.missing.size()) +
+                                         " wave records not in the folder left out)").c_str());
   return 0;
 }
 
@@ -322,5 +372,8 @@ int main(int argc, char **argv) {
   app.add_option("--study", o.study, "the study file (DIR/study.toml)")->required();
   app.add_option("--dir", o.dir, "the study's folder")->required();
   app.add_flag("--no-plot", o.no_plot, "tables only");
+  app.add_flag("--available", o.available,
+               "a folder of records: leave out of the figures the wave records it does not hold, "
+               "naming them in figures.md");
   return tool::run(app, argc, argv, [&] { return run(o); });
 }

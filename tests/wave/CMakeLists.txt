@@ -39,8 +39,11 @@ endforeach()
 add_test(NAME wave.fcc_study.report COMMAND ${WAVE_TESTS}/report_complete.sh ${STUDY})
 set_tests_properties(wave.fcc_study.report PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
 # Resuming: a second call keeps every finished wave (after the checks that read the first call's files).
+# The study's records alone (bench/paper_records.sh) give its tables and conclusions (records_report.sh).
+add_test(NAME wave.fcc_study.records COMMAND ${WAVE_TESTS}/records_report.sh ${B} ${STUDY} ${WAVE_WORK}/fcc_records)
+set_tests_properties(wave.fcc_study.records PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
 add_test(NAME wave.fcc_study.resume COMMAND ${WAVE_TESTS}/study_resume.sh ${B} ${STUDY} 9 ${STUDY_ARGS})
-set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;${checks}")
+set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;wave.fcc_study.records;${checks}")
 
 # P-wave (not in the paper) with the VTK series: 40 layers, against the chain; the .pvd indexes every
 # snapshot with its wave time.
