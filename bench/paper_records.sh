@@ -19,19 +19,18 @@ while [ $# -gt 0 ]; do
   shift 2
 done
 [ -f "$run/study.toml" ] || die "--run $run: no study.toml (not a study folder)"
-# a records folder holds one study: a run of a part of it (study.sh --packings/--S_q) adds to it
-if [ -f "$to/study.toml" ] && ! cmp -s "$run/study.toml" "$to/study.toml"; then
-  echo "paper_records.sh: $to holds another study's records; the run's study ($run/study.toml) is kept as $to/study.$(basename "$run").toml" >&2
-  cp "$run/study.toml" "$to/study.$(basename "$run").toml"
-else
-  mkdir -p "$to"; cp "$run/study.toml" "$to/study.toml"
-fi
+mkdir -p "$to"
 eval "$("$BUILD/study-plan" jobs "$run/study.toml" --out "$run" --kind forces)"   # states, labels
 IFS=, read -r -a forces_states <<< "$states"
 copy() {   # copy RUN_PREFIX SUFFIX...: RUN_PREFIX.SUFFIX to the same place under $to
   local prefix=$1 suffix; shift
-  mkdir -p "$(dirname "$to/${prefix#"$run"/}")"
-  for suffix in "$@"; do cp "$prefix.$suffix" "$to/${prefix#"$run"/}.$suffix"; done
+  local dest=$to/${prefix#"$run"/}
+  # a part already on record is only ever refreshed from the same result (its manifest, byte for byte)
+  if [ -f "$dest.manifest.toml" ] && ! cmp -s "$prefix.manifest.toml" "$dest.manifest.toml"; then
+    die "$dest.manifest.toml: the records hold this part from another result than $prefix (manifests differ); not overwritten (remove the part from the records to replace it)"
+  fi
+  mkdir -p "$(dirname "$dest")"
+  for suffix in "$@"; do cp "$prefix.$suffix" "$dest.$suffix"; done
 }
 while IFS= read -r -u 3 job; do
   eval "$job"   # packing, S_q, sigma, state, wave
@@ -41,6 +40,13 @@ while IFS= read -r -u 3 job; do
   fi
   if [ -f "$wave.manifest.toml" ]; then copy "$wave" velocity.csv cutoff.csv manifest.toml wave.txt; fi
 done 3< <("$BUILD/study-plan" jobs "$run/study.toml" --out "$run" --kind wave)
+# a records folder holds one study: a run of a part of it (study.sh --packings/--S_q) adds to it
+if [ -f "$to/study.toml" ] && ! cmp -s "$run/study.toml" "$to/study.toml"; then
+  echo "paper_records.sh: $to holds another study's records; the run's study ($run/study.toml) is kept as $to/study.$(basename "$run").toml" >&2
+  cp "$run/study.toml" "$to/study.$(basename "$run").toml"
+else
+  cp "$run/study.toml" "$to/study.toml"
+fi
 if [ -f "$run.log" ]; then cp "$run.log" "$to/$(basename "$run").log"; fi   # the driver's time-stamped output
 "$BUILD/run-times" --study "$run/study.toml" --dir "$run" --out "$to/times.$(basename "$run")" > /dev/null
 echo "records of $(find "$to/waves" -name '*.manifest.toml' | wc -l) finished waves in $to"
