@@ -43,6 +43,7 @@ struct Options {
 struct Inputs {
   bool only_available = false;
   std::vector<std::string> missing;
+  std::vector<std::string> without_spectrum;  // waves with no spectrum to draw, with the reason
   bool have(const std::initializer_list<std::string> &paths) {
     if (!only_available) return true;
     bool all = true;
@@ -272,8 +273,17 @@ std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study
       dash = 1;
       for (double sigma : s7) {
         const study::Job &j = job_at(jobs, packing, q, sigma);
-        if (!in.have({j.wave + ".spectrum.csv", j.wave + ".cutoff.csv"})) continue;
-        const csv::Table t(j.wave + ".spectrum.csv"), cut(j.wave + ".cutoff.csv");
+        if (!in.have({j.wave + ".cutoff.csv"})) continue;
+        const csv::Table cut(j.wave + ".cutoff.csv");
+        // a wave with no P-P transit has no window for its spectrum (wave-spectrum): its cut-off
+        // record says so, and the figure names it instead of drawing it
+        if (cut.text(0, "status").rfind("not resolved: no P-P transit", 0) == 0) {
+          in.without_spectrum.push_back(std::filesystem::path(j.wave).filename().string() + ": " +
+                                        cut.text(0, "status"));
+          continue;
+        }
+        if (!in.have({j.wave + ".spectrum.csv"})) continue;
+        const csv::Table t(j.wave + ".spectrum.csv");
         // (no gain where the transmitted spectrum is too small to divide by: NaN breaks the line)
         for (std::size_t r = 0; r < t.rows(); ++r)
           std::fprintf(f7, "%s,%s,%s,%.9g,%s\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
@@ -344,6 +354,11 @@ int run(const Options &o) {
                  packing.c_str());
   if (has_6) std::fprintf(md, "Received stress (Fig. 6):\n\n![received](fig6.png)\n\n");
   if (has_7) std::fprintf(md, "Gain factors, cut-offs marked (Fig. 7):\n\n![gain](fig7.png)\n\n");
+  if (!in.without_spectrum.empty()) {
+    std::fprintf(md, "Left out of Fig. 7, having no spectrum:\n\n");
+    for (const auto &w : in.without_spectrum) std::fprintf(md, "- %s\n", w.c_str());
+    std::fprintf(md, "\n");
+  }
   if (!in.missing.empty()) {
     std::fprintf(md,
                  "Not in this folder's records, so left out of the figures above (%zu files; the "

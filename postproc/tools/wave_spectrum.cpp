@@ -1,8 +1,9 @@
 // wave-spectrum: amplitude spectra of the transmitter and receiver wall stresses, the gain factor
 // |R(f)| / |T(f)| (paper Fig. 7) and the cut-off frequency, the highest frequency transmitted
 // (wave/spectrum.h and README "Cut-off frequency": the gain falls below 0.1 of its pass-band
-// level). Writes PREFIX.spectrum.csv and PREFIX.spectrum.png; exit 3 when the cut-off is not
-// resolved.
+// level). Writes PREFIX.spectrum.csv, PREFIX.spectrum.png and PREFIX.cutoff.csv; exit 3 when the
+// cut-off is not resolved. Without a P-P transit time there is no window and so no spectrum: only
+// the cut-off record is written, saying so.
 #include <cstdio>
 #include <string>
 
@@ -20,6 +21,24 @@ struct Options {
   bool no_plot = false;
 };
 
+// PREFIX.cutoff.csv: the cut-off and its pass band, or (gain null or not resolved) empty numbers
+// and the reason in the status, which is one CSV field (no commas)
+void write_cutoff(const std::string &out, const wave::Gain *g, double threshold, std::string why) {
+  FILE *s = std::fopen((out + ".cutoff.csv").c_str(), "w");
+  if (!s) throw std::runtime_error("cannot write " + out + ".cutoff.csv");
+  std::fprintf(s, "cutoff_Hz,pass_band_gain,band_end_Hz,threshold,status\n");
+  for (char &c : why)
+    if (c == ',' || c == '\n') c = ';';
+  if (g && g->resolved)
+    std::fprintf(s, "%.9g,%.9g,%.9g,%.9g,ok\n", g->cutoff, g->pass_band, g->f_band_end, threshold);
+  else if (g)
+    std::fprintf(s, ",%.9g,%.9g,%.9g,not resolved: %s\n", g->pass_band, g->f_band_end, threshold,
+                 why.c_str());
+  else
+    std::fprintf(s, ",,,%.9g,not resolved: %s\n", threshold, why.c_str());
+  if (std::fclose(s) != 0) throw std::runtime_error("cannot write " + out + ".cutoff.csv");
+}
+
 int run(const Options &o) {
   const std::string prefix = o.run, out = o.out.empty() ? o.run : o.out;
   const double threshold = o.threshold, band = o.band;
@@ -30,6 +49,10 @@ int run(const Options &o) {
   // after two), with a cosine taper over the last 20 % of each window. The transit is the P-P time.
   const wave::Velocity pp = wave::peak_to_peak(r, w);
   if (!pp.ok) {
+    // The cut-off record still says why, so a study collects the wave (without a cut-off) rather
+    // than stopping; a spectrum of an earlier run under this name is not this run's and goes.
+    for (const char *stale : {".spectrum.csv", ".spectrum.png"}) std::remove((out + stale).c_str());
+    write_cutoff(out, nullptr, threshold, "no P-P transit time to window the signals (" + pp.why + ")");
     std::printf("cut-off frequency not resolved: no P-P transit time to window the signals (%s)\n",
                 pp.why.c_str());
     return 3;
@@ -53,15 +76,7 @@ int run(const Options &o) {
       std::fprintf(f, "%.9g,%.9g,%.9g,\n", 1e-3 * T.f[k], T.amplitude[k], R.amplitude[k]);
   }
   std::fclose(f);
-  FILE *s = std::fopen((out + ".cutoff.csv").c_str(), "w");
-  if (!s) throw std::runtime_error("cannot write " + out + ".cutoff.csv");
-  std::fprintf(s, "cutoff_Hz,pass_band_gain,band_end_Hz,threshold,status\n");
-  if (g.resolved)
-    std::fprintf(s, "%.9g,%.9g,%.9g,%.9g,ok\n", g.cutoff, g.pass_band, g.f_band_end, threshold);
-  else
-    std::fprintf(s, ",%.9g,%.9g,%.9g,not resolved: %s\n", g.pass_band, g.f_band_end, threshold,
-                 g.why.c_str());
-  std::fclose(s);
+  write_cutoff(out, &g, threshold, g.why);
   if (!o.no_plot) {
     std::string mark =
         g.resolved ? "set arrow from " + std::to_string(1e-3 * g.cutoff) + ", graph 0 to " +
