@@ -3,8 +3,9 @@
 # folder laid out as the run's own (states/<packing>_Sq<S_q>/, waves/), so that they can be committed
 # while the run goes on and scripts/study-postprocess.sh DIR --records makes the report from them: per
 # state its summary and manifest, per wave its velocities, cut-off, manifest and wave description (a few
-# kB each), and the contact forces of the states of the paper's Fig. 9 (the smooth states at the lowest
-# stress, about 1 MB each). The states and the waves' traces stay in runs/ (tens of MB each). A part
+# kB each), the contact forces of the states of the paper's Fig. 9 (the smooth states at the lowest
+# stress, about 1 MB each), and the traces the paper's Figs. 5-7 draw, at plot resolution (tens to
+# hundreds of kB per wave). The states and the full traces stay in runs/ (tens of MB each). A part
 # counts as finished when its manifest exists (the drivers write it last). times.md: where the wall time
 # went (run-times).
 #   bench/paper_records.sh [--run runs/paper-scale] [--to docs/paper/records]
@@ -40,6 +41,9 @@ while IFS= read -r -u 3 job; do
   fi
   if [ -f "$wave.manifest.toml" ]; then copy "$wave" velocity.csv cutoff.csv manifest.toml wave.txt; fi
 done 3< <("$BUILD/study-plan" jobs "$run/study.toml" --out "$run" --kind wave)
+# the wave records the paper's figures use (Figs. 5-7), at plot resolution, so that the figures can
+# be drawn from the records when the run's traces are gone (paper-figures --keep)
+"$BUILD/paper-figures" --study "$run/study.toml" --dir "$run" --keep "$to/waves" | tail -1
 # a records folder holds one study: a run of a part of it (study.sh --packings/--S_q) adds to it
 if [ -f "$to/study.toml" ] && ! cmp -s "$run/study.toml" "$to/study.toml"; then
   echo "paper_records.sh: $to holds another study's records; the run's study ($run/study.toml) is kept as $to/study.$(basename "$run").toml" >&2
@@ -49,4 +53,9 @@ else
 fi
 if [ -f "$run.log" ]; then cp "$run.log" "$to/$(basename "$run").log"; fi   # the driver's time-stamped output
 "$BUILD/run-times" --study "$run/study.toml" --dir "$run" --out "$to/times.$(basename "$run")" > /dev/null
+# what the folder is, so that it is not taken for a run (scripts/study-postprocess.sh without --records)
+printf '%s\n' "# Records of a paper-scale run" "" \
+  "The small records of \`$run\` (bench/paper_records.sh), not the run itself: the traces of the paper's" \
+  "Figs. 5-7 are kept at plot resolution. The report is made by \`scripts/study-postprocess.sh DIR --records\`." \
+  > "$to/records.md"
 echo "records of $(find "$to/waves" -name '*.manifest.toml' | wc -l) finished waves in $to"

@@ -16,6 +16,9 @@ if [ $# -ge 2 ]; then
 fi
 effective=$out/study.toml
 [ -f "$effective" ] || die "$out: no study.toml (not a study folder made by scripts/study.sh)"
+if [ "$records" = false ] && [ -f "$out/records.md" ]; then
+  die "$out is a folder of records (records.md: bench/paper_records.sh), not a run; its report is made with --records"
+fi
 "$BUILD/study-plan" check "$effective" > /dev/null
 
 # the preparations' folders, for the state table

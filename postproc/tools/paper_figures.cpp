@@ -13,11 +13,15 @@
 //         per packing;
 //   fig7  gain factors for each S_q at 0.1 and 1 MPa, a panel per packing, cut-offs marked.
 // The wave records are the study's own (study/jobs.h), read through the strict CSV reader. Writes
-// DIR/figN.csv, DIR/figN.png and DIR/figures.md (the report's section).
+// DIR/figN.csv, DIR/figN.png and DIR/figures.md (the report's section). --keep writes instead the
+// wave records these figures use, at plot resolution, for a folder of records (bench/paper_records.sh),
+// from which --available draws them again.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,6 +39,7 @@ namespace {
 struct Options {
   std::string study, dir;
   bool no_plot = false, available = false;
+  std::string keep;  // --keep DIR
 };
 
 // --available (a folder of records, bench/paper_records.sh): a wave record a figure needs and the
@@ -196,14 +201,28 @@ const study::Job &job_at(const std::vector<study::Job> &jobs, const std::string 
   throw std::runtime_error("no wave for " + packing + " S_q " + rough::Material::number(S_q));
 }
 
+// Fig. 5's packing (RDP as in the paper when the study has it) and its two roughnesses
+std::string figure_5_packing(const study::Study &s) {
+  return s.has_packing("rdp") ? "rdp" : s.packings.front();
+}
+std::vector<double> figure_5_roughness(const study::Study &s) {
+  return {*std::min_element(s.roughness.begin(), s.roughness.end()),
+          *std::max_element(s.roughness.begin(), s.roughness.end())};
+}
+// the stresses of Figs. 6 and 7 (those of the paper's the study has)
+std::vector<double> figure_6_stresses(const study::Study &s) {
+  return pick_stresses(s.stresses, {1e5, 3e5, 1e6});
+}
+std::vector<double> figure_7_stresses(const study::Study &s) {
+  return pick_stresses(s.stresses, {1e5, 1e6});
+}
+
 std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
                      const std::string &dir, bool plots, Inputs &in) {
-  const std::string packing = s.has_packing("rdp") ? "rdp" : s.packings.front();
-  const double smooth = *std::min_element(s.roughness.begin(), s.roughness.end());
-  const double rough_most = *std::max_element(s.roughness.begin(), s.roughness.end());
+  const std::string packing = figure_5_packing(s);
   std::string panels;
   double t_max = 0;  // one time axis for both panels
-  for (double q : {smooth, rough_most}) {
+  for (double q : figure_5_roughness(s)) {
     const study::Job &j = job_at(jobs, packing, q, s.stresses.front());
     if (!in.have({j.wave + ".line_traces.csv", j.wave + ".arrivals.csv", j.wave + ".velocity.csv"}))
       continue;
@@ -238,8 +257,7 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
 // Returns whether each figure has a panel.
 std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs,
                                   const std::string &dir, bool plots, Inputs &in) {
-  const std::vector<double> s6 = pick_stresses(s.stresses, {1e5, 3e5, 1e6});
-  const std::vector<double> s7 = pick_stresses(s.stresses, {1e5, 1e6});
+  const std::vector<double> s6 = figure_6_stresses(s), s7 = figure_7_stresses(s);
   FILE *f6 = open_out(dir + "/fig6.csv"), *f7 = open_out(dir + "/fig7.csv"),
        *c7 = open_out(dir + "/fig7_cutoffs.csv");
   std::fprintf(f6, "packing,S_q,sigma,t_ms,sigma_receiver_Pa\n");
@@ -331,9 +349,95 @@ std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study
   return {n6 > 0, n7 > 0};
 }
 
+std::string slurp(const std::string &path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// --keep: FROM at plot resolution as TO, for a folder of records: every k-th data row (k the least
+// that keeps at most max_rows of them) and the last, as written (the same columns and digits), so
+// that the figures drawn from the records are the run's at the resolution of the plot. FROM is read
+// through the strict reader first: a cut or malformed record is refused, not kept.
+std::size_t keep_reduced(const std::string &from, const std::string &to, std::size_t max_rows) {
+  const csv::Table check(from);
+  std::ifstream in(from);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> rows;
+  while (std::getline(in, line))
+    if (!line.empty()) rows.push_back(line);
+  if (rows.size() != check.rows())
+    throw std::runtime_error(from + ": " + std::to_string(rows.size()) + " lines but " +
+                             std::to_string(check.rows()) + " rows read");
+  const std::size_t stride = rows.empty() ? 1 : (rows.size() + max_rows - 1) / max_rows;
+  const std::string tmp = to + ".part";
+  std::ofstream out(tmp);
+  out << header << "\n";
+  std::size_t kept = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    if (r % stride == 0 || r + 1 == rows.size()) {
+      out << rows[r] << "\n";
+      ++kept;
+    }
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + tmp);
+  std::filesystem::rename(tmp, to);
+  return kept;
+}
+
+// The wave records the figures use, at plot resolution, into DIR (bench/paper_records.sh: the
+// records' waves/ folder). Only finished waves (their manifest written) of the study's folder.
+int keep(const study::Study &s, const std::vector<study::Job> &jobs, const std::string &to) {
+  std::filesystem::create_directories(to);
+  struct Use {
+    const study::Job *job;
+    std::string suffix;
+    std::size_t max_rows;
+  };
+  std::vector<Use> uses;
+  // Fig. 5: 1,000 samples over the record (a 700-pixel panel); the maxima as they are
+  for (double q : figure_5_roughness(s)) {
+    const study::Job &j = job_at(jobs, figure_5_packing(s), q, s.stresses.front());
+    uses.push_back({&j, "line_traces.csv", 1000});
+    uses.push_back({&j, "arrivals.csv", 100000});
+  }
+  // Fig. 6: 2,500 samples (about 30 per pulse period at 0.1 MPa); Fig. 7: 1,500 frequencies up to
+  // 6 f0 (the spectrum is smooth: its rows come from an 8-times zero-padded FFT)
+  for (const auto &packing : s.packings)
+    for (double q : s.roughness) {
+      for (double sigma : figure_6_stresses(s))
+        uses.push_back({&job_at(jobs, packing, q, sigma), "signals.csv", 2500});
+      for (double sigma : figure_7_stresses(s))
+        uses.push_back({&job_at(jobs, packing, q, sigma), "spectrum.csv", 1500});
+    }
+  int files = 0;
+  std::map<std::string, bool> done;
+  for (const auto &u : uses) {
+    const std::string from = u.job->wave + "." + u.suffix;
+    if (done[from] || !std::filesystem::exists(u.job->wave + ".manifest.toml") ||
+        !std::filesystem::exists(from))
+      continue;  // (unfinished, or no spectrum: a wave without a P-P arrival)
+    done[from] = true;
+    const std::string name = std::filesystem::path(from).filename().string();
+    // a wave on record from another result is not mixed with this one's traces
+    const std::string manifest = u.job->wave + ".manifest.toml",
+                      on_record = to + "/" + std::filesystem::path(manifest).filename().string();
+    if (std::filesystem::exists(on_record) && slurp(on_record) != slurp(manifest))
+      throw std::runtime_error(on_record + ": the records hold this wave from another result than " +
+                               u.job->wave + " (manifests differ); its traces are not kept");
+    const std::size_t kept = keep_reduced(from, to + "/" + name, u.max_rows);
+    std::printf("kept %s (%zu rows)\n", name.c_str(), kept);
+    ++files;
+  }
+  std::printf("paper-figures: %d wave records of the figures kept at plot resolution in %s\n", files,
+              to.c_str());
+  return 0;
+}
+
 int run(const Options &o) {
   const study::Study s = study::read_study(o.study);
   const std::vector<study::Job> jobs = study::jobs_of(s, o.dir);
+  if (!o.keep.empty()) return keep(s, jobs, o.keep);
   const bool plots = !o.no_plot;
   Inputs in;
   in.only_available = o.available;
@@ -354,6 +458,10 @@ int run(const Options &o) {
                  packing.c_str());
   if (has_6) std::fprintf(md, "Received stress (Fig. 6):\n\n![received](fig6.png)\n\n");
   if (has_7) std::fprintf(md, "Gain factors, cut-offs marked (Fig. 7):\n\n![gain](fig7.png)\n\n");
+  if (o.available)
+    std::fprintf(md, "In a folder of records the wave traces are kept at the resolution of the plots "
+                     "(`paper-figures --keep`: every k-th row of the run's, at most 1,000 for Fig. 5, "
+                     "2,500 for Fig. 6 and 1,500 frequencies for Fig. 7).\n\n");
   if (!in.without_spectrum.empty()) {
     std::fprintf(md, "Left out of Fig. 7, having no spectrum:\n\n");
     for (const auto &w : in.without_spectrum) std::fprintf(md, "- %s\n", w.c_str());
@@ -390,5 +498,8 @@ int main(int argc, char **argv) {
   app.add_flag("--available", o.available,
                "a folder of records: leave out of the figures the wave records it does not hold, "
                "naming them in figures.md");
+  app.add_option("--keep", o.keep,
+                 "instead of drawing: write the finished wave records the figures use, at plot "
+                 "resolution, into this folder (a folder of records' waves/)");
   return tool::run(app, argc, argv, [&] { return run(o); });
 }
