@@ -162,3 +162,7 @@ add_subdirectory(view)
 
 add_subdirectory(stability)
 add_subdirectory(fuzz)
+
+# The benchmarks' comparison tools on made-up results whose differences are known by construction.
+add_test(NAME bench_tools.fit_compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/fit_compare.sh ${CMAKE_BINARY_DIR} ${WORK}/bench_tools.fit_compare)
+set_tests_properties(bench_tools.fit_compare PROPERTIES LABELS unit)
