@@ -14,20 +14,9 @@
 
 #include "common/csv_reader.h"
 #include "common/tool.h"
+#include "study/results_rows.h"
 
 namespace {
-
-bool same(double a, double b) {
-  return std::fabs(a - b) <= 1e-9 * std::fmax(std::fabs(a), std::fabs(b));
-}
-
-long row_of(const csv::Table &t, const std::string &packing, double S_q, double sigma) {
-  for (std::size_t i = 0; i < t.rows(); ++i)
-    if (t.text(i, "packing") == packing && same(t.number(i, "S_q"), S_q) &&
-        same(t.number(i, "sigma"), sigma))
-      return static_cast<long>(i);
-  return -1;
-}
 
 struct Worst {
   double difference = 0;  // signed, the largest in size
@@ -77,7 +66,7 @@ int main(int argc, char **argv) {
         int answers = 0;
         Worst row;
         for (std::size_t k = 0; k < runs.size(); ++k) {
-          const long j = row_of(runs[k], packing, S_q, sigma);
+          const long j = study::row_of(runs[k], packing, S_q, &sigma);
           const double v = j < 0 ? NAN : runs[k].number_or_nan(static_cast<std::size_t>(j), method);
           if (std::isnan(v)) {
             std::printf("%s: no answer in %s\n", where.c_str(), trials[k].c_str());

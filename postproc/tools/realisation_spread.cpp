@@ -12,6 +12,7 @@
 #include "common/csv_reader.h"
 #include "common/strict.h"
 #include "common/tool.h"
+#include "study/results_rows.h"
 
 namespace {
 
@@ -31,8 +32,6 @@ double number_of(const std::string &text, const std::string &what) {
   return v;
 }
 
-bool same(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::fmax(std::fabs(a), std::fabs(b)); }
-
 Realisation from_velocity(const std::string &path) {
   const csv::Table t(path);
   Realisation r{path};
@@ -49,10 +48,9 @@ Realisation from_velocity(const std::string &path) {
 Realisation from_results(const std::string &path, const std::string &packing, double S_q,
                          double sigma) {
   const csv::Table t(path);
-  for (std::size_t i = 0; i < t.rows(); ++i) {
-    if (t.text(i, "packing") != packing || !same(t.number(i, "S_q"), S_q) ||
-        !same(t.number(i, "sigma"), sigma))
-      continue;
+  const long row = study::row_of(t, packing, S_q, &sigma);
+  if (row >= 0) {
+    const auto i = static_cast<std::size_t>(row);
     return {path, t.number_or_nan(i, "V_pp"), t.number_or_nan(i, "V_dl"),
             t.number_or_nan(i, "V_xc")};
   }

@@ -10,23 +10,9 @@
 
 #include "common/csv_reader.h"
 #include "common/tool.h"
+#include "study/results_rows.h"
 
-namespace {
-
-bool same(double a, double b) {
-  return std::fabs(a - b) <= 1e-9 * std::fmax(std::fabs(a), std::fabs(b));
-}
-
-// the row of t with this packing, S_q (and sigma, when given); -1 when there is none
-long row_of(const csv::Table &t, const std::string &packing, double S_q, const double *sigma) {
-  for (std::size_t i = 0; i < t.rows(); ++i)
-    if (t.text(i, "packing") == packing && same(t.number(i, "S_q"), S_q) &&
-        (!sigma || same(t.number(i, "sigma"), *sigma)))
-      return static_cast<long>(i);
-  return -1;
-}
-
-}  // namespace
+using study::row_of;
 
 int main(int argc, char **argv) {
   CLI::App app{"results-compare: V_S, G0 and n of two studies of the same scene, B against A"};
