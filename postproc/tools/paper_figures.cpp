@@ -33,6 +33,7 @@
 #include "rough_law.h"
 #include "study/jobs.h"
 #include "study/study_file.h"
+#include "wave/spectrum.h"
 
 namespace {
 
@@ -295,7 +296,7 @@ std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study
         const csv::Table cut(j.wave + ".cutoff.csv");
         // a wave with no P-P transit has no window for its spectrum (wave-spectrum): its cut-off
         // record says so, and the figure names it instead of drawing it
-        if (cut.text(0, "status").rfind("not resolved: no P-P transit", 0) == 0) {
+        if (cut.text(0, "status").rfind(wave::no_transit_status, 0) == 0) {
           in.without_spectrum.push_back(std::filesystem::path(j.wave).filename().string() + ": " +
                                         cut.text(0, "status"));
           continue;

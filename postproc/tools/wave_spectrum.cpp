@@ -21,8 +21,8 @@ struct Options {
   bool no_plot = false;
 };
 
-// PREFIX.cutoff.csv: the cut-off and its pass band, or (gain null or not resolved) empty numbers
-// and the reason in the status, which is one CSV field (no commas)
+// PREFIX.cutoff.csv: the cut-off and its pass band, or (gain null: no P-P transit; or not resolved)
+// empty numbers and the reason, why, in the status, which is one CSV field (no commas)
 void write_cutoff(const std::string &out, const wave::Gain *g, double threshold, std::string why) {
   FILE *s = std::fopen((out + ".cutoff.csv").c_str(), "w");
   if (!s) throw std::runtime_error("cannot write " + out + ".cutoff.csv");
@@ -35,7 +35,7 @@ void write_cutoff(const std::string &out, const wave::Gain *g, double threshold,
     std::fprintf(s, ",%.9g,%.9g,%.9g,not resolved: %s\n", g->pass_band, g->f_band_end, threshold,
                  why.c_str());
   else
-    std::fprintf(s, ",,,%.9g,not resolved: %s\n", threshold, why.c_str());
+    std::fprintf(s, ",,,%.9g,%s %s\n", threshold, wave::no_transit_status, why.c_str());
   if (std::fclose(s) != 0) throw std::runtime_error("cannot write " + out + ".cutoff.csv");
 }
 
@@ -52,7 +52,7 @@ int run(const Options &o) {
     // The cut-off record still says why, so a study collects the wave (without a cut-off) rather
     // than stopping; a spectrum of an earlier run under this name is not this run's and goes.
     for (const char *stale : {".spectrum.csv", ".spectrum.png"}) std::remove((out + stale).c_str());
-    write_cutoff(out, nullptr, threshold, "no P-P transit time to window the signals (" + pp.why + ")");
+    write_cutoff(out, nullptr, threshold, "to window the signals (" + pp.why + ")");
     std::printf("cut-off frequency not resolved: no P-P transit time to window the signals (%s)\n",
                 pp.why.c_str());
     return 3;

@@ -97,6 +97,10 @@ inline Spectrum amplitude_spectrum(const std::vector<double> &y, double dt, std:
 // over [0.25 f0, 0.75 f0]; the cut-off is the lowest frequency above 0.5 f0 where the gain falls
 // below `threshold` times the pass-band level. Not resolved when that never happens inside the
 // band.
+// The status a cut-off record (wave-spectrum's PREFIX.cutoff.csv) starts with when the wave has no
+// P-P transit time, so no window and no spectrum: paper-figures names such a wave instead of drawing it.
+inline const char *const no_transit_status = "not resolved: no P-P transit time";
+
 struct Gain {
   std::vector<double> f,
       gain;  // gain < 0 where not computed (transmitted amplitude below the band)
