@@ -31,7 +31,7 @@ for seed in $seeds; do
   echo "$(date -u +%FT%TZ) paper_fit.sh: study.sh $study --out $dir --np $np --seed $seed ${extra[*]} (commit $(git -C "$ROOT" rev-parse --short HEAD))" >> "$dir.log"
   SECONDS=0
   if ! bash "$ROOT/scripts/study.sh" "$study" --out "$dir" --np "$np" --seed "$seed" "${extra[@]}" 2>&1 |
-    while IFS= read -r line; do printf '%(%Y-%m-%dT%H:%M:%S)T | %s\n' -1 "$line"; done >> "$dir.log"; then
+    stamp >> "$dir.log"; then
     die "the study of seed $seed failed, see $dir.log"
   fi
   echo "seed $seed: the whole study in $SECONDS s of wall time (a resumed study: this session's part only)"

@@ -20,13 +20,6 @@ while [ $# -gt 0 ]; do
   shift 2
 done
 mkdir -p "$(dirname "$out")"
-stamp() {
-  local line load _
-  while IFS= read -r line; do
-    read -r load _ < /proc/loadavg
-    printf '%(%Y-%m-%dT%H:%M:%S)T load %s | %s\n' -1 "$load" "$line"
-  done
-}
 echo "$(date -u +%FT%TZ) paper_scale.sh: study.sh studies/paper.toml --out $out --np $np ${extra[*]} (commit $(git -C "$ROOT" rev-parse --short HEAD))" >> "$out.log"
 child bash "$ROOT/scripts/study.sh" "$ROOT/studies/paper.toml" --out "$out" --np "$np" "${extra[@]}" 2>&1 | stamp | tee -a "$out.log"
 exit "${PIPESTATUS[0]}"

@@ -53,3 +53,13 @@ with_display() {
   done
   return 1
 }
+
+# stamp: each line of stdin with the time and the machine's 1-minute load beside it (a long run's log:
+# a part that ran beside other work shows a load above its ranks', so its wall time can be read back)
+stamp() {
+  local line load _
+  while IFS= read -r line; do
+    read -r load _ < /proc/loadavg
+    printf '%(%Y-%m-%dT%H:%M:%S)T load %s | %s\n' -1 "$load" "$line"
+  done
+}
