@@ -21,8 +21,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+#include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@
 #include "common/tool.h"
 #include "rough_law.h"
 #include "study/jobs.h"
+#include "study/manifest.h"
 #include "study/study_file.h"
 #include "wave/spectrum.h"
 
@@ -350,11 +352,6 @@ std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study
   return {n6 > 0, n7 > 0};
 }
 
-std::string slurp(const std::string &path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // --keep: FROM at plot resolution as TO, for a folder of records: every k-th data row (k the least
 // that keeps at most max_rows of them) and the last, as written (the same columns and digits), so
 // that the figures drawn from the records are the run's at the resolution of the plot. FROM is read
@@ -370,7 +367,7 @@ std::size_t keep_reduced(const std::string &from, const std::string &to, std::si
   if (rows.size() != check.rows())
     throw std::runtime_error(from + ": " + std::to_string(rows.size()) + " lines but " +
                              std::to_string(check.rows()) + " rows read");
-  const std::size_t stride = rows.empty() ? 1 : (rows.size() + max_rows - 1) / max_rows;
+  const std::size_t stride = rows.size() <= max_rows ? 1 : (rows.size() + max_rows - 1) / max_rows;
   const std::string tmp = to + ".part";
   std::ofstream out(tmp);
   out << header << "\n";
@@ -400,7 +397,7 @@ int keep(const study::Study &s, const std::vector<study::Job> &jobs, const std::
   for (double q : figure_5_roughness(s)) {
     const study::Job &j = job_at(jobs, figure_5_packing(s), q, s.stresses.front());
     uses.push_back({&j, "line_traces.csv", 1000});
-    uses.push_back({&j, "arrivals.csv", 100000});
+    uses.push_back({&j, "arrivals.csv", std::numeric_limits<std::size_t>::max()});
   }
   // Fig. 6: 2,500 samples (about 30 per pulse period at 0.1 MPa); Fig. 7: 1,500 frequencies up to
   // 6 f0 (the spectrum is smooth: its rows come from an 8-times zero-padded FFT)
@@ -412,18 +409,19 @@ int keep(const study::Study &s, const std::vector<study::Job> &jobs, const std::
         uses.push_back({&job_at(jobs, packing, q, sigma), "spectrum.csv", 1500});
     }
   int files = 0;
-  std::map<std::string, bool> done;
+  std::set<std::string> done;  // (a study of one roughness: Fig. 5's two states are one)
   for (const auto &u : uses) {
     const std::string from = u.job->wave + "." + u.suffix;
-    if (done[from] || !std::filesystem::exists(u.job->wave + ".manifest.toml") ||
+    if (done.count(from) || !std::filesystem::exists(u.job->wave + ".manifest.toml") ||
         !std::filesystem::exists(from))
       continue;  // (unfinished, or no spectrum: a wave without a P-P arrival)
-    done[from] = true;
+    done.insert(from);
     const std::string name = std::filesystem::path(from).filename().string();
     // a wave on record from another result is not mixed with this one's traces
     const std::string manifest = u.job->wave + ".manifest.toml",
                       on_record = to + "/" + std::filesystem::path(manifest).filename().string();
-    if (std::filesystem::exists(on_record) && slurp(on_record) != slurp(manifest))
+    if (std::filesystem::exists(on_record) &&
+        study::file_digest(on_record) != study::file_digest(manifest))
       throw std::runtime_error(on_record + ": the records hold this wave from another result than " +
                                u.job->wave + " (manifests differ); its traces are not kept");
     const std::size_t kept = keep_reduced(from, to + "/" + name, u.max_rows);
