@@ -93,6 +93,11 @@ void write_line(const std::string &out, const wave::LineTraces &L,
         1e3 * arrivals.front().t, v.V, 1e3 * (arrivals.front().z - r.z_bottom), v.V);
     fit = b;
   }
+  // drawn from the space-time table (one block per sphere at most 600 moments, written before):
+  // gnuplot reads it once, where the trace table is read once per sphere (a paper-scale line, 140
+  // traces of 4,400 rows, took 6 s); u [nm] to mm of plot: the scale above
+  char traces[96];
+  std::snprintf(traces, sizeof traces, " using 1:($2 + %.9g * $3) with lines", 1e-9 * scale);
   plot::png(
       out + ".line.png",
       "set xlabel 't [ms]'\nset ylabel 'distance from the transmitter z [mm] (traces: "
@@ -100,9 +105,8 @@ void write_line(const std::string &out, const wave::LineTraces &L,
       "set title 'Displacements along the line (paper Fig. 5)'\nset key top left\nset yrange [-5:" +
           std::to_string(1e3 * r.length() + 10) +
           "]\n"
-          "plot for [i=2:" +
-          std::to_string(L.id.size() + 1) + "] " + plot::quoted(out + ".line_traces.csv") +
-          " using 1:i with lines lc rgb '#606060' notitle, " + plot::quoted(out + ".arrivals.csv") +
+          "plot " + plot::quoted(out + ".spacetime.csv") + traces +
+          " lc rgb '#606060' notitle, " + plot::quoted(out + ".arrivals.csv") +
           " using 3:2 with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima'" + fit,
       900, 800);
 }
@@ -160,8 +164,8 @@ int run(const Options &o) {
   const wave::Velocity pp = wave::peak_to_peak(r, w), xc = wave::cross_correlation(r, w);
   const wave::Velocity dl = wave::line_slope(r, L, arrivals, pp.ok ? pp.V : 0.0);
   write_signals(out, w, plots);
-  write_line(out, L, arrivals, dl, r, plots);
   write_spacetime(out, L, r, plots);
+  write_line(out, L, arrivals, dl, r, plots);
 
   FILE *f = std::fopen((out + ".velocity.csv").c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + out + ".velocity.csv");

@@ -143,6 +143,14 @@ inline StateMeasures measure_state(const std::vector<Particle> &particles,
 
   // Rattlers: fewer than rattler_contacts contacts (walls included); removing one can make a
   // neighbour one.
+  // (each sphere's partners, one entry per contact: a paper-scale state has some 1,500 rattlers
+  // among 35,201 spheres, and a scan of every contact per removal took 12 s)
+  std::vector<std::vector<std::size_t>> partners(particles.size());
+  for (const PairContact &c : pairs) {
+    const std::size_t a = at(c.a), b = at(c.b);
+    partners[a].push_back(b);
+    partners[b].push_back(a);
+  }
   std::vector<char> rattler(particles.size(), 0);
   std::vector<int> live(contacts);
   for (bool changed = true; changed;) {
@@ -150,11 +158,8 @@ inline StateMeasures measure_state(const std::vector<Particle> &particles,
     for (std::size_t i = 0; i < particles.size(); ++i)
       if (!rattler[i] && live[i] < rattler_contacts) {
         rattler[i] = 1, changed = true;
-        for (const PairContact &c : pairs) {  // O(contacts) per removal: fine for saved states
-          const std::size_t a = at(c.a), b = at(c.b);
-          if (a == i && !rattler[b]) --live[b];
-          if (b == i && !rattler[a]) --live[a];
-        }
+        for (std::size_t j : partners[i])
+          if (!rattler[j]) --live[j];
       }
   }
   long kept = 0, kept_contacts = 0;
