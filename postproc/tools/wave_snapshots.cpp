@@ -69,9 +69,12 @@ int run(const Options &o) {
   colours->AddRGBPoint(-peak, 0.231, 0.299, 0.754);
   colours->AddRGBPoint(0, 0.865, 0.865, 0.865);
   colours->AddRGBPoint(peak, 0.706, 0.016, 0.150);
-  auto sphere = Ptr<vtkSphereSource>::New();  // radius 0.5: scaled by 2 x the radius array
-  sphere->SetThetaResolution(12);
-  sphere->SetPhiResolution(8);
+  // radius 0.5: scaled by 2 x the radius array. The facets set the time of software rendering (a
+  // paper-scale panel holds 35,201 spheres of about 10 pixels, where 8 x 6 facets look as round as
+  // 12 x 8)
+  auto sphere = Ptr<vtkSphereSource>::New();
+  sphere->SetThetaResolution(8);
+  sphere->SetPhiResolution(6);
   for (int k = 0; k < o.count; ++k) {
     const std::size_t nearest =
         wave_view::nearest(series, wave_view::moment(r, series, (k + 1.0) / (o.count + 1), V));
