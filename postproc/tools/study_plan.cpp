@@ -665,7 +665,7 @@ int random_stage(const StateOptions &o) {
 // made).
 struct WaveOptions {
   std::string state, out, study, packing, S_q, sigma, direction, dt, vtk_dt, pulse, f, A, cycles,
-      mu, reseat, energy_dt;
+      mu, reseat_max, reseat_quiet, energy_dt;
   bool replace = false;
 };
 
@@ -720,10 +720,15 @@ int wave(const WaveOptions &o) {
   const double A = number(o.A, 0.5 * s.double_amplitude, "--A", 1e-15, 1e-3 * m.D);
   const double cycles = number(o.cycles, s.cycles, "--cycles", 1, 100);
   const double mu = number(o.mu, s.mu_wave, "--mu", 0, 10);
-  // Random states were saved on primitive walls and are re-seated on the mesh walls first.
-  // 2 ms of damped relaxation (100 damping times of wave-plan's re-seating): the first version's
-  // 10,000 steps of 2e-7 s, now taken with the largest stable step of the state (wave-plan).
-  const double reseat = number(o.reseat, kind == "random" ? 2e-3 : 0, "--reseat-time", 0, 1);
+  // Random states were saved on primitive walls and are re-seated on the mesh walls first (damped
+  // relaxation, wave-plan), until the sample's kinetic energy is below reseat_quiet of the work the
+  // pulse will do on it (W of the deck's stability guard), at most reseat_max_time. At 1 % of W the
+  // paper-scale V_S are within 0.03 % of a 4 ms re-seating at 10 MPa, and 0.1 MPa is quiet after
+  // about 0.4 ms where the fixed 2 ms of before took 4,000 steps (docs/paper/runs.md, fourteenth
+  // session); 6 ms is the converged reference of docs/servo_gain.md.
+  const double reseat_max =
+      number(o.reseat_max, kind == "random" ? 6e-3 : 0, "--reseat-max-time", 0, 1);
+  const double reseat_quiet = number(o.reseat_quiet, 0.01, "--reseat-quiet", 1e-9, 1);
   const double energy_dt = number(o.energy_dt, 0, "--energy-dt", 0, 1);
   const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag,
                            double lo, double hi) {
@@ -756,7 +761,8 @@ int wave(const WaveOptions &o) {
                                {"friction", mu},
                                {"time_step", dt},
                                {"vtk_interval", vtk},
-                               {"reseat_time", reseat},
+                               {"reseat_max_time", reseat_max},
+                               {"reseat_quiet", reseat_quiet},
                                {"energy_interval", energy_dt}});
   if (dt == "auto")  // the step is this fraction of the state's critical step (wave-plan)
     t["wave"].as_table()->insert("critical_fraction", s.critical_fraction.at(packing));
@@ -965,7 +971,10 @@ int main(int argc, char **argv) {
   w->add_option("--A", wo.A, "half the double amplitude [m]");
   w->add_option("--cycles", wo.cycles, "periods under the Hann window");
   w->add_option("--mu", wo.mu, "friction during the wave");
-  w->add_option("--reseat-time", wo.reseat, "damped relaxation on the new mesh walls [s] (0: none)");
+  w->add_option("--reseat-max-time", wo.reseat_max,
+                "longest damped relaxation on the new mesh walls [s] (0: none; default 6e-3 for random states, 0 for FCC)");
+  w->add_option("--reseat-quiet", wo.reseat_quiet,
+                "the relaxation ends when the kinetic energy is below this fraction of the pulse's work (default 0.01)");
   w->add_option("--energy-dt", wo.energy_dt, "energy record interval [s] (0: none)");
   w->add_flag("--replace", wo.replace,
               "remove a finished run made from other inputs and make it again");

@@ -65,6 +65,10 @@ foreach(packing rdp rlp)
   set_tests_properties(wave.random.${packing}_small PROPERTIES FIXTURES_REQUIRED ${packing}_small LABELS wave)
 endforeach()
 
+# The re-seating on the mesh walls ends when the sample is quiet (and at its cap, with a warning).
+add_test(NAME wave.random.reseat_quiet COMMAND ${WAVE_TESTS}/reseat_quiet.sh ${B} ${RDP_DIR}/rdp_sigma1e5 ${WAVE_WORK}/reseat_quiet)
+set_tests_properties(wave.random.reseat_quiet PROPERTIES FIXTURES_REQUIRED rdp_small LABELS wave)
+
 # Bad input to the postprocessors and the wave script: a clear message and a non-zero exit.
 add_test(NAME bad_input.wave_postproc COMMAND ${WAVE_TESTS}/bad_wave_input.sh ${B} ${WAVE_WORK}/bad_input ${PWAVE}/p)
 set_tests_properties(bad_input.wave_postproc PROPERTIES FIXTURES_REQUIRED pwave LABELS "bad_input;wave")
