@@ -203,7 +203,7 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   // integrated to about 1 %) and a third of the state's critical step, checked every 1e-4 s until the
   // kinetic energy is below reseat_quiet of the pulse's work W (the deck's stability guard), for at
   // most reseat_max_time. (Damping removes the waves the new walls start within tau; what remains is
-  // the slow creep of the overdamped sample, whose energy fell 2.5 times per 0.25 ms at 10 MPa, so a
+  // the slow creep of the overdamped sample, whose energy fell 2-4 times per 0.25 ms at 10 MPa, so a
   // fixed time is too long at low stress and short at high: measured in docs/paper/runs.md.)
   const double reseat_tau = 2e-5, reseat_max = need("reseat_max_time"), reseat_check = 1e-4;
   const double reseat_dt = three_digits(std::fmin(reseat_tau / 40, dt_crit / 3));
