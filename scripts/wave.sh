@@ -13,15 +13,14 @@
 # --energy-dt records velocities and contacts at full precision every S seconds and runs wave-energy (the
 # energy balance: kinetic + elastic energy - work of the transmitter, docs/energy_balance.md).
 # Random states were saved on primitive walls: they are first re-seated on the wave deck's mesh walls
-# (damped relaxation until the kinetic energy is below --reseat-quiet, default 0.01, of the pulse's work,
-# for at most --reseat-max-time seconds, default 6e-3 for random, 0 for FCC, whose restart carries its
-# meshes).
+# (--reseat-max-time seconds of damped relaxation, default 2e-3 for random, 0 for FCC, whose restart
+# carries its meshes; --reseat-quiet X ends it once the kinetic energy is below X of the pulse's work).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 state=; out=; np=1; plan_args=()
 while [ $# -gt 0 ]; do
   case $1 in
-    -h|--help) sed -n 2,18p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,17p "$0"; exit 0 ;;
     --replace) plan_args+=(--replace); shift; continue ;;
   esac
   [ $# -ge 2 ] || die "option $1 needs a value (see --help)"

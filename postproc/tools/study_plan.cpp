@@ -721,14 +721,16 @@ int wave(const WaveOptions &o) {
   const double cycles = number(o.cycles, s.cycles, "--cycles", 1, 100);
   const double mu = number(o.mu, s.mu_wave, "--mu", 0, 10);
   // Random states were saved on primitive walls and are re-seated on the mesh walls first (damped
-  // relaxation, wave-plan), until the sample's kinetic energy is below reseat_quiet of the work the
-  // pulse will do on it (W of the deck's stability guard), at most reseat_max_time. At 1 % of W the
-  // paper-scale V_S are within 0.03 % of a 4 ms re-seating at 10 MPa, and 0.1 MPa is quiet after
-  // about 0.4 ms where the fixed 2 ms of before took 4,000 steps (docs/paper/runs.md, fourteenth
-  // session); 6 ms is the converged reference of docs/servo_gain.md.
+  // relaxation, wave-plan): 2 ms by default (100 damping times), or, with reseat_quiet > 0, until the
+  // sample's kinetic energy is below that fraction of the work the pulse will do on it (W of the
+  // deck's stability guard), for at most reseat_max_time. Not the default: at 1 % of W the
+  // paper-scale RDP V_S were within 0.025 % of the 2 ms ones, but a 2,000-sphere RLP state at 0.1 MPa
+  // (S_q = 0.5 um), whose received signal is weak, then gave a V_S,P-P 35 % off its V_S,dL/dt: what
+  // is quiet enough depends on the receiver, not on the pulse (docs/paper/runs.md, fourteenth
+  // session).
   const double reseat_max =
-      number(o.reseat_max, kind == "random" ? 6e-3 : 0, "--reseat-max-time", 0, 1);
-  const double reseat_quiet = number(o.reseat_quiet, 0.01, "--reseat-quiet", 1e-9, 1);
+      number(o.reseat_max, kind == "random" ? 2e-3 : 0, "--reseat-max-time", 0, 1);
+  const double reseat_quiet = number(o.reseat_quiet, 0, "--reseat-quiet", 0, 1);
   const double energy_dt = number(o.energy_dt, 0, "--energy-dt", 0, 1);
   const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag,
                            double lo, double hi) {
@@ -972,9 +974,9 @@ int main(int argc, char **argv) {
   w->add_option("--cycles", wo.cycles, "periods under the Hann window");
   w->add_option("--mu", wo.mu, "friction during the wave");
   w->add_option("--reseat-max-time", wo.reseat_max,
-                "longest damped relaxation on the new mesh walls [s] (0: none; default 6e-3 for random states, 0 for FCC)");
+                "damped relaxation on the new mesh walls [s], the longest with --reseat-quiet (0: none; default 2e-3 for random states, 0 for FCC)");
   w->add_option("--reseat-quiet", wo.reseat_quiet,
-                "the relaxation ends when the kinetic energy is below this fraction of the pulse's work (default 0.01)");
+                "end the relaxation once the kinetic energy is below this fraction of the pulse's work (default 0: the whole time)");
   w->add_option("--energy-dt", wo.energy_dt, "energy record interval [s] (0: none)");
   w->add_flag("--replace", wo.replace,
               "remove a finished run made from other inputs and make it again");

@@ -200,21 +200,21 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   number("vtk_dt", vtk_dt, "VTK snapshot interval [s] (0: none)");
   // Re-seating (random states, saved on primitive walls, start on the wave's mesh walls): viscous
   // damping of time constant reseat_tau, in steps of at most tau/40 (the explicit damping term is
-  // integrated to about 1 %) and a third of the state's critical step, checked every 1e-4 s until the
-  // kinetic energy is below reseat_quiet of the pulse's work W (the deck's stability guard), for at
-  // most reseat_max_time. (Damping removes the waves the new walls start within tau; what remains is
-  // the slow creep of the overdamped sample, whose energy fell 2-4 times per 0.25 ms at 10 MPa, so a
-  // fixed time is too long at low stress and short at high: measured in docs/paper/runs.md.)
+  // integrated to about 1 %) and a third of the state's critical step, for reseat_max_time, or, with
+  // reseat_quiet > 0, checked every 1e-4 s and ended once the kinetic energy is below reseat_quiet of
+  // the pulse's work W (the deck's stability guard). (Damping removes the waves the new walls start
+  // within tau; what remains is the slow creep of the overdamped sample, whose energy fell 2-4 times
+  // per 0.25 ms at 10 MPa: measured in docs/paper/runs.md.)
   const double reseat_tau = 2e-5, reseat_max = need("reseat_max_time"), reseat_check = 1e-4;
   const double reseat_dt = three_digits(std::fmin(reseat_tau / 40, dt_crit / 3));
   number("reseat_tau", reseat_tau, "damping time constant of the re-seating [s]");
   number("reseat_dt", reseat_dt, "time step of the re-seating [s]");
   number("reseat_steps", reseat_max > 0 ? std::ceil(reseat_max / reseat_dt - 1e-9) : 0.0,
-         "most damped steps on the new mesh walls (reseat_max_time / reseat_dt)");
+         "damped steps on the new mesh walls (reseat_max_time / reseat_dt; the most with reseat_quiet)");
   number("reseat_check_steps", std::ceil(reseat_check / reseat_dt - 1e-9),
          "damped steps between checks of the kinetic energy (1e-4 s)");
   number("reseat_quiet", need("reseat_quiet"),
-         "the re-seating ends below this kinetic energy / the pulse's work [-]");
+         "the re-seating ends below this kinetic energy / the pulse's work [-] (0: after reseat_steps)");
   number("energy_dt", need("energy_interval"), "energy record interval [s] (0: none)");
   if (!f) throw std::runtime_error("cannot write " + include_path);
   std::printf("%s-wave, V estimate %s m/s, %s s simulated in steps of %s s\n", direction.c_str(),
