@@ -763,9 +763,15 @@ int wave(const WaveOptions &o) {
                                {"friction", mu},
                                {"time_step", dt},
                                {"vtk_interval", vtk},
-                               {"reseat_max_time", reseat_max},
-                               {"reseat_quiet", reseat_quiet},
                                {"energy_interval", energy_dt}});
+  // The fixed re-seating keeps the key it always had, so that the waves made before the quiet
+  // criterion existed are the same inputs (a resumed study keeps them); the criterion adds its own.
+  if (reseat_quiet > 0) {
+    t["wave"].as_table()->insert("reseat_max_time", reseat_max);
+    t["wave"].as_table()->insert("reseat_quiet", reseat_quiet);
+  } else {
+    t["wave"].as_table()->insert("reseat_time", reseat_max);
+  }
   if (dt == "auto")  // the step is this fraction of the state's critical step (wave-plan)
     t["wave"].as_table()->insert("critical_fraction", s.critical_fraction.at(packing));
   const study::Decision d = study::decide(o.out, t, o.replace, "wave run");

@@ -205,7 +205,11 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   // the pulse's work W (the deck's stability guard). (Damping removes the waves the new walls start
   // within tau; what remains is the slow creep of the overdamped sample, whose energy fell 2-4 times
   // per 0.25 ms at 10 MPa: measured in docs/paper/runs.md.)
-  const double reseat_tau = 2e-5, reseat_max = need("reseat_max_time"), reseat_check = 1e-4;
+  // (study-plan wave: reseat_time for the fixed re-seating, reseat_max_time and reseat_quiet for the
+  // criterion)
+  const bool quiet_criterion = w["reseat_quiet"].value<double>().has_value();
+  const double reseat_tau = 2e-5, reseat_check = 1e-4,
+               reseat_max = need(quiet_criterion ? "reseat_max_time" : "reseat_time");
   const double reseat_dt = three_digits(std::fmin(reseat_tau / 40, dt_crit / 3));
   number("reseat_tau", reseat_tau, "damping time constant of the re-seating [s]");
   number("reseat_dt", reseat_dt, "time step of the re-seating [s]");
@@ -213,7 +217,7 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
          "damped steps on the new mesh walls (reseat_max_time / reseat_dt; the most with reseat_quiet)");
   number("reseat_check_steps", std::ceil(reseat_check / reseat_dt - 1e-9),
          "damped steps between checks of the kinetic energy (1e-4 s)");
-  number("reseat_quiet", need("reseat_quiet"),
+  number("reseat_quiet", quiet_criterion ? need("reseat_quiet") : 0.0,
          "the re-seating ends below this kinetic energy / the pulse's work [-] (0: after reseat_steps)");
   number("energy_dt", need("energy_interval"), "energy record interval [s] (0: none)");
   if (!f) throw std::runtime_error("cannot write " + include_path);
