@@ -45,7 +45,7 @@ inline std::vector<Frame> read(const std::string &path) {
   std::vector<Frame> frames;
   std::string line;
   long number = 0;
-  const auto next = [&](const char *what) -> const std::string & {
+  const auto next = [&](const char *what) -> std::string {
     if (!std::getline(in, line))
       throw FormatError(path + ": truncated after line " + std::to_string(number) + " (expected " +
                         what + ")");
@@ -99,18 +99,18 @@ inline std::vector<Frame> read(const std::string &path) {
     f.source = path + ":" + std::to_string(number);
     f.atoms.reserve(std::min(count, 1000000L));  // a wrong count fails below, not in the allocator
     for (long i = 0; i < count; ++i) {
-      const std::string &row = next("an atom line");
+      std::istringstream row(next("an atom line"));
       std::vector<double> values(f.columns.size());
+      std::string token;
       std::size_t k = 0;
-      strict::for_each_token(row, [&](const char *b, const char *e) {
+      for (; row >> token; ++k) {
         if (k >= values.size())
           throw FormatError(path + ":" + std::to_string(number) + ": more than the header's " +
                             std::to_string(f.columns.size()) + " values on an atom line");
-        if (!strict::parse_double(b, e, values[k]))
-          throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[k] + "': '" +
-                            strict::printable(std::string(b, e)) + "' is not a finite number below 1e100");
-        ++k;
-      });
+        if (!strict::parse_double(token, values[k]))
+          throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[k] + "': '" + strict::printable(token) +
+                            "' is not a finite number below 1e100");
+      }
       if (k != values.size())
         throw FormatError(path + ":" + std::to_string(number) + ": atom line with " + std::to_string(k) + " of the header's " +
                           std::to_string(f.columns.size()) + " finite numbers (truncated?)");

@@ -23,34 +23,6 @@ inline bool parse_double(const std::string &token, double &v) {
   return end == token.c_str() + token.size() && std::fabs(v) < 1e100;
 }
 
-// The same for the token [begin, end) of a line (begin is not whitespace; the line goes on with
-// whitespace or its terminating NUL, where strtod stops): the readers of large dumps and tables split
-// a line in place instead of through a string stream (about ten times faster, the same tokens).
-inline bool parse_double(const char *begin, const char *end, double &v) {
-  if (begin == end) return false;
-  char *stop = nullptr;
-  v = std::strtod(begin, &stop);
-  return stop == end && std::fabs(v) < 1e100;
-}
-
-// Whitespace as `>>` skips it (the C locale's isspace).
-inline bool is_space(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
-}
-
-// Calls token(begin, end) for each whitespace-separated token of the line, in order.
-template <class Token>
-void for_each_token(const std::string &line, Token token) {
-  const char *p = line.c_str(), *const stop = p + line.size();
-  while (p < stop) {
-    while (p < stop && is_space(*p)) ++p;
-    if (p == stop) break;
-    const char *b = p;
-    while (p < stop && !is_space(*p)) ++p;
-    token(b, p);
-  }
-}
-
 // An integer spelled by the whole token.
 inline bool parse_long(const std::string &token, long &v) {
   if (token.empty()) return false;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,15 +30,16 @@ inline std::vector<std::vector<double>> read(const std::string &path, std::size_
     ++number;
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream fields(line);
     std::vector<double> row;
-    row.reserve(columns);
-    strict::for_each_token(line, [&](const char *b, const char *e) {
+    std::string field;
+    while (fields >> field) {
       double v = 0;
-      if (!strict::parse_double(b, e, v))
-        throw FormatError(path + ":" + std::to_string(number) + ": '" +
-                          strict::printable(std::string(b, e)) + "' is not a finite number below 1e100");
+      if (!strict::parse_double(field, v))
+        throw FormatError(path + ":" + std::to_string(number) + ": '" + strict::printable(field) +
+                          "' is not a finite number below 1e100");
       row.push_back(v);
-    });
+    }
     if (row.size() != columns)
       throw FormatError(path + ":" + std::to_string(number) + ": expected " +
                         std::to_string(columns) + " columns, found " + std::to_string(row.size()) +
