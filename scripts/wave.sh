@@ -7,26 +7,28 @@
 # (--replace makes it again); --out may not be the state.
 #   scripts/wave.sh --state PREFIX --out PREFIX [--study FILE] [--direction x|z] [--dt S|auto] [--np 1]
 #                   [--f HZ] [--A M] [--pulse cosine|hann] [--cycles N] [--vtk-dt S|auto|0] [--mu X]
-#                   [--reseat-max-time S] [--reseat-quiet X] [--energy-dt S] [--replace]
+#                   [--reseat-max-time S] [--reseat-quiet X] [--reseat-step half_critical|damping] [--energy-dt S]
+#                   [--replace]
 # Wave parameters default to the study file's (default: studies/paper.toml). --packing, --S_q and
 # --sigma are accepted for old scripts and checked against the state.
 # --energy-dt records velocities and contacts at full precision every S seconds and runs wave-energy (the
 # energy balance: kinetic + elastic energy - work of the transmitter, docs/energy_balance.md).
 # Random states were saved on primitive walls: they are first re-seated on the wave deck's mesh walls
 # (--reseat-max-time seconds of damped relaxation, default 2e-3 for random, 0 for FCC, whose restart
-# carries its meshes; --reseat-quiet X ends it once the kinetic energy is below X of the pulse's work).
+# carries its meshes; --reseat-quiet X ends it once the kinetic energy is below X of the pulse's work;
+# --reseat-step: in steps of half the critical step, or, damping, in the first rule's smaller ones).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 state=; out=; np=1; plan_args=()
 while [ $# -gt 0 ]; do
   case $1 in
-    -h|--help) sed -n 2,17p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,19p "$0"; exit 0 ;;
     --replace) plan_args+=(--replace); shift; continue ;;
   esac
   [ $# -ge 2 ] || die "option $1 needs a value (see --help)"
   case $1 in
     --state) state=$2 ;; --out) out=$2 ;; --np) np=$2 ;;
-    --study|--packing|--S_q|--sigma|--direction|--dt|--f|--A|--pulse|--cycles|--vtk-dt|--mu|--reseat-max-time|--reseat-quiet|--energy-dt) plan_args+=("$1" "$2") ;;
+    --study|--packing|--S_q|--sigma|--direction|--dt|--f|--A|--pulse|--cycles|--vtk-dt|--mu|--reseat-max-time|--reseat-quiet|--reseat-step|--energy-dt) plan_args+=("$1" "$2") ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
   shift 2

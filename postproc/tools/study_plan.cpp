@@ -501,7 +501,9 @@ int random_stage(const StateOptions &o) {
     sample.insert("size_classes", classes);
   }
   // recorded only when it is not the step every earlier state was made with, so those stay valid
-  const double step_fraction = s.preparation_step;
+  // the start (1 kPa: the cloud, the frictionless stage and its static state) at preparation_step,
+  // the compressions of a static state to the study's stresses at compression_step
+  const double step_fraction = sigma == 1e3 ? s.preparation_step : s.compression_step;
   if (step_fraction != study::Study::default_preparation_step)
     sample.insert("preparation_step", step_fraction);
   const rough::Stages st = m.stages_pair();
@@ -644,6 +646,10 @@ int random_stage(const StateOptions &o) {
                  "viscous damping time of the servo: the fundamental mode critically damped [s]");
     }
     inc.number("settle_tolerance", settle, "relative stress error allowed over the undamped steps");
+    // the undamped check after saving keeps its physical length as the step changes (the state is
+    // saved before it, so it checks, it does not make)
+    inc.number("settle_steps", static_cast<double>(std::lround(2000 * per_step * steps_per_dt)),
+               "undamped steps after saving that must keep the stresses (2,000 at 0.15)");
     if (frictionless) {
       inc.number("max_unbalanced", 5e-2, "net contact force / mean contact force accepted");
       inc.number("max_ke_ratio", 1e300, "kinetic / elastic energy accepted (none: a start)");
@@ -665,7 +671,7 @@ int random_stage(const StateOptions &o) {
 // made).
 struct WaveOptions {
   std::string state, out, study, packing, S_q, sigma, direction, dt, vtk_dt, pulse, f, A, cycles,
-      mu, reseat_max, reseat_quiet, energy_dt;
+      mu, reseat_max, reseat_quiet, reseat_step, energy_dt;
   bool replace = false;
 };
 
@@ -731,6 +737,12 @@ int wave(const WaveOptions &o) {
   const double reseat_max =
       number(o.reseat_max, kind == "random" ? 2e-3 : 0, "--reseat-max-time", 0, 1);
   const double reseat_quiet = number(o.reseat_quiet, 0, "--reseat-quiet", 0, 1);
+  // The re-seating's step: half the critical step (default since the fifteenth session: 35-41 %
+  // fewer steps) or the first rule, tau / 40 and at most a third of the critical step ("damping",
+  // which the waves of records-v4 and before were made with: their manifests have no reseat_step).
+  const std::string reseat_step = o.reseat_step.empty() ? "half_critical" : o.reseat_step;
+  if (reseat_step != "half_critical" && reseat_step != "damping")
+    throw study::Error("--reseat-step must be half_critical or damping, got '" + reseat_step + "'");
   const double energy_dt = number(o.energy_dt, 0, "--energy-dt", 0, 1);
   const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag,
                            double lo, double hi) {
@@ -772,6 +784,8 @@ int wave(const WaveOptions &o) {
   } else {
     t["wave"].as_table()->insert("reseat_time", reseat_max);
   }
+  if (reseat_max > 0 && reseat_step == "half_critical")
+    t["wave"].as_table()->insert("reseat_step", reseat_step);
   if (dt == "auto")  // the step is this fraction of the state's critical step (wave-plan)
     t["wave"].as_table()->insert("critical_fraction", s.critical_fraction.at(packing));
   const study::Decision d = study::decide(o.out, t, o.replace, "wave run");
@@ -983,6 +997,8 @@ int main(int argc, char **argv) {
                 "damped relaxation on the new mesh walls [s], the longest with --reseat-quiet (0: none; default 2e-3 for random states, 0 for FCC)");
   w->add_option("--reseat-quiet", wo.reseat_quiet,
                 "end the relaxation once the kinetic energy is below this fraction of the pulse's work (default 0: the whole time)");
+  w->add_option("--reseat-step", wo.reseat_step,
+                "step of the relaxation: half_critical (half the critical step, at most tau / 20; default) or damping (tau / 40, at most a third of the critical step: the waves before the fifteenth session)");
   w->add_option("--energy-dt", wo.energy_dt, "energy record interval [s] (0: none)");
   w->add_flag("--replace", wo.replace,
               "remove a finished run made from other inputs and make it again");

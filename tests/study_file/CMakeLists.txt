@@ -25,6 +25,9 @@ set_tests_properties(study_file.cavarretta PROPERTIES LABELS "study_file;wave" T
 add_test(NAME study_file.preparation_step COMMAND ${STUDY_TESTS}/preparation_step.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/preparation_step)
 set_tests_properties(study_file.preparation_step PROPERTIES LABELS "study_file")
 
+add_test(NAME study_file.compression_step COMMAND ${STUDY_TESTS}/compression_step.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/compression_step ${RDP_DIR}/rdp_sigma1e5)
+set_tests_properties(study_file.compression_step PROPERTIES FIXTURES_REQUIRED rdp_small LABELS "study_file")
+
 add_test(NAME study_file.frequency_sweep COMMAND ${STUDY_TESTS}/frequency_sweep.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/frequency_sweep)
 set_tests_properties(study_file.frequency_sweep PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
 

@@ -74,6 +74,7 @@ case_of gradation_not_pair 's/^diameter = .*/gradation = [[2e-3, 0, 1], [3e-3, 1
 case_of gradation_accuracy_alone 's/^diameter = (.*)/diameter = \1\ngradation_accuracy = 2.0/' "key 'particles.gradation_accuracy': is read only with particles.gradation"
 case_of roughness_accuracy_unreachable 's/^roughness = \[0, 1e-6\]/roughness = [0, 1e-6]\nroughness_cv = 1.0\nroughness_accuracy = 0.001/' "key 'particles.roughness_accuracy': a log-normal roughness of cv 1.0+ needs more than 64 types"
 case_of preparation_step_large 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\npreparation_step = 0.3/' "${f}preparation_step_large.toml:[0-9]+: key 'samples.preparation_step': 0.3 is outside \[0.01, 0.2\]"
+case_of compression_step_large 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\ncompression_step = 0.25/' "${f}compression_step_large.toml:[0-9]+: key 'samples.compression_step': 0.25 is outside \[0.01, 0.2\]"
 case_of falling_frequency 's/^frequency = .*/frequency = [4e4, 2e4]/' "${f}falling_frequency.toml:[0-9]+: key 'wave.frequency': the frequencies of a sweep must rise, got 20000 after 40000"
 case_of empty_frequency 's/^frequency = .*/frequency = []/' "key 'wave.frequency': must not be empty"
 echo "-- the driver refuses a bad study before it makes anything"

@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # reseat_quiet.sh BUILD STATE WORK: the re-seating of a random state on the wave's mesh walls (the paper's
-# wave through the 500-sphere RDP state at 0.1 MPa). 0. By default it runs its whole 2 ms (4,000 steps of
-# 5e-7 s), as its description records. 1. With --reseat-quiet 0.01 it ends at a check, below the planned
+# wave through the 500-sphere RDP state at 0.1 MPa). 0. By default it runs its whole 2 ms in steps of half
+# the state's critical step (at most tau / 20 = 1e-6 s), as its description records, and its manifest
+# says so (reseat_step); --reseat-step damping takes the first rule's steps (tau / 40 = 5e-7 s, at most
+# a third of the critical step), its manifest without the key (as the waves made before it), V_S,P-P
+# within 0.05 % of the default's (paper scale: 0.01 %, docs/paper/runs.md); a finished wave is not
+# taken for one with the other step, and an unknown rule is refused by name. 1. With --reseat-quiet 0.01 it ends at a check, below the planned
 # most, with a kinetic energy left below 0.01 of the pulse's work. 2. A stricter criterion takes more
 # steps and leaves less energy, and V_S,P-P moves by less than 0.2 % (measured: 0.08 % on this state; on
 # paper-scale RDP states 1 % of the work and a 4 ms re-seating differ by at most 0.03 %, but a weakly
@@ -26,6 +30,27 @@ steps0=$(key "$f.wave.txt" reseat_steps_run); planned=$(plan "$f.plan.liggghts" 
 echo "default: $steps0 damped steps of $dt0 s, $planned planned"
 awk -v s="$steps0" -v p="$planned" -v d="$dt0" 'BEGIN { t = s * d; exit !(s == p && t > 1.999e-3 && t < 2.001e-3) }' \
   && ok "by default the re-seating runs its whole 2 ms" || bad "default re-seating: $steps0 steps of $dt0 s, $planned planned"
+dt_crit=$("$root/tests/csv_value.sh" "$f.critical.csv" dt_critical)
+awk -v d="$dt0" -v c="$dt_crit" 'BEGIN { h = c / 2; if (h > 1e-6) h = 1e-6; exit !(d > 0.995 * h && d < 1.005 * h) }' \
+  && ok "the default step is half the critical step $dt_crit s (three digits)" || bad "re-seating step $dt0 s, critical $dt_crit s"
+grep -q "^reseat_step = 'half_critical'" "$f.manifest.toml" && ok "the manifest records the re-seating's step" \
+  || bad "no reseat_step in $f.manifest.toml"
+
+bash "$root/scripts/wave.sh" --state "$state" --vtk-dt 0 --reseat-step damping --out "$work/damping" > /dev/null
+g=$work/damping
+dt1=$(plan "$g.plan.liggghts" reseat_dt); steps1=$(key "$g.wave.txt" reseat_steps_run)
+awk -v d="$dt1" -v c="$dt_crit" 'BEGIN { h = c / 3; if (h > 5e-7) h = 5e-7; exit !(d > 0.995 * h && d < 1.005 * h) }' \
+  && ok "--reseat-step damping: $steps1 steps of $dt1 s (tau / 40, at most dt_crit / 3)" || bad "damping rule: step $dt1 s, critical $dt_crit s"
+! grep -q '^reseat_step' "$g.manifest.toml" && ok "its manifest has no reseat_step, as the waves made before it" \
+  || bad "$g.manifest.toml records a reseat_step"
+va=$("$here/velocity_of.sh" "$f.velocity.csv" p-p); vb=$("$here/velocity_of.sh" "$g.velocity.csv" p-p)
+awk -v a="$va" -v b="$vb" 'BEGIN { d = a / b - 1; exit !(d < 5e-4 && d > -5e-4) }' \
+  && ok "V_S,P-P $va m/s within 0.05 % of the first rule's $vb" || bad "V_S,P-P $va against $vb m/s"
+out=$(bash "$root/scripts/wave.sh" --state "$state" --vtk-dt 0 --out "$g" 2>&1) && bad "a wave with the other step was taken: $out" \
+  || { grep -q "reseat_step" <<<"$out" && ok "the damping wave is not taken for the default one (the difference named)" || bad "refusal without reseat_step: $out"; }
+"$root/tests/expect_error.sh" "reseat-step must be half_critical or damping, got 'fast'" \
+  bash "$root/scripts/wave.sh" --state "$state" --vtk-dt 0 --reseat-step fast --out "$work/fast" > /dev/null \
+  && ok "an unknown --reseat-step is refused by name" || bad "--reseat-step fast was not refused"
 
 bash "$root/scripts/wave.sh" --state "$state" --vtk-dt 0 --reseat-quiet 0.01 --reseat-max-time 6e-3 --out "$work/quiet" > /dev/null
 d=$work/quiet

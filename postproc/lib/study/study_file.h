@@ -81,6 +81,13 @@ struct Study {
   // its physical length, so its steps scale by 0.15 / fraction).
   double preparation_step = default_preparation_step;
   static constexpr double default_preparation_step = 0.15;
+  // samples.compression_step: the same fraction for the stages that compress a saved static state to
+  // each sigma' of the study (default: preparation_step). The start (cloud, frictionless stage, 1 kPa)
+  // keeps preparation_step: the loose phase's jamming overshoots to ten times its target and more,
+  // where rough contacts are as stiff as Hertz's although their step was sized by the softer rough
+  // stiffness at 10 sigma' D^2 (at 0.2 a 2,000-sphere RDP S_q = 0.5 um cloud blew up at the end of its
+  // loose phase; docs/paper/runs.md, fifteenth session).
+  double compression_step = default_preparation_step;
 
   bool has_packing(const std::string &p) const {
     for (const auto &q : packings)
@@ -133,7 +140,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"friction", {"preparation", "wave"}},
       {"samples",
        {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed",
-        "shared_start", "preparation_step"}},
+        "shared_start", "preparation_step", "compression_step"}},
       {"stress", {"mean", "ratios"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
@@ -619,6 +626,10 @@ inline Study read_study(const std::string &path) {
                                    0.01, 0.2,
                                    "[0.01, 0.2] (fraction of sqrt(m / k_N); with the servo's contact "
                                    "damping the critical step is 0.22-0.36)");
+  // (from a static state the forces stay near the target's: the critical step of the paper-scale
+  // states is 4 times the step at 0.15, 2.5 times with the contact damping)
+  s.compression_step = r.number_or("samples.compression_step", s.preparation_step, 0.01, 0.2,
+                                   "[0.01, 0.2] (fraction of sqrt(m / k_N), as preparation_step)");
   return s;
 }
 
