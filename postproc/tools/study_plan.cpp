@@ -25,6 +25,7 @@
 #include "study/names.h"
 #include "study/study_file.h"
 #include "study/type_variables.h"
+#include "wave/reseat_step.h"
 
 namespace fs = std::filesystem;
 using study::exact_number;
@@ -450,6 +451,8 @@ int random_stage(const StateOptions &o) {
       o.stage.size() > 13 && o.stage.compare(o.stage.size() - 13, 13, "_frictionless") == 0;
   const double sigma =
       numbers_of(frictionless ? o.stage.substr(0, o.stage.size() - 13) : o.stage, "--stage").at(0);
+  // the path's 1 kPa start: the cloud, RDP's frictionless stage and its static state
+  const bool start = sigma == 1e3;
   // The path rises from its 1 kPa start: each stage above the one before, except RDP's frictional
   // 1 kPa after the frictionless one. (A stress at or below the start would remake a state of the
   // path under another name.)
@@ -500,10 +503,10 @@ int random_stage(const StateOptions &o) {
     for (const auto &c : s.size_classes) classes.push_back(toml::array{c.d, c.mass_fraction});
     sample.insert("size_classes", classes);
   }
-  // recorded only when it is not the step every earlier state was made with, so those stay valid
-  // the start (1 kPa: the cloud, the frictionless stage and its static state) at preparation_step,
-  // the compressions of a static state to the study's stresses at compression_step
-  const double step_fraction = sigma == 1e3 ? s.preparation_step : s.compression_step;
+  // the start at preparation_step, the compressions of a static state to the study's stresses at
+  // compression_step; recorded only when it is not the step every earlier state was made with, so
+  // those stay valid
+  const double step_fraction = start ? s.preparation_step : s.compression_step;
   if (step_fraction != study::Study::default_preparation_step)
     sample.insert("preparation_step", step_fraction);
   const rough::Stages st = m.stages_pair();
@@ -603,8 +606,8 @@ int random_stage(const StateOptions &o) {
     // packings creep); the 1 kPa start stays within 3 % undamped; every state of the paper within 1
     // %.
     const double tolerance = frictionless ? 0.03 : 0.008,
-                 settle = frictionless ? 1.0 : (sigma == 1e3 ? 0.03 : 0.01);
-    const double check_tolerance = sigma == 1e3 ? 0.03 : 0.01;
+                 settle = frictionless ? 1.0 : (start ? 0.03 : 0.01);
+    const double check_tolerance = start ? 0.03 : 0.01;
 
     Include inc("random stage " + o.out + ": " + o.packing + ", sigma' = " + short_number(sigma) +
                 " Pa" + (frictionless ? ", frictionless" : ""));
@@ -675,7 +678,7 @@ struct WaveOptions {
   bool replace = false;
 };
 
-int wave(const WaveOptions &o) {
+int plan_wave(const WaveOptions &o) {
   const toml::table state = study::read_manifest(o.state);
   const std::string state_manifest = o.state + ".manifest.toml";
   if (state["manifest"]["kind"].value_or<std::string>("") != "state")
@@ -737,11 +740,10 @@ int wave(const WaveOptions &o) {
   const double reseat_max =
       number(o.reseat_max, kind == "random" ? 2e-3 : 0, "--reseat-max-time", 0, 1);
   const double reseat_quiet = number(o.reseat_quiet, 0, "--reseat-quiet", 0, 1);
-  // The re-seating's step: half the critical step (default since the fifteenth session: 35-41 %
-  // fewer steps) or the first rule, tau / 40 and at most a third of the critical step ("damping",
-  // which the waves of records-v4 and before were made with: their manifests have no reseat_step).
+  // The re-seating's step rule (wave/reseat_step.h): half_critical by default; "damping", the rule
+  // of the waves made before it, is written as they have it, without the key.
   const std::string reseat_step = o.reseat_step.empty() ? "half_critical" : o.reseat_step;
-  if (reseat_step != "half_critical" && reseat_step != "damping")
+  if (!wave::is_reseat_rule(reseat_step))
     throw study::Error("--reseat-step must be half_critical or damping, got '" + reseat_step + "'");
   const double energy_dt = number(o.energy_dt, 0, "--energy-dt", 0, 1);
   const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag,
@@ -1036,7 +1038,7 @@ int main(int argc, char **argv) {
     if (*mat) return material(material_study, material_out);
     if (*fcc) return fcc_state(so);
     if (*rnd) return random_stage(so);
-    if (*w) return wave(wo);
+    if (*w) return plan_wave(wo);
     if (*fin) return finish(finish_prefix);
     if (*jb) return jobs(jobs_study, jobs_out, jobs_kind);
     if (*col) return collect(jobs_study, jobs_out);

@@ -20,6 +20,7 @@
 #include "wave/analytic.h"
 #include "wave/plan.h"
 #include "wave/pulse.h"
+#include "wave/reseat_step.h"
 
 namespace {
 
@@ -206,23 +207,15 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   // per 0.25 ms at 10 MPa: measured in docs/paper/runs.md.)
   // (study-plan wave: reseat_time for the fixed re-seating, reseat_max_time and reseat_quiet for the
   // criterion)
-  // Its step (wave.reseat_step): "half_critical", half the state's critical step and at most tau /
-  // 20 (velocity Verlet as stable as the paper's random waves at dt_crit / 2; the damping adds
-  // 1 / (2 tau omega_max) < 0.03 to the damping ratio of the fastest mode at paper scale, and at
-  // dt / tau <= 0.05 the damping is integrated to a few percent of its rate, which moves the end of a
-  // 100-tau relaxation by nothing V_S shows: docs/paper/runs.md, fifteenth session); or, absent (the
-  // waves made before it), the first rule "damping": tau / 40 and at most a third of the critical
-  // step. (Not the wave's own step: a wave run with --dt 2e-8 would re-seat in 100,000 steps.)
+  // Its step: wave/reseat_step.h (absent in the waves made before the rule had a name: "damping").
   const bool quiet_criterion = w["reseat_quiet"].value<double>().has_value();
   const double reseat_tau = 2e-5, reseat_check = 1e-4,
                reseat_max = need(quiet_criterion ? "reseat_max_time" : "reseat_time");
   const std::string reseat_rule = w["reseat_step"].value_or<std::string>("damping");
-  if (reseat_rule != "half_critical" && reseat_rule != "damping")
+  if (!wave::is_reseat_rule(reseat_rule))
     throw std::runtime_error(inputs_path + ": wave.reseat_step must be half_critical or damping, got '" +
                              reseat_rule + "'");
-  const double reseat_dt = reseat_rule == "half_critical"
-                               ? three_digits(std::fmin(reseat_tau / 20, dt_crit / 2))
-                               : three_digits(std::fmin(reseat_tau / 40, dt_crit / 3));
+  const double reseat_dt = three_digits(wave::reseat_step(reseat_rule, reseat_tau, dt_crit));
   number("reseat_tau", reseat_tau, "damping time constant of the re-seating [s]");
   number("reseat_dt", reseat_dt, "time step of the re-seating [s]");
   number("reseat_steps", reseat_max > 0 ? std::ceil(reseat_max / reseat_dt - 1e-9) : 0.0,

@@ -19,22 +19,17 @@ for study in "$root/studies/paper.toml" "$work/finer.toml"; do
     --out "$out/s" > /dev/null
   "$build/study-plan" random-stage --study "$study" --packing rdp --S_q 0 --stage 1e3_frictionless --out "$out/start" > /dev/null
 done
-value() { awk -v k="$3" '$1 == "variable" && $2 == k { print $4 }' "$1/$2.inputs.liggghts"; }
+source "$(dirname "$0")/step_checks.sh"
 status=0
-for key in dt chunk settle_steps; do
-  coarse=$(value "$work/paper" s $key); fine=$(value "$work/finer" s $key)
-  awk -v k=$key -v a="$coarse" -v b="$fine" 'BEGIN {
-    want = (k == "dt") ? 0.2 / 0.15 : 0.15 / 0.2; r = a / b
-    ok = (k == "dt") ? (r > want * 0.995 && r < want * 1.005) : (a >= b * want - 1 && a <= b * want + 1)
-    printf "%s: %s at 0.2, %s at 0.15 (ratio %.5f, expected %.5f) %s\n", k, a, b, r, want, ok ? "ok" : "WRONG"
-    exit !ok }' || status=1
+# from the 0.15 plan to the 0.2 one
+scaled dt "$(planned "$work/finer/s" dt)" "$(planned "$work/paper/s" dt)" "$(awk 'BEGIN { print 0.2 / 0.15 }')" || status=1
+for key in chunk settle_steps; do
+  scaled $key "$(planned "$work/finer/s" $key)" "$(planned "$work/paper/s" $key)" 0.75 || status=1
 done
 for key in dt chunk chunk_loose settle_steps; do
-  a=$(value "$work/paper" start $key); b=$(value "$work/finer" start $key)
+  a=$(planned "$work/paper/start" $key); b=$(planned "$work/finer/start" $key)
   [ "$a" = "$b" ] && echo "ok: the start's $key is preparation_step's in both ($a)" || { echo "the start's $key differs: $a against $b"; status=1; }
 done
-grep -Eq '^preparation_step = 0\.2' "$work/paper/s.inputs.toml" && echo "ok: the compression's manifest records its step" ||
-  { echo "the manifest of the 0.2 compression has no preparation_step"; status=1; }
-! grep -q 'preparation_step' "$work/finer/s.inputs.toml" && echo "ok: at 0.15 the manifest is as before" ||
-  { echo "the 0.15 compression's manifest records preparation_step"; status=1; }
+step_recorded "$work/paper/s" '0\.2' || status=1
+step_not_recorded "$work/finer/s" || status=1
 exit $status

@@ -14,18 +14,12 @@ for study in "$root/studies/paper.toml" "$work/finer.toml"; do
   out=$work/$(basename "$study" .toml)
   "$build/study-plan" random-stage --study "$study" --packing rdp --S_q 1e-6 --stage 1e3_frictionless --out "$out/s" > /dev/null
 done
-value() { awk -v k="$2" '$1 == "variable" && $2 == k { print $4 }' "$1/s.inputs.liggghts"; }
+source "$(dirname "$0")/step_checks.sh"
 status=0
-for key in dt chunk chunk_loose; do
-  fine=$(value "$work/paper" $key); finer=$(value "$work/finer" $key)
-  awk -v k=$key -v a="$fine" -v b="$finer" 'BEGIN {
-    want = (k == "dt") ? 0.5 : 2; r = b / a
-    ok = (k == "dt") ? (r > want * 0.995 && r < want * 1.005) : (b >= int(a * want) - 1 && b <= a * want + 1)
-    printf "%s: %s at 0.15, %s at 0.075 (ratio %.5f, expected %g) %s\n", k, a, b, r, want, ok ? "ok" : "WRONG"
-    exit !ok }' || status=1
+scaled dt "$(planned "$work/paper/s" dt)" "$(planned "$work/finer/s" dt)" 0.5 || status=1
+for key in chunk chunk_loose; do
+  scaled $key "$(planned "$work/paper/s" $key)" "$(planned "$work/finer/s" $key)" 2 || status=1
 done
-grep -Eq '^preparation_step = 0\.07(5|49)' "$work/finer/s.inputs.toml" && echo "ok: the manifest records preparation_step" ||
-  { echo "the manifest of the finer stage has no preparation_step"; status=1; }
-! grep -q 'preparation_step' "$work/paper/s.inputs.toml" && echo "ok: the default's manifest is as before" ||
-  { echo "the default's manifest records preparation_step"; status=1; }
+step_recorded "$work/finer/s" '0\.07(5|49)' || status=1
+step_not_recorded "$work/paper/s" || status=1
 exit $status

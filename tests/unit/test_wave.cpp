@@ -12,6 +12,7 @@
 #include "wave/picking.h"
 #include "wave/phase_velocity.h"
 #include "wave/pulse.h"
+#include "wave/reseat_step.h"
 #include "wave/signal_difference.h"
 #include "wave/spectrum.h"
 
@@ -405,3 +406,16 @@ TEST(PhaseVelocity, RecoversAKnownPhaseVelocity) {
 
 }  // namespace
 
+// The re-seating's step rules against their definitions: half the critical step capped at tau / 20,
+// and the first rule, a third capped at tau / 40 (the paper-scale RDP S_q = 0.5 um state at 0.1 MPa
+// has dt_crit = 1.70e-6 s: 8.5e-7 s and 5e-7 s); an unknown rule is refused by name.
+TEST(ReseatStep, RulesAsDefined) {
+  const double tau = 2e-5;
+  EXPECT_DOUBLE_EQ(wave::reseat_step("half_critical", tau, 1.70e-6), 8.5e-7);
+  EXPECT_DOUBLE_EQ(wave::reseat_step("damping", tau, 1.70e-6), 5e-7);
+  EXPECT_DOUBLE_EQ(wave::reseat_step("half_critical", tau, 1e-5), 1e-6);
+  EXPECT_DOUBLE_EQ(wave::reseat_step("damping", tau, 9e-7), 3e-7);
+  EXPECT_TRUE(wave::is_reseat_rule("damping"));
+  EXPECT_FALSE(wave::is_reseat_rule("fast"));
+  EXPECT_THROW(wave::reseat_step("fast", tau, 1e-6), std::invalid_argument);
+}

@@ -1,0 +1,34 @@
+// The re-seating's time step (random states, saved on primitive walls, are relaxed on the wave deck's
+// mesh walls under viscous damping of time constant tau before the pulse), by the rule a wave's
+// manifest names (wave.reseat_step; study-plan wave checks the name, wave-plan takes the step):
+//   "half_critical" (the default): half the state's critical step, at most tau / 20. Velocity Verlet
+//     is as stable as the paper's random waves at dt_crit / 2; the damping adds 1 / (2 tau omega_max)
+//     < 0.03 to the damping ratio of the fastest mode at paper scale, and at dt / tau <= 0.05 it is
+//     integrated to a few percent of its rate, which moves the end of a 100-tau relaxation by nothing
+//     V_S shows (docs/paper/runs.md, fifteenth session). Not the wave's own step: a wave run with
+//     --dt 2e-8 would re-seat in 100,000 steps.
+//   "damping": the first rule, tau / 40 and at most a third of the critical step; the waves made
+//     before the fifteenth session (their manifests have no reseat_step).
+#ifndef LIGGGHTS_ROUGH_WAVE_RESEAT_STEP_H
+#define LIGGGHTS_ROUGH_WAVE_RESEAT_STEP_H
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace wave {
+
+inline bool is_reseat_rule(const std::string &rule) {
+  return rule == "half_critical" || rule == "damping";
+}
+
+// The step [s] before the planner's rounding.
+inline double reseat_step(const std::string &rule, double tau, double dt_critical) {
+  if (rule == "half_critical") return std::fmin(tau / 20, dt_critical / 2);
+  if (rule == "damping") return std::fmin(tau / 40, dt_critical / 3);
+  throw std::invalid_argument("wave.reseat_step must be half_critical or damping, got '" + rule + "'");
+}
+
+}  // namespace wave
+
+#endif
