@@ -3,9 +3,12 @@
 // random packings; report the worst case"). Reads the reference results.csv (a paper-scale run or its
 // records) and the results.csv of each trial study (one per seed), joins the rows of the same packing,
 // S_q and sigma', and gives per row and method (V_S,P-P, V_S,dL/dt) the relative difference of every
-// trial, their mean and the worst (largest in size); then the worst per packing and overall, and
-// whether it is within --limit. A row a trial lacks, or a velocity without an answer, is counted and
-// named, never taken for agreement. Writes OUT.csv (one row per state and method).
+// trial, their mean and the worst (largest in size); then, per packing and overall, the worst mean
+// and the worst single trial, each against --limit. The mean is what a preset is chosen on: the
+// reference is itself one realisation, and a small sample's spread between seeds is larger than the
+// paper-scale one (docs/paper/fit.md). A row a trial lacks, or a velocity without an answer, is
+// counted and named, never taken for agreement; a state the reference has no answer for is named and
+// left out (there is nothing to be within). Writes OUT.csv (one row per state and method).
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -21,6 +24,13 @@ namespace {
 struct Worst {
   double difference = 0;  // signed, the largest in size
   std::string where;
+  void offer(double d, const std::string &w) {
+    if (where.empty() || std::fabs(d) > std::fabs(difference)) *this = {d, w};
+  }
+};
+
+struct Worsts {
+  Worst mean, trial;
 };
 
 }  // namespace
@@ -47,9 +57,9 @@ int main(int argc, char **argv) {
     if (!f) throw std::runtime_error("cannot write " + out + ".csv");
     std::fprintf(f, "packing,S_q,sigma,method,reference,trials,answers,mean_difference,"
                     "worst_difference\n");
-    std::map<std::string, Worst> per_packing;
-    Worst overall;
-    int unanswered = 0;
+    std::map<std::string, Worsts> per_packing;
+    Worsts overall;
+    int unanswered = 0, unreferenced = 0;
     for (std::size_t i = 0; i < ref.rows(); ++i) {
       const std::string packing = ref.text(i, "packing");
       const double S_q = ref.number(i, "S_q"), sigma = ref.number(i, "sigma");
@@ -58,8 +68,8 @@ int main(int argc, char **argv) {
         const std::string where = packing + " S_q " + ref.text(i, "S_q") + " sigma' " +
                                   ref.text(i, "sigma") + " " + method;
         if (std::isnan(v_ref)) {
-          std::printf("%s: no reference value\n", where.c_str());
-          ++unanswered;
+          std::printf("%s: no reference value (left out)\n", where.c_str());
+          ++unreferenced;
           continue;
         }
         double sum = 0;
@@ -75,29 +85,36 @@ int main(int argc, char **argv) {
           }
           const double d = v / v_ref - 1;
           sum += d;
-          if (++answers == 1 || std::fabs(d) > std::fabs(row.difference))
-            row = {d, where + " (" + trials[k] + ")"};
+          ++answers;
+          row.offer(d, where + " (" + trials[k] + ")");
         }
         const double mean = answers ? sum / answers : NAN;
         std::fprintf(f, "%s,%s,%s,%s,%.9g,%zu,%d,%.6g,%.6g\n", packing.c_str(),
                      ref.text(i, "S_q").c_str(), ref.text(i, "sigma").c_str(), method, v_ref,
                      runs.size(), answers, mean, answers ? row.difference : NAN);
         if (!answers) continue;
-        Worst &p = per_packing[packing];
-        if (p.where.empty() || std::fabs(row.difference) > std::fabs(p.difference)) p = row;
-        if (overall.where.empty() || std::fabs(row.difference) > std::fabs(overall.difference))
-          overall = row;
+        const std::string of_mean = where + " (mean of " + std::to_string(answers) + ")";
+        for (Worsts *w : {&per_packing[packing], &overall}) {
+          w->mean.offer(mean, of_mean);
+          w->trial.offer(row.difference, row.where);
+        }
       }
     }
     std::fclose(f);
     for (const auto &[packing, w] : per_packing)
-      std::printf("%-4s worst %+.3f %% (%s)\n", packing.c_str(), 100 * w.difference,
-                  w.where.c_str());
-    const bool within = std::fabs(overall.difference) <= limit && unanswered == 0;
-    std::printf("fit-compare: %zu trials, worst %+.3f %% (%s), %d without an answer: %s the %.3g %% "
-                "limit; %s.csv\n",
-                runs.size(), 100 * overall.difference, overall.where.c_str(), unanswered,
-                within ? "within" : "NOT within", 100 * limit, out.c_str());
+      std::printf("%-4s worst mean %+.3f %% (%s), worst trial %+.3f %% (%s)\n", packing.c_str(),
+                  100 * w.mean.difference, w.mean.where.c_str(), 100 * w.trial.difference,
+                  w.trial.where.c_str());
+    const auto verdict = [&](const Worst &w) {
+      return std::fabs(w.difference) <= limit && unanswered == 0 ? "within" : "NOT within";
+    };
+    std::printf("fit-compare: %zu trials, %d without an answer, %d without a reference value; "
+                "worst mean %+.3f %% (%s): %s the %.3g %% limit; worst trial %+.3f %% (%s): %s "
+                "it; %s.csv\n",
+                runs.size(), unanswered, unreferenced, 100 * overall.mean.difference,
+                overall.mean.where.c_str(), verdict(overall.mean), 100 * limit,
+                100 * overall.trial.difference, overall.trial.where.c_str(),
+                verdict(overall.trial), out.c_str());
     return 0;
   });
 }

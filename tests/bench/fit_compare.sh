@@ -1,26 +1,41 @@
 #!/usr/bin/env bash
 # fit_compare.sh BUILD WORK: fit-compare on made-up results (differences known by construction): the
-# worst difference over trials, states and methods is found and placed, the mean per state is the
-# trials' mean, a state a trial lacks and a velocity without an answer are counted, not taken for
-# agreement, and the verdict follows the limit.
+# worst difference over trials, states and methods and the worst mean over trials are found and
+# placed, the mean per state is the trials' mean, a state a trial lacks and a velocity without an
+# answer are counted, not taken for agreement, a state without a reference value is left out, and
+# both verdicts follow the limit.
 set -euo pipefail
 build=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 header=packing,S_q,sigma,layers,void_ratio,C_N,V_pp,V_dl,V_xc,cutoff_Hz
 printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,500,510,,1e5" "rdp,5e-7,1e5,0,0.57,6,300,290,,2e4" > ref.csv
-# trial a: fcc +0.2 % / -0.4 %, rdp -1.5 % / +0.5 %; trial b: fcc -0.2 % / no answer, rdp +0.5 % / +0.5 %
+# trial a: fcc +0.2 % / -0.4 %, rdp -1.5 % / +0.5 %; trial b: fcc -0.2 % / no answer, rdp +1 % / +0.5 %
+# (means: fcc 0 % / -0.4 %, rdp -0.25 % / +0.5 %); trial d: b with its fcc dL/dt answered (0 %)
 printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,501,507.96,,1e5" "rdp,5e-7,1e5,0,0.57,6,295.5,291.45,,2e4" > a.csv
-printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,499,,,1e5" "rdp,5e-7,1e5,0,0.57,6,301.5,291.45,,2e4" > b.csv
+printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,499,,,1e5" "rdp,5e-7,1e5,0,0.57,6,303,291.45,,2e4" > b.csv
+printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,499,510,,1e5" "rdp,5e-7,1e5,0,0.57,6,303,291.45,,2e4" > d.csv
 "$build/fit-compare" --reference ref.csv --trials a.csv b.csv --out fit > out.txt
 cat out.txt
 fail() { echo "FAIL: $1"; exit 1; }
-grep -q 'worst -1.500 % (rdp S_q 5e-7 sigma. 1e5 V_pp (a.csv)), 1 without an answer: NOT within the 1 % limit' out.txt ||
-  fail "the worst case, its place or the verdict"
+grep -q '1 without an answer, 0 without a reference value; worst mean +0.500 % (rdp S_q 5e-7 sigma. 1e5 V_dl (mean of 2)): NOT within the 1 % limit; worst trial -1.500 % (rdp S_q 5e-7 sigma. 1e5 V_pp (a.csv)): NOT within it' out.txt ||
+  fail "the worst mean, the worst case, their places or the verdicts"
 grep -q 'fcc S_q 0 sigma. 1e5 V_dl: no answer in b.csv' out.txt || fail "the missing answer is not named"
-# the mean of rdp's P-P differences: (-1.5 % + 0.5 %) / 2 = -0.5 %
+grep -q '^fcc  worst mean -0.400 % (fcc S_q 0 sigma. 1e5 V_dl (mean of 1)), worst trial -0.400 % (fcc S_q 0 sigma. 1e5 V_dl (a.csv))' out.txt ||
+  fail "fcc's worst mean and trial"
+# the mean of rdp's P-P differences: (-1.5 % + 1 %) / 2 = -0.25 %
 awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
-  $c["packing"] == "rdp" && $c["method"] == "V_pp" { m = $c["mean_difference"]; exit !(m > -0.00501 && m < -0.00499) }' fit.csv ||
-  fail "the mean difference of rdp V_pp is not -0.5 %"
+  $c["packing"] == "rdp" && $c["method"] == "V_pp" { m = $c["mean_difference"]; exit !(m > -0.00251 && m < -0.00249) }' fit.csv ||
+  fail "the mean difference of rdp V_pp is not -0.25 %"
+# every answer there (a and d): the mean within 1 %, the worst trial not
+"$build/fit-compare" --reference ref.csv --trials a.csv d.csv --out fit5 > out5.txt
+grep -q 'worst mean +0.500 % (rdp S_q 5e-7 sigma. 1e5 V_dl (mean of 2)): within the 1 % limit; worst trial -1.500 % (rdp S_q 5e-7 sigma. 1e5 V_pp (a.csv)): NOT within it' out5.txt ||
+  fail "the mean within the limit and the worst trial not"
+# a state the reference has no answer for is named and left out, not held against the trials
+printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,500,510,,1e5" "rdp,5e-7,1e5,0,0.57,6,300,,,2e4" > ref2.csv
+"$build/fit-compare" --reference ref2.csv --trials a.csv --limit 0.02 --out fit6 > out6.txt
+grep -q 'rdp S_q 5e-7 sigma. 1e5 V_dl: no reference value (left out)' out6.txt || fail "a missing reference value is not named"
+grep -q '0 without an answer, 1 without a reference value; worst mean -1.500 %.*: within the 2 % limit' out6.txt ||
+  fail "a missing reference value was held against the trial"
 # within a 2 % limit only when every state has its answers: not here (b lacks fcc V_dl)
 "$build/fit-compare" --reference ref.csv --trials a.csv b.csv --limit 0.02 --out fit2 | grep -q 'NOT within the 2 % limit' ||
   fail "a missing answer passed"
