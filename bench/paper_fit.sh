@@ -4,14 +4,17 @@
 # under 15 minutes on 2 cores) against the paper-scale run. For each seed the study is run whole into
 # OUT/seed_S (time-stamped in OUT/seed_S.log; rerun to resume), its wall time printed; then fit-compare
 # puts every V_S,P-P and V_S,dL/dt against the reference results.csv: per state the mean and the worst
-# over the seeds, the worst per packing and overall against 1 % (OUT/fit.csv).
-#   bench/paper_fit.sh [--study studies/paper.toml] [--reference docs/paper/records-v3/results.csv]
+# over the seeds, the worst mean and the worst seed per packing and overall against 1 % (OUT/fit.csv).
+# The lattice does not depend on the seed: the later seeds start with a copy of the first seed's FCC
+# states and waves, which the driver keeps only because their manifests name the same inputs (it
+# remakes any that do not).
+#   bench/paper_fit.sh [--study studies/paper-fit.toml] [--reference docs/paper/records-v5/results.csv]
 #                      [--seeds "15485863 67867967 86028121"] [--np 2] [--out runs/paper-fit]
-#                      [-- STUDY.SH OPTIONS, the candidate's sizes: e.g. --n 3410 --layers-z 100]
-# (there is no studies/paper-fit.toml yet: no candidate has been within 1 % everywhere; docs/paper/runs.md)
+#                      [-- STUDY.SH OPTIONS, another candidate's sizes: e.g. --n 3410 --layers-z 100]
+# (docs/paper/fit.md: the candidates measured and why studies/paper-fit.toml has its sizes)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
-study=$ROOT/studies/paper.toml; reference=$ROOT/docs/paper/records-v3/results.csv
+study=$ROOT/studies/paper-fit.toml; reference=$ROOT/docs/paper/records-v5/results.csv
 seeds="15485863 67867967 86028121"; np=2; out=$ROOT/runs/paper-fit; extra=()
 while [ $# -gt 0 ]; do
   [ "$1" = -- ] && { shift; extra=("$@"); break; }
@@ -25,9 +28,16 @@ done
 [ -f "$study" ] || die "--study $study: no such study file"
 [ -f "$reference" ] || die "--reference $reference: no such results.csv"
 mkdir -p "$out"
-trials=()
+trials=(); first=
 for seed in $seeds; do
   dir=$out/seed_$seed
+  if [ -n "$first" ] && [ -d "$first/states/fcc" ] && [ ! -e "$dir" ]; then
+    "$BUILD/study-plan" check "$study" --out "$dir" --seed "$seed" "${extra[@]}" > /dev/null
+    mkdir -p "$dir/states" "$dir/waves"
+    cp -a "$first/states/fcc" "$dir/states/"
+    find "$first/waves" -maxdepth 1 -name 'fcc_*' -exec cp -a -t "$dir/waves/" {} +
+  fi
+  first=${first:-$dir}
   echo "$(date -u +%FT%TZ) paper_fit.sh: study.sh $study --out $dir --np $np --seed $seed ${extra[*]} (commit $(git -C "$ROOT" rev-parse --short HEAD))" >> "$dir.log"
   SECONDS=0
   if ! bash "$ROOT/scripts/study.sh" "$study" --out "$dir" --np "$np" --seed "$seed" "${extra[@]}" 2>&1 |
