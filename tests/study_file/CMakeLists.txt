@@ -45,3 +45,6 @@ set_tests_properties(study_file.anisotropic_random PROPERTIES LABELS "study_file
 
 add_test(NAME study_file.gradation COMMAND ${STUDY_TESTS}/gradation.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/gradation)
 set_tests_properties(study_file.gradation PROPERTIES LABELS "study_file;wave" TIMEOUT 1800)
+
+add_test(NAME study_file.paper_fit COMMAND ${STUDY_TESTS}/paper_fit.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/paper_fit)
+set_tests_properties(study_file.paper_fit PROPERTIES LABELS "study_file")

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# paper_fit.sh BUILD WORK: studies/paper-fit.toml is the paper's study (studies/paper.toml) with smaller
+# random samples and nothing else changed: the two effective studies the planner writes differ only in
+# samples.random_particles and samples.random_aspect. How close its V_S come to the paper-scale run is
+# a benchmark (bench/paper_fit.sh, docs/paper/fit.md), not this test.
+set -euo pipefail
+build=$1; work=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rm -rf "$work"; mkdir -p "$work"
+"$build/study-plan" check "$root/studies/paper.toml" --out "$work/paper" > /dev/null
+"$build/study-plan" check "$root/studies/paper-fit.toml" --out "$work/fit" > /dev/null
+# the first line of an effective study names its file; the rest is the study itself
+diff <(tail -n +2 "$work/paper/study.toml") <(tail -n +2 "$work/fit/study.toml") > "$work/differences.txt" || true
+cat "$work/differences.txt"
+changed=$(grep -E '^[<>]' "$work/differences.txt" | sed -E 's/^[<>] *([a-z_]+) *=.*/\1/' | sort -u | tr '\n' ' ')
+[ "$changed" = "random_aspect random_particles " ] ||
+  { echo "FAIL: paper-fit.toml changes '$changed', not only the random samples' size"; exit 1; }
+grep -q '^> random_particles = 6096$' "$work/differences.txt" || { echo "FAIL: not the measured size (6,096 spheres)"; exit 1; }
+echo "paper-fit.toml: the paper's study with random samples of 6,096 spheres (aspect 23.8333)"
