@@ -509,6 +509,10 @@ int random_stage(const StateOptions &o) {
   const double step_fraction = start ? s.preparation_step : s.compression_step;
   if (step_fraction != study::Study::default_preparation_step)
     sample.insert("preparation_step", step_fraction);
+  // RDP's frictionless stage ends once its stress reached 1 kPa (samples.frictionless_end); recorded
+  // only then, so the states held there before stay valid
+  const bool end_on_reaching = frictionless && s.frictionless_end == "reached";
+  if (end_on_reaching) sample.insert("frictionless_end", "reached");
   const rough::Stages st = m.stages_pair();
   // Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample.
   // Length at aspect ratio a and solid fraction 0.62: L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the
@@ -656,6 +660,10 @@ int random_stage(const StateOptions &o) {
     if (frictionless) {
       inc.number("max_unbalanced", 5e-2, "net contact force / mean contact force accepted");
       inc.number("max_ke_ratio", 1e300, "kinetic / elastic energy accepted (none: a start)");
+      if (end_on_reaching)
+        inc.number("end_on_reaching", 1,
+                   "the stage ends once the jammed packing's mean stress reached sigma' "
+                   "(samples.frictionless_end = reached)");
     }
     inc.write(o.out + ".inputs.liggghts");
     inputs.insert("acceptance", toml::table{{"equilibrium", !frictionless},
@@ -730,7 +738,8 @@ int plan_wave(const WaveOptions &o) {
   const double cycles = number(o.cycles, s.cycles, "--cycles", 1, 100);
   const double mu = number(o.mu, s.mu_wave, "--mu", 0, 10);
   // Random states were saved on primitive walls and are re-seated on the mesh walls first (damped
-  // relaxation, wave-plan): 2 ms by default (100 damping times), or, with reseat_quiet > 0, until the
+  // relaxation, wave-plan): wave.reseat_time, 2 ms by default (100 damping times), or, with
+  // reseat_quiet > 0, until the
   // sample's kinetic energy is below that fraction of the work the pulse will do on it (W of the
   // deck's stability guard), for at most reseat_max_time. Not the default: at 1 % of W the
   // paper-scale RDP V_S were within 0.025 % of the 2 ms ones, but a 2,000-sphere RLP state at 0.1 MPa
@@ -738,7 +747,7 @@ int plan_wave(const WaveOptions &o) {
   // is quiet enough depends on the receiver, not on the pulse (docs/paper/runs.md, fourteenth
   // session).
   const double reseat_max =
-      number(o.reseat_max, kind == "random" ? 2e-3 : 0, "--reseat-max-time", 0, 1);
+      number(o.reseat_max, kind == "random" ? s.reseat_time : 0, "--reseat-max-time", 0, 1);
   const double reseat_quiet = number(o.reseat_quiet, 0, "--reseat-quiet", 0, 1);
   // The re-seating's step rule (wave/reseat_step.h): half_critical by default; "damping", the rule
   // of the waves made before it, is written as they have it, without the key.

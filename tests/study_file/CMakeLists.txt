@@ -48,3 +48,9 @@ set_tests_properties(study_file.gradation PROPERTIES LABELS "study_file;wave" TI
 
 add_test(NAME study_file.paper_fit COMMAND ${STUDY_TESTS}/paper_fit.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/paper_fit)
 set_tests_properties(study_file.paper_fit PROPERTIES LABELS "study_file")
+
+# samples.frictionless_end = "reached" on the 500-sphere RDP path (the same cloud as preparation.rdp_small)
+add_test(NAME study_file.frictionless_end COMMAND ${STUDY_TESTS}/frictionless_end.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/frictionless_end ${RDP_DIR})
+set_tests_properties(study_file.frictionless_end PROPERTIES FIXTURES_REQUIRED rdp_small LABELS "study_file;preparation" TIMEOUT 1200)
+add_test(NAME study_file.reseat_time COMMAND ${STUDY_TESTS}/reseat_time.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/reseat_time ${RDP_DIR}/rdp_sigma1e5)
+set_tests_properties(study_file.reseat_time PROPERTIES FIXTURES_REQUIRED rdp_small LABELS "study_file")

@@ -73,6 +73,12 @@ struct Study {
   // wave.critical_fraction: the step of time_step = "auto" as a fraction of the state's critical
   // step, per packing (README, time step: the lattice needs a finer step than random packings).
   std::map<std::string, double> critical_fraction{{"fcc", 0.25}, {"rdp", 0.25}, {"rlp", 0.25}};
+  // wave.reseat_time: the random states' damped re-seating on the wave deck's mesh walls before the
+  // pulse [s] (100 damping times of 2e-5 s by default; the lattice's restart carries its meshes and
+  // has none). At paper scale 1 ms moved V_S,P-P by at most 0.031 % up to 1 MPa and by +0.38 % at
+  // 10 MPa (docs/paper/runs.md, fourteenth session).
+  static constexpr double default_reseat_time = 2e-3;
+  double reseat_time = default_reseat_time;
   // samples.shared_start: the random paths of every roughness start from the 1 kPa start of the
   // first roughness' path (README, "What is shared between roughnesses").
   bool shared_start = false;
@@ -88,6 +94,14 @@ struct Study {
   // stiffness at 10 sigma' D^2 (at 0.2 a 2,000-sphere RDP S_q = 0.5 um cloud blew up at the end of its
   // loose phase; docs/paper/runs.md, fifteenth session).
   double compression_step = default_preparation_step;
+  // samples.frictionless_end: when RDP's frictionless stage ends. "held" (the default, every state
+  // made before issue 13's change): the servo holds 1 kPa within 3 % with a net contact force below
+  // 5 % of the mean. "reached" (the paper: "once sigma' reached 1 kPa, mu was increased to 0.15"):
+  // at the first servo update where the jammed packing, no longer in flight and with that net force,
+  // has a mean stress within 3 % of 1 kPa. A barely jammed frictionless packing creeps and its
+  // stress falls and rises for a hundred updates before it is held (docs/paper/fit.md); the
+  // mu = 0.15 stage that follows makes the 1 kPa state static either way.
+  std::string frictionless_end = "held";
 
   bool has_packing(const std::string &p) const {
     for (const auto &q : packings)
@@ -140,11 +154,11 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"friction", {"preparation", "wave"}},
       {"samples",
        {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed",
-        "shared_start", "preparation_step", "compression_step"}},
+        "shared_start", "preparation_step", "compression_step", "frictionless_end"}},
       {"stress", {"mean", "ratios"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
-        "critical_fraction"}},
+        "critical_fraction", "reseat_time"}},
   };
   return keys;
 }
@@ -550,6 +564,8 @@ inline Study read_study(const std::string &path) {
     r.fail(r.find("wave.double_amplitude"), "wave.double_amplitude",
            "above D/1000: not a small-strain wave");
   s.pulse = r.text("wave.pulse", {"cosine", "hann"}, false, "cosine");
+  s.reseat_time = r.number_or("wave.reseat_time", Study::default_reseat_time, 1e-4, 1e-2,
+                              "[1e-4, 1e-2] s (damped re-seating of a random state before the pulse)");
   s.cycles = static_cast<int>(r.integer("wave.cycles", 1, 100, false, 3));
   s.time_step = r.auto_or("wave.time_step", 1e-14, 1e-3, "[1e-14, 1e-3] s", true);
   // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20
@@ -630,6 +646,7 @@ inline Study read_study(const std::string &path) {
   // states is 4 times the step at 0.15, 2.5 times with the contact damping)
   s.compression_step = r.number_or("samples.compression_step", s.preparation_step, 0.01, 0.2,
                                    "[0.01, 0.2] (fraction of sqrt(m / k_N), as preparation_step)");
+  s.frictionless_end = r.text("samples.frictionless_end", {"held", "reached"}, false, "held");
   return s;
 }
 
