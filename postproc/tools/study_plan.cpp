@@ -662,8 +662,8 @@ int random_stage(const StateOptions &o) {
       inc.number("max_ke_ratio", 1e300, "kinetic / elastic energy accepted (none: a start)");
       if (end_on_reaching)
         inc.number("end_on_reaching", 1,
-                   "the stage ends once the jammed packing's mean stress reached sigma' "
-                   "(samples.frictionless_end = reached)");
+                   "the stage ends once the jammed packing's mean stress is within the "
+                   "tolerance of sigma' (samples.frictionless_end = reached)");
     }
     inc.write(o.out + ".inputs.liggghts");
     inputs.insert("acceptance", toml::table{{"equilibrium", !frictionless},
@@ -739,9 +739,9 @@ int plan_wave(const WaveOptions &o) {
   const double mu = number(o.mu, s.mu_wave, "--mu", 0, 10);
   // Random states were saved on primitive walls and are re-seated on the mesh walls first (damped
   // relaxation, wave-plan): wave.reseat_time, 2 ms by default (100 damping times), or, with
-  // reseat_quiet > 0, until the
-  // sample's kinetic energy is below that fraction of the work the pulse will do on it (W of the
-  // deck's stability guard), for at most reseat_max_time. Not the default: at 1 % of W the
+  // reseat_quiet > 0, until the sample's kinetic energy is below that fraction of the work the pulse
+  // will do on it (W of the deck's stability guard), for at most reseat_max_time. Not the default: at
+  // 1 % of W the
   // paper-scale RDP V_S were within 0.025 % of the 2 ms ones, but a 2,000-sphere RLP state at 0.1 MPa
   // (S_q = 0.5 um), whose received signal is weak, then gave a V_S,P-P 35 % off its V_S,dL/dt: what
   // is quiet enough depends on the receiver, not on the pulse (docs/paper/runs.md, fourteenth

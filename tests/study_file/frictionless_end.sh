@@ -8,8 +8,8 @@
 #   - records frictionless_end = "reached" in its manifest (the held one does not, so the states made
 #     before the key stay valid); the paper's study plans the held stage as before (no end_on_reaching);
 # and the path after it passes the driver's checks (the 1 kPa and 0.1 MPa states static and within
-# 3 % and 1 %), its 0.1 MPa state within the RDP ranges of check_random_ranges.sh. A bad value is
-# refused with the file, line and key.
+# 3 % and 1 %), its 0.1 MPa state within the RDP ranges of check_random_ranges.sh; the paper's (held)
+# study refuses the reached state instead of keeping it. (A bad value: bad_study_files.sh.)
 set -euo pipefail
 build=$1; work=$2; held=$3
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -52,10 +52,10 @@ awk -v r="$n_reached" -v h="$n_held" 'BEGIN { ok = r > 0 && h > 0 && r < h
 
 "$tests/check_random_ranges.sh" "$work/rdp/rdp_sigma1e5.summary.csv" rdp || status=1
 
-sed -E 's/^frictionless_end = .*/frictionless_end = "when_convenient"/' "$study" > "$work/bad.toml"
-if out=$("$build/study-plan" check "$work/bad.toml" 2>&1); then
-  echo "a bad frictionless_end was accepted"; status=1
-elif grep -Eq "bad.toml:[0-9]+: key 'samples.frictionless_end'" <<< "$out"; then
-  echo "ok: a bad value is refused: $out"
-else echo "a bad value's message names no line and key: $out"; status=1; fi
+# a rerun of the held study over the reached state refuses it rather than keeping it
+if "$build/study-plan" random-stage --study "$root/studies/paper.toml" --packing rdp --S_q 0 --stage 1e3_frictionless \
+     --n 500 --out "$state" > "$work/rerun.txt" 2>&1; then
+  echo "the held study kept the reached state ($(cat "$work/rerun.txt"))"; status=1
+elif grep -q frictionless_end "$work/rerun.txt"; then echo "ok: the held study refuses the reached state, naming frictionless_end"
+else echo "the refusal does not name frictionless_end: $(cat "$work/rerun.txt")"; status=1; fi
 exit $status

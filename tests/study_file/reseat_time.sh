@@ -3,7 +3,7 @@
 # pulse (here the 500-sphere RDP state at 0.1 MPa of preparation.rdp_small). The paper's study plans
 # 2 ms, a copy with reseat_time = 1e-3 plans 1 ms: each wave's manifest names its time (so a wave made
 # with the other is not reused) and wave-plan's re-seating steps halve (to one step) at the same
-# step. Out of range is refused with the file, line and key. Planner only: no wave run.
+# step. Planner only: no wave run. (Out of range: bad_study_files.sh.)
 set -euo pipefail
 build=$1; work=$2; state=$3
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -28,9 +28,4 @@ a=$(planned "$work/paper" reseat_steps); b=$(planned "$work/shorter" reseat_step
 da=$(planned "$work/paper" reseat_dt); db=$(planned "$work/shorter" reseat_dt)
 awk -v a="$a" -v b="$b" -v da="$da" -v db="$db" 'BEGIN { ok = a > 0 && da == db && (b >= a / 2 - 1 && b <= a / 2 + 1)
   printf "re-seating: %s steps of %s s at 2 ms, %s steps of %s s at 1 ms: %s\n", a, da, b, db, ok ? "ok" : "WRONG"; exit !ok }' || status=1
-sed -E 's/^reseat_time = .*/reseat_time = 0.5/' "$work/shorter.toml" > "$work/bad.toml"
-if out=$("$build/study-plan" check "$work/bad.toml" 2>&1); then
-  echo "reseat_time = 0.5 was accepted"; status=1
-elif grep -Eq "bad.toml:[0-9]+: key 'wave.reseat_time'" <<< "$out"; then echo "ok: refused: $out"
-else echo "the message names no line and key: $out"; status=1; fi
 exit $status
