@@ -5,10 +5,12 @@
 # OUT/seed_S (time-stamped in OUT/seed_S.log; rerun to resume), its wall time printed; then fit-compare
 # puts every V_S,P-P and V_S,dL/dt against the reference results.csv: per state the mean and the worst
 # over the seeds, the worst mean and the worst seed per packing and overall against 1 % (OUT/fit.csv).
+# --reference may list several paper-scale results.csv: the first (the whole run) names the states,
+# and a state that further realisations (other seeds) share is referenced to their mean.
 # The lattice does not depend on the seed: the later seeds start with a copy of the first seed's FCC
 # states and waves, which the driver keeps only because their manifests name the same inputs (it
 # remakes any that do not).
-#   bench/paper_fit.sh [--study studies/paper-fit.toml] [--reference docs/paper/records-v5/results.csv]
+#   bench/paper_fit.sh [--study studies/paper-fit.toml] [--reference "docs/paper/records-v5/results.csv ..."]
 #                      [--seeds "15485863 67867967 86028121"] [--np 2] [--out runs/paper-fit]
 #                      [-- STUDY.SH OPTIONS, another candidate's sizes: e.g. --n 3410 --layers-z 100]
 # (docs/paper/fit.md: the candidates measured and why studies/paper-fit.toml has its sizes)
@@ -26,7 +28,8 @@ while [ $# -gt 0 ]; do
   shift 2
 done
 [ -f "$study" ] || die "--study $study: no such study file"
-[ -f "$reference" ] || die "--reference $reference: no such results.csv"
+references=($reference)
+for r in "${references[@]}"; do [ -f "$r" ] || die "--reference $r: no such results.csv"; done
 mkdir -p "$out"
 trials=(); first=
 for seed in $seeds; do
@@ -47,4 +50,4 @@ for seed in $seeds; do
   echo "seed $seed: the whole study in $SECONDS s of wall time (a resumed study: this session's part only)"
   trials+=("$dir/results.csv")
 done
-"$BUILD/fit-compare" --reference "$reference" --trials "${trials[@]}" --out "$out/fit"
+"$BUILD/fit-compare" --reference "${references[@]}" --trials "${trials[@]}" --out "$out/fit"

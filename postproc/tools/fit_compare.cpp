@@ -9,8 +9,14 @@
 // paper-scale one (docs/paper/fit.md). A row a trial lacks, or a velocity without an answer, is
 // counted and named, never taken for agreement; a state the reference has no answer for is named and
 // left out (there is nothing to be within). Writes OUT.csv (one row per state and method).
+// Several references may be given: a random state's paper-scale V_S is itself one draw of a spread
+// (RLP S_q = 0: 1.3 % between realisations, docs/paper/fit.md), so the reference of a state is then the
+// mean over the realisations that answer it, with their sample standard deviation beside it. The first
+// reference (the whole paper-scale run) names the states; the others (realisations of some of its
+// paths, other seeds) join the states they have.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -33,6 +39,57 @@ struct Worsts {
   Worst mean, trial;
 };
 
+// one state's reference: the mean of the realisations that answer it and their spread
+struct Reference {
+  double value = NAN, spread = NAN;  // spread: sample standard deviation / mean (NaN below two)
+  int realisations = 0;
+  double low = NAN, high = NAN;
+};
+
+Reference reference_of(const std::vector<csv::Table> &refs, const std::string &packing, double S_q,
+                       double sigma, const char *method) {
+  Reference r;
+  double sum = 0, sum_sq = 0;
+  for (const auto &t : refs) {
+    const long j = study::row_of(t, packing, S_q, &sigma);
+    const double v = j < 0 ? NAN : t.number_or_nan(static_cast<std::size_t>(j), method);
+    if (std::isnan(v)) continue;
+    sum += v;
+    sum_sq += v * v;
+    ++r.realisations;
+    r.low = r.realisations == 1 ? v : std::fmin(r.low, v);
+    r.high = r.realisations == 1 ? v : std::fmax(r.high, v);
+  }
+  if (!r.realisations) return r;
+  r.value = sum / r.realisations;
+  if (r.realisations > 1) {
+    const double var = (sum_sq - r.realisations * r.value * r.value) / (r.realisations - 1);
+    r.spread = std::sqrt(std::fmax(var, 0.0)) / r.value;
+  }
+  return r;
+}
+
+// an empty cell where there is no number, as the tables read by csv::Table expect
+std::string cell(double v) {
+  if (std::isnan(v)) return "";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+// the same file given twice would count one realisation twice, or hold a run against itself
+void refuse_repeats(const std::vector<std::string> &files) {
+  namespace fs = std::filesystem;
+  std::map<fs::path, std::string> seen;
+  for (const auto &f : files) {
+    const fs::path c = fs::weakly_canonical(f);
+    const auto [it, fresh] = seen.emplace(c, f);
+    if (!fresh)
+      throw tool::UsageError(f + " is given twice (as " + it->second + " and " + f +
+                             ") among --reference and --trials");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -41,36 +98,50 @@ int main(int argc, char **argv) {
       "study's results.csv,\nper state and method: each trial's relative difference, their mean "
       "and the worst; the worst per packing and overall against --limit"};
   app.name("fit-compare");
-  std::string reference, out;
-  std::vector<std::string> trials;
+  std::string out;
+  std::vector<std::string> references, trials;
   double limit = 0.01;
-  app.add_option("--reference", reference, "results.csv of the reference (paper-scale) run")
+  app.add_option("--reference", references,
+                 "results.csv of the reference (paper-scale) run, then of further paper-scale "
+                 "realisations (other seeds) whose mean is the reference of the states they share")
       ->required();
   app.add_option("--trials", trials, "results.csv of each trial study")->required();
   app.add_option("--limit", limit, "relative difference allowed")->check(CLI::Range(1e-6, 1.0));
   app.add_option("--out", out, "prefix of the CSV written (OUT.csv)")->required();
   return tool::run(app, argc, argv, [&] {
-    const csv::Table ref(reference);
+    std::vector<std::string> all = references;
+    all.insert(all.end(), trials.begin(), trials.end());
+    refuse_repeats(all);
+    std::vector<csv::Table> refs;
+    for (const auto &r : references) refs.emplace_back(r);
+    const csv::Table &ref = refs.front();
     std::vector<csv::Table> runs;
     for (const auto &t : trials) runs.emplace_back(t);
     FILE *f = std::fopen((out + ".csv").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + out + ".csv");
     std::fprintf(f, "packing,S_q,sigma,method,reference,trials,answers,mean_difference,"
-                    "worst_difference\n");
+                    "worst_difference,references,reference_spread\n");
     std::map<std::string, Worsts> per_packing;
     Worsts overall;
-    int unanswered = 0, unreferenced = 0;
+    int unanswered = 0, unreferenced = 0, averaged = 0;
     for (std::size_t i = 0; i < ref.rows(); ++i) {
       const std::string packing = ref.text(i, "packing");
       const double S_q = ref.number(i, "S_q"), sigma = ref.number(i, "sigma");
       for (const char *method : {"V_pp", "V_dl"}) {
-        const double v_ref = ref.number_or_nan(i, method);
+        const Reference r = reference_of(refs, packing, S_q, sigma, method);
+        const double v_ref = r.value;
         const std::string where = packing + " S_q " + ref.text(i, "S_q") + " sigma' " +
                                   ref.text(i, "sigma") + " " + method;
         if (std::isnan(v_ref)) {
           std::printf("%s: no reference value (left out)\n", where.c_str());
           ++unreferenced;
           continue;
+        }
+        if (r.realisations > 1) {
+          std::printf("%s: reference the mean of %d realisations, %.6g m/s (%.6g..%.6g, standard "
+                      "deviation %.3f %%)\n",
+                      where.c_str(), r.realisations, v_ref, r.low, r.high, 100 * r.spread);
+          ++averaged;
         }
         double sum = 0;
         int answers = 0;
@@ -89,9 +160,11 @@ int main(int argc, char **argv) {
           row.offer(d, where + " (" + trials[k] + ")");
         }
         const double mean = answers ? sum / answers : NAN;
-        std::fprintf(f, "%s,%s,%s,%s,%.9g,%zu,%d,%.6g,%.6g\n", packing.c_str(),
+        std::fprintf(f, "%s,%s,%s,%s,%.9g,%zu,%d,%s,%s,%d,%s\n", packing.c_str(),
                      ref.text(i, "S_q").c_str(), ref.text(i, "sigma").c_str(), method, v_ref,
-                     runs.size(), answers, mean, answers ? row.difference : NAN);
+                     runs.size(), answers, cell(mean).c_str(),
+                     cell(answers ? row.difference : NAN).c_str(), r.realisations,
+                     cell(r.spread).c_str());
         if (!answers) continue;
         const std::string of_mean = where + " (mean of " + std::to_string(answers) + ")";
         for (Worsts *w : {&per_packing[packing], &overall}) {
@@ -108,6 +181,10 @@ int main(int argc, char **argv) {
     const auto verdict = [&](const Worst &w) {
       return std::fabs(w.difference) <= limit && unanswered == 0 ? "within" : "NOT within";
     };
+    if (refs.size() > 1)
+      std::printf("fit-compare: %zu reference realisations; %d state-methods referenced to a mean "
+                  "of several\n",
+                  refs.size(), averaged);
     std::printf("fit-compare: %zu trials, %d without an answer, %d without a reference value; "
                 "worst mean %+.3f %% (%s): %s the %.3g %% limit; worst trial %+.3f %% (%s): %s "
                 "it; %s.csv\n",

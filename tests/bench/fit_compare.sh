@@ -3,7 +3,9 @@
 # worst difference over trials, states and methods and the worst mean over trials are found and
 # placed, the mean per state is the trials' mean, a state a trial lacks and a velocity without an
 # answer are counted, not taken for agreement, a state without a reference value is left out, and
-# both verdicts follow the limit.
+# both verdicts follow the limit. With several references, a state's reference is the mean of those
+# that answer it (their spread beside it), the first naming the states, and a file given twice is
+# refused.
 set -euo pipefail
 build=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -45,4 +47,29 @@ grep -q '0 without an answer, 1 without a reference value; worst mean -1.500 %.*
 head -2 a.csv > c.csv
 "$build/fit-compare" --reference ref.csv --trials c.csv --out fit4 | grep -q 'rdp S_q 5e-7 sigma. 1e5 V_pp: no answer in c.csv' ||
   fail "a missing state is not named"
+# several references: rdp V_pp is referenced to the mean of 300 and 310 m/s (305, sample s.d.
+# 7.0711 m/s = 2.318 %), so trial a's 295.5 is -3.115 %; fcc, absent from refb, keeps the first
+# reference; refb's extra state (rlp) is not one of the first reference's and is not compared
+printf '%s\n' "$header" "rdp,5e-7,1e5,0,0.57,6,310,,,2e4" "rlp,0,1e5,0,0.63,5,250,250,,1e4" > refb.csv
+"$build/fit-compare" --reference ref.csv refb.csv --trials a.csv --limit 0.02 --out fit7 > out7.txt
+cat out7.txt
+grep -q "rdp S_q 5e-7 sigma. 1e5 V_pp: reference the mean of 2 realisations, 305 m/s (300..310, standard deviation 2.318 %)" out7.txt ||
+  fail "the mean of two references and their spread"
+grep -q 'worst trial -3.115 % (rdp S_q 5e-7 sigma. 1e5 V_pp (a.csv)): NOT within it' out7.txt ||
+  fail "the trial against the mean of two references"
+grep -q '2 reference realisations; 1 state-methods referenced to a mean of several' out7.txt || fail "the count of averaged references"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+  $c["packing"] == "fcc" && $c["method"] == "V_pp" { ok = ok + ($c["reference"] == 500 && $c["references"] == 1 && $c["reference_spread"] == "") }
+  $c["packing"] == "rdp" && $c["method"] == "V_pp" { ok = ok + ($c["reference"] == 305 && $c["references"] == 2) }
+  $c["packing"] == "rlp" { ok = -9 }
+  END { exit !(ok == 2) }' fit7.csv || fail "fit7.csv's reference columns"
+# a value the first reference lacks is taken from a later one (ref2 has no rdp V_dl; refc's 290)
+printf '%s\n' "$header" "rdp,5e-7,1e5,0,0.57,6,300,290,,2e4" > refc.csv
+"$build/fit-compare" --reference ref2.csv refc.csv --trials a.csv --limit 0.02 --out fit8 > out8.txt
+grep -q '0 without an answer, 0 without a reference value; worst mean -1.500 %' out8.txt || fail "the later reference's answer"
+awk -F, 'NR > 1 && $1 == "rdp" && $4 == "V_dl" { d = $8 } END { exit !(d > 0.00499 && d < 0.00501) }' fit8.csv ||
+  fail "rdp V_dl against refc's 290 m/s is not +0.5 %"
+# one file twice (here as a reference and a trial) is refused, by name
+if "$build/fit-compare" --reference ref.csv refb.csv --trials ./refb.csv --out fit9 > out9.txt 2>&1; then fail "a repeated file was accepted"; fi
+grep -q 'refb.csv is given twice' out9.txt || fail "the repeated file is not named"
 echo "fit-compare: worst case, mean, missing answers and the verdict as constructed"
