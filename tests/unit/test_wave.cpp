@@ -187,6 +187,49 @@ TEST(Picking, ReportsInsteadOfGuessing) {
   EXPECT_FALSE(wave::peak_to_peak(r, w).ok);
 }
 
+// A dispersed arrival (paper Fig. 6 at low stress): a lobe of the transmitter's sign (first), an
+// opposite lobe (opposite) half a period later and a second same-sign lobe of height 1 a period
+// later (P = 160 us, about the 6 kHz of rough RLP trains at 0.1 MPa), with an optional slow
+// opposite-sign drift before the arrival, in Gaussian lobes 20 us wide (far apart against their width).
+wave::WallSignals dispersed(double first, double opposite, double drift) {
+  wave::WallSignals w = synthetic(0, 0, 1e-7, 6e-4);
+  const double t1 = 2e-4, P = 1.6e-4, s = 2e-5;
+  const auto lobe = [&](double t, double c) { return std::exp(-std::pow((t - c) / s, 2)); };
+  for (std::size_t i = 0; i < w.receiver.t.size(); ++i) {
+    const double t = w.receiver.t[i];
+    w.receiver.y[i] = -1000 * (first * lobe(t, t1) - opposite * lobe(t, t1 + P / 2) +
+                               lobe(t, t1 + P) - drift * lobe(t, t1 - 1e-4));
+  }
+  return w;
+}
+
+TEST(Picking, WeakFirstLobeOfADispersedArrival) {
+  const wave::RunInfo r = synthetic_run();
+  const double t_T = 1.25e-5;  // the transmitter's first peak, a quarter period of 20 kHz
+  // the first lobe at 60 % of the second: it is the first major peak
+  wave::Velocity v = wave::peak_to_peak(r, dispersed(0.6, 1.2, 0));
+  ASSERT_TRUE(v.ok) << v.why;
+  EXPECT_NEAR(v.time, 2e-4 - t_T, 1e-8);
+  // ... with an opposite-sign drift a third of it before the arrival (a stored rough RLP record has
+  // 0.36): still picked
+  v = wave::peak_to_peak(r, dispersed(0.6, 1.2, 0.2));
+  ASSERT_TRUE(v.ok) << v.why;
+  EXPECT_NEAR(v.time, 2e-4 - t_T, 1e-8);
+  // the first lobe at 40 %: below the major-peak threshold, so the second lobe would pass as the first
+  // (a period late, V 44 % low here); the opposite lobe before it says so, and there is no answer
+  v = wave::peak_to_peak(r, dispersed(0.4, 1.2, 0));
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.why.find("the arrival's first lobe is too weak"), std::string::npos) << v.why;
+  // ... also when the opposite lobe is only a little over half of the second lobe
+  v = wave::peak_to_peak(r, dispersed(0.4, 0.55, 0));
+  EXPECT_FALSE(v.ok) << v.time;
+  // an opposite lobe below half of the pick is not a lobe of the arrival: the late pick stands, the
+  // rule's limit (a missed first lobe with a weak opposite lobe is not recognised)
+  v = wave::peak_to_peak(r, dispersed(0.4, 0.45, 0));
+  ASSERT_TRUE(v.ok) << v.why;
+  EXPECT_NEAR(v.time, 2e-4 + 1.6e-4 - t_T, 1e-8);
+}
+
 TEST(Spectrum, KnownTransforms) {
   // a cosine on a bin: |X_k0| = n/2
   const std::size_t n = 1024, k0 = 37;

@@ -127,6 +127,14 @@ struct Velocity {
   std::string why, detail;
 };
 
+// the largest excursion of y against `sign` in (from, to) (0 when there is none)
+inline double opposite_before(const Series &s, int sign, double from, double to) {
+  double largest = 0;
+  for (std::size_t i = 0; i < s.t.size() && s.t[i] < to; ++i)
+    if (s.t[i] > from) largest = std::fmax(largest, -sign * s.y[i]);
+  return largest;
+}
+
 // V_P-P: first peak of the transmitter stress (searched while the wall moves, up to 1.5 pulse
 // durations: later the reflections come back) to the first major peak of the same sign at the
 // receiver, over the wall distance. A receiver peak below 5 % of the transmitter peak is no clear
@@ -154,6 +162,19 @@ inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
   if (std::fabs(R.value) < 0.05 * std::fabs(T.value)) {
     v.why = "no clear arrival at the receiver (peak " + std::to_string(R.value) + " Pa against " +
             std::to_string(T.value) + " Pa sent)";
+    return v;
+  }
+  // The arrival begins with a lobe of the transmitter's sign. A dispersed train's first lobe can be
+  // weaker than half of its second, one period later: that second lobe then passes as the first
+  // major peak and V comes out 10-12 % low (docs/paper/fit.md, rough RLP at 0.1 MPa on narrow
+  // samples). It is recognised by the major opposite-sign lobe between the two: no answer then. In
+  // 260 stored waves with a correct pick (paper-scale records included), the largest opposite-sign
+  // excursion before the pick reached 0.36 of it; in a missed first lobe it exceeds the pick.
+  const double before = opposite_before(w.receiver, sign, T.t, R.t - rule.neighbourhood);
+  if (before >= rule.fraction * std::fabs(R.value)) {
+    v.why = "receiver: a lobe of the opposite sign (" + std::to_string(-sign * before) +
+            " Pa) comes before the first major peak (" + std::to_string(R.value) + " Pa at " +
+            std::to_string(R.t) + " s): the arrival's first lobe is too weak to be picked";
     return v;
   }
   v.time = R.t - T.t;
