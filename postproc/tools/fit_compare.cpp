@@ -10,10 +10,10 @@
 // counted and named, never taken for agreement; a state the reference has no answer for is named and
 // left out (there is nothing to be within). Writes OUT.csv (one row per state and method).
 // Several references may be given: a random state's paper-scale V_S is itself one draw of a spread
-// (RLP S_q = 0: 1.3 % between realisations, docs/paper/fit.md), so the reference of a state is then the
-// mean over the realisations that answer it, with their sample standard deviation beside it. The first
-// reference (the whole paper-scale run) names the states; the others (realisations of some of its
-// paths, other seeds) join the states they have.
+// (RLP S_q = 0: about 1 % between realisations, docs/paper/fit.md), so the reference of a state is
+// then the mean over the realisations that answer it, with their sample standard deviation beside it.
+// The first reference (the whole paper-scale run) names the states; the others (realisations of some
+// of its paths, other seeds) join the states they have.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
