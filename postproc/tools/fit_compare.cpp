@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "common/csv_reader.h"
+#include "common/format.h"
 #include "common/tool.h"
 #include "study/results_rows.h"
 
@@ -67,14 +68,6 @@ Reference reference_of(const std::vector<csv::Table> &refs, const std::string &p
     r.spread = std::sqrt(std::fmax(var, 0.0)) / r.value;
   }
   return r;
-}
-
-// an empty cell where there is no number, as the tables read by csv::Table expect
-std::string cell(double v) {
-  if (std::isnan(v)) return "";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
 }
 
 // the same file given twice would count one realisation twice, or hold a run against itself
@@ -162,9 +155,9 @@ int main(int argc, char **argv) {
         const double mean = answers ? sum / answers : NAN;
         std::fprintf(f, "%s,%s,%s,%s,%.9g,%zu,%d,%s,%s,%d,%s\n", packing.c_str(),
                      ref.text(i, "S_q").c_str(), ref.text(i, "sigma").c_str(), method, v_ref,
-                     runs.size(), answers, cell(mean).c_str(),
-                     cell(answers ? row.difference : NAN).c_str(), r.realisations,
-                     cell(r.spread).c_str());
+                     runs.size(), answers, format::cell(mean).c_str(),
+                     format::cell(answers ? row.difference : NAN).c_str(), r.realisations,
+                     format::cell(r.spread).c_str());
         if (!answers) continue;
         const std::string of_mean = where + " (mean of " + std::to_string(answers) + ")";
         for (Worsts *w : {&per_packing[packing], &overall}) {

@@ -740,12 +740,11 @@ int plan_wave(const WaveOptions &o) {
   // Random states were saved on primitive walls and are re-seated on the mesh walls first (damped
   // relaxation, wave-plan): wave.reseat_time, 2 ms by default (100 damping times), or, with
   // reseat_quiet > 0, until the sample's kinetic energy is below that fraction of the work the pulse
-  // will do on it (W of the deck's stability guard), for at most reseat_max_time. Not the default: at
-  // 1 % of W the
-  // paper-scale RDP V_S were within 0.025 % of the 2 ms ones, but a 2,000-sphere RLP state at 0.1 MPa
-  // (S_q = 0.5 um), whose received signal is weak, then gave a V_S,P-P 35 % off its V_S,dL/dt: what
-  // is quiet enough depends on the receiver, not on the pulse (docs/paper/runs.md, fourteenth
-  // session).
+  // will do on it (W of the deck's stability guard), for at most reseat_max_time. Not the default:
+  // at 1 % of W the paper-scale RDP V_S were within 0.025 % of the 2 ms ones, but a 2,000-sphere RLP
+  // state at 0.1 MPa (S_q = 0.5 um), whose received signal is weak, then gave a V_S,P-P 35 % off its
+  // V_S,dL/dt: what is quiet enough depends on the receiver, not on the pulse (docs/paper/runs.md,
+  // fourteenth session).
   const double reseat_max =
       number(o.reseat_max, kind == "random" ? s.reseat_time : 0, "--reseat-max-time", 0, 1);
   const double reseat_quiet = number(o.reseat_quiet, 0, "--reseat-quiet", 0, 1);

@@ -33,6 +33,14 @@ inline void refine_peak(const Series &s, std::size_t i, double &t, double &y) {
   y = b - 0.25 * (a - c) * shift;
 }
 
+// the largest sign*y (sign = 0: |y|) with t in [from, to]; 0 when there is none above zero
+inline double largest_along(const Series &s, int sign, double from, double to) {
+  double largest = 0;
+  for (std::size_t i = 0; i < s.t.size() && s.t[i] <= to; ++i)
+    if (s.t[i] >= from) largest = std::fmax(largest, sign == 0 ? std::fabs(s.y[i]) : sign * s.y[i]);
+  return largest;
+}
+
 struct PeakRule {
   double fraction = 0.5;  // a major peak reaches this fraction of the largest same-sign value
   double ambiguity_ratio = 0.95;  // another peak this close in height ...
@@ -51,10 +59,7 @@ inline Pick first_major_peak(const Series &s, int sign, const PeakRule &rule) {
     p.why = "fewer than 5 samples";
     return p;
   }
-  double largest = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (s.t[i] >= rule.t_from && s.t[i] <= rule.t_to)
-      largest = std::fmax(largest, sign == 0 ? std::fabs(s.y[i]) : sign * s.y[i]);
+  const double largest = largest_along(s, sign, rule.t_from, rule.t_to);
   if (!(largest > 0)) {
     p.why = sign == 0 ? "the signal is zero" : "no peak of the expected sign";
     return p;
@@ -127,14 +132,6 @@ struct Velocity {
   std::string why, detail;
 };
 
-// the largest excursion of y against `sign` in (from, to) (0 when there is none)
-inline double opposite_before(const Series &s, int sign, double from, double to) {
-  double largest = 0;
-  for (std::size_t i = 0; i < s.t.size() && s.t[i] < to; ++i)
-    if (s.t[i] > from) largest = std::fmax(largest, -sign * s.y[i]);
-  return largest;
-}
-
 // V_P-P: first peak of the transmitter stress (searched while the wall moves, up to 1.5 pulse
 // durations: later the reflections come back) to the first major peak of the same sign at the
 // receiver, over the wall distance. A receiver peak below 5 % of the transmitter peak is no clear
@@ -170,7 +167,7 @@ inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
   // samples). It is recognised by the major opposite-sign lobe between the two: no answer then. In
   // 260 stored waves with a correct pick (paper-scale records included), the largest opposite-sign
   // excursion before the pick reached 0.36 of it; in a missed first lobe it exceeds the pick.
-  const double before = opposite_before(w.receiver, sign, T.t, R.t - rule.neighbourhood);
+  const double before = largest_along(w.receiver, -sign, T.t, R.t - rule.neighbourhood);
   if (before >= rule.fraction * std::fabs(R.value)) {
     v.why = "receiver: a lobe of the opposite sign (" + std::to_string(-sign * before) +
             " Pa) comes before the first major peak (" + std::to_string(R.value) + " Pa at " +
