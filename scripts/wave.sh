@@ -3,8 +3,9 @@
 # digest and the wave parameters; the state's material, S_q, sigma' and packing come from its manifest),
 # wave-plan its numbers (time step from the state's critical step, line, simulated time, VTK interval),
 # decks/wave.liggghts runs it, then the postprocessors (wave-velocity, wave-spectrum, vtk-series).
-# A run made from the same inputs is kept; one made from other inputs is refused with the differences
-# (--replace makes it again); --out may not be the state.
+# A run made from the same inputs is kept (its V_S and spectrum drawn again from its records by the current
+# postprocessors); one made from other inputs is refused with the differences (--replace makes it again);
+# --out may not be the state.
 #   scripts/wave.sh --state PREFIX --out PREFIX [--study FILE] [--direction x|z] [--dt S|auto] [--np 1]
 #                   [--f HZ] [--A M] [--pulse cosine|hann] [--cycles N] [--vtk-dt S|auto|0] [--mu X]
 #                   [--reseat-max-time S] [--reseat-quiet X] [--reseat-step half_critical|damping] [--energy-dt S]
@@ -39,7 +40,32 @@ done
 safe_path --state "$state"; safe_path --out "$out"
 [ -f "$state.restart" ] || die "--state: no saved state $state.restart (prepare it first)"
 decision=$("$BUILD/study-plan" wave --state "$state" --out "$out" "${plan_args[@]}") || exit 2
-if [ "$decision" = keep ]; then echo "kept   $out"; exit 0; fi
+
+# the numbers drawn from the run's records: V_S by the three methods, then the spectrum (its gain needs
+# the P-P transit); a method without an answer (exit 3) is recorded in the CSV files, not a failure
+postprocess() {
+  "$BUILD/wave-velocity" --run "$out" "$@" || [ $? -eq 3 ] || return 1
+  "$BUILD/wave-spectrum" --run "$out" "$@" || [ $? -eq 3 ] || return 1
+}
+
+# A kept run keeps its simulation (the manifest: the same inputs), not its numbers: the manifest records
+# the inputs, not the postprocessors' rules, so these are drawn again from the records, and a rule
+# changed since (a picking rule, say) reaches a resumed study; its figures are redrawn only if they moved.
+if [ "$decision" = keep ]; then
+  stored=$(mktemp -d); trap 'rm -rf "$stored"' EXIT
+  for product in velocity cutoff; do
+    [ -f "$out.$product.csv" ] && cp "$out.$product.csv" "$stored/$product.csv"
+  done
+  postprocess --no-plot > /dev/null ||
+    die "$out: kept, but its records no longer give V_S (see above); remake it with --replace"
+  if cmp -s "$stored/velocity.csv" "$out.velocity.csv" && cmp -s "$stored/cutoff.csv" "$out.cutoff.csv"; then
+    echo "kept   $out"
+  else
+    postprocess > /dev/null
+    echo "kept   $out (its simulation; V_S or the cut-off frequency drawn again by the current postprocessors are not the stored ones, which they replace)"
+  fi
+  exit 0
+fi
 
 "$BUILD/critical-timestep" --state "$state" --csv "$out.critical.csv" > /dev/null || die "cannot compute the critical time step of $state"
 summary=$("$BUILD/wave-plan" --inputs "$out.inputs.toml" --critical "$out.critical.csv" --include "$out.plan.liggghts") ||
@@ -56,9 +82,7 @@ if [ -f "$out.unstable.txt" ]; then
   exit 3
 fi
 compgen -G "${out}_*.vtu" > /dev/null && "$BUILD/vtk-series" --run "$out" > /dev/null
-# a method without an answer (exit 3) is recorded in the CSV files, not a failure of the run
-"$BUILD/wave-velocity" --run "$out" || [ $? -eq 3 ]
-"$BUILD/wave-spectrum" --run "$out" || [ $? -eq 3 ]
+postprocess
 # the wavefront for the report, rendered by VTK (on a virtual display when there is none)
 if [ -f "$out.pvd" ]; then with_display "$BUILD/wave-snapshots" --run "$out" > /dev/null || die "wave-snapshots failed on $out"; fi
 "$BUILD/study-plan" finish --result "$out"
