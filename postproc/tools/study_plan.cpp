@@ -511,8 +511,8 @@ int random_stage(const StateOptions &o) {
     sample.insert("preparation_step", step_fraction);
   // RDP's frictionless stage ends once its stress reached 1 kPa (samples.frictionless_end); recorded
   // only then, so the states held there before stay valid
-  const bool end_on_reaching = frictionless && s.frictionless_end == "reached";
-  if (end_on_reaching) sample.insert("frictionless_end", "reached");
+  const bool end_on_reaching = frictionless && s.frictionless_end != "held";
+  if (end_on_reaching) sample.insert("frictionless_end", s.frictionless_end);
   const rough::Stages st = m.stages_pair();
   // Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample.
   // Length at aspect ratio a and solid fraction 0.62: L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the
@@ -660,10 +660,14 @@ int random_stage(const StateOptions &o) {
     if (frictionless) {
       inc.number("max_unbalanced", 5e-2, "net contact force / mean contact force accepted");
       inc.number("max_ke_ratio", 1e300, "kinetic / elastic energy accepted (none: a start)");
-      if (end_on_reaching)
+      if (end_on_reaching && s.frictionless_end == "reached")
         inc.number("end_on_reaching", 1,
                    "the stage ends once the jammed packing's mean stress is within the "
                    "tolerance of sigma' (samples.frictionless_end = reached)");
+      else if (end_on_reaching)
+        inc.number("end_on_reaching", 2,
+                   "the stage ends once the jammed packing's mean stress is at least sigma' less "
+                   "the tolerance (samples.frictionless_end = at_least)");
     }
     inc.write(o.out + ".inputs.liggghts");
     inputs.insert("acceptance", toml::table{{"equilibrium", !frictionless},

@@ -51,6 +51,9 @@ set_tests_properties(study_file.paper_fit PROPERTIES LABELS "study_file")
 
 # samples.frictionless_end = "reached" on the 500-sphere RDP path (the same cloud as preparation.rdp_small)
 add_test(NAME study_file.frictionless_end COMMAND ${STUDY_TESTS}/frictionless_end.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/frictionless_end ${RDP_DIR})
-set_tests_properties(study_file.frictionless_end PROPERTIES FIXTURES_REQUIRED rdp_small LABELS "study_file;preparation" TIMEOUT 1200)
+set_tests_properties(study_file.frictionless_end PROPERTIES FIXTURES_REQUIRED rdp_small FIXTURES_SETUP frictionless_reached LABELS "study_file;preparation" TIMEOUT 1200)
+# samples.frictionless_end = "at_least" on the same path, against the reached one
+add_test(NAME study_file.frictionless_at_least COMMAND ${STUDY_TESTS}/frictionless_at_least.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/frictionless_at_least ${STUDY_WORK}/frictionless_end)
+set_tests_properties(study_file.frictionless_at_least PROPERTIES FIXTURES_REQUIRED "rdp_small;frictionless_reached" LABELS "study_file;preparation" TIMEOUT 1200)
 add_test(NAME study_file.reseat_time COMMAND ${STUDY_TESTS}/reseat_time.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/reseat_time ${RDP_DIR}/rdp_sigma1e5)
 set_tests_properties(study_file.reseat_time PROPERTIES FIXTURES_REQUIRED rdp_small LABELS "study_file")

@@ -75,7 +75,7 @@ case_of gradation_accuracy_alone 's/^diameter = (.*)/diameter = \1\ngradation_ac
 case_of roughness_accuracy_unreachable 's/^roughness = \[0, 1e-6\]/roughness = [0, 1e-6]\nroughness_cv = 1.0\nroughness_accuracy = 0.001/' "key 'particles.roughness_accuracy': a log-normal roughness of cv 1.0+ needs more than 64 types"
 case_of preparation_step_large 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\npreparation_step = 0.3/' "${f}preparation_step_large.toml:[0-9]+: key 'samples.preparation_step': 0.3 is outside \[0.01, 0.2\]"
 case_of compression_step_large 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\ncompression_step = 0.25/' "${f}compression_step_large.toml:[0-9]+: key 'samples.compression_step': 0.25 is outside \[0.01, 0.2\]"
-case_of frictionless_end_unknown 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\nfrictionless_end = "when_convenient"/' "${f}frictionless_end_unknown.toml:[0-9]+: key 'samples.frictionless_end': 'when_convenient' is not one of 'held', 'reached'"
+case_of frictionless_end_unknown 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\nfrictionless_end = "when_convenient"/' "${f}frictionless_end_unknown.toml:[0-9]+: key 'samples.frictionless_end': 'when_convenient' is not one of 'at_least', 'held', 'reached'"
 case_of reseat_time_long 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_time = 0.5/' "${f}reseat_time_long.toml:[0-9]+: key 'wave.reseat_time': 0.5 is outside \[1e-4, 1e-2\] s"
 case_of falling_frequency 's/^frequency = .*/frequency = [4e4, 2e4]/' "${f}falling_frequency.toml:[0-9]+: key 'wave.frequency': the frequencies of a sweep must rise, got 20000 after 40000"
 case_of empty_frequency 's/^frequency = .*/frequency = []/' "key 'wave.frequency': must not be empty"

@@ -100,7 +100,10 @@ struct Study {
   // at the first servo update where the jammed packing, no longer in flight and with that net force,
   // has a mean stress within 3 % of 1 kPa. A barely jammed frictionless packing creeps and its
   // stress falls and rises for a hundred updates before it is held (docs/paper/fit.md); the
-  // mu = 0.15 stage that follows makes the 1 kPa state static either way.
+  // mu = 0.15 stage that follows makes the 1 kPa state static either way. "at_least" (the paper's
+  // words read as a threshold): at the first such update whose mean stress is at least 1 kPa less the
+  // 3 %; the creeping packing's stress relaxes by half within two or three updates of each rise, so
+  // that a rise rarely ends within 3 % of 1 kPa.
   std::string frictionless_end = "held";
 
   bool has_packing(const std::string &p) const {
@@ -646,7 +649,8 @@ inline Study read_study(const std::string &path) {
   // states is 4 times the step at 0.15, 2.5 times with the contact damping)
   s.compression_step = r.number_or("samples.compression_step", s.preparation_step, 0.01, 0.2,
                                    "[0.01, 0.2] (fraction of sqrt(m / k_N), as preparation_step)");
-  s.frictionless_end = r.text("samples.frictionless_end", {"held", "reached"}, false, "held");
+  s.frictionless_end =
+      r.text("samples.frictionless_end", {"held", "reached", "at_least"}, false, "held");
   return s;
 }
 
