@@ -72,6 +72,10 @@ else
     else paths[${#paths[@]}-1]+=$'\n'$job
     fi
   done
+  # the lattice's paths, the shortest, last: they fill the cores while the last random paths finish
+  random=(); lattice=()
+  for p in "${paths[@]}"; do if [[ $p == "step=prepare packing=fcc "* ]]; then lattice+=("$p"); else random+=("$p"); fi; done
+  paths=("${random[@]}" "${lattice[@]}")
   echo "study: ${#paths[@]} path(s), up to $jobs at once"
   run_path() {
     local job
