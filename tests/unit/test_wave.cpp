@@ -215,17 +215,22 @@ TEST(Picking, WeakFirstLobeOfADispersedArrival) {
   v = wave::peak_to_peak(r, dispersed(0.6, 1.2, 0.2));
   ASSERT_TRUE(v.ok) << v.why;
   EXPECT_NEAR(v.time, 2e-4 - t_T, 1e-8);
+  // ... and with a drift of two thirds of it (0.64-0.70 on four 6 D rough RLP records, whose picks are
+  // right): still picked
+  v = wave::peak_to_peak(r, dispersed(0.6, 1.2, 0.4));
+  ASSERT_TRUE(v.ok) << v.why;
+  EXPECT_NEAR(v.time, 2e-4 - t_T, 1e-8);
   // the first lobe at 40 %: below the major-peak threshold, so the second lobe would pass as the first
   // (a period late, V 44 % low here); the opposite lobe before it says so, and there is no answer
   v = wave::peak_to_peak(r, dispersed(0.4, 1.2, 0));
   EXPECT_FALSE(v.ok);
   EXPECT_NE(v.why.find("the arrival's first lobe is too weak"), std::string::npos) << v.why;
-  // ... also when the opposite lobe is only a little over half of the second lobe
-  v = wave::peak_to_peak(r, dispersed(0.4, 0.55, 0));
+  // ... also when the opposite lobe is only a little larger than the second lobe
+  v = wave::peak_to_peak(r, dispersed(0.4, 1.05, 0));
   EXPECT_FALSE(v.ok) << v.time;
-  // an opposite lobe below half of the pick is not a lobe of the arrival: the late pick stands, the
-  // rule's limit (a missed first lobe with a weak opposite lobe is not recognised)
-  v = wave::peak_to_peak(r, dispersed(0.4, 0.45, 0));
+  // an opposite lobe smaller than the pick is not taken for a lobe of the arrival: the late pick
+  // stands, the rule's limit (a missed first lobe with a weaker opposite lobe is not recognised)
+  v = wave::peak_to_peak(r, dispersed(0.4, 0.9, 0));
   ASSERT_TRUE(v.ok) << v.why;
   EXPECT_NEAR(v.time, 2e-4 + 1.6e-4 - t_T, 1e-8);
 }

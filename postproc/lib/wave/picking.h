@@ -164,11 +164,13 @@ inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
   // The arrival begins with a lobe of the transmitter's sign. A dispersed train's first lobe can be
   // weaker than half of its second, one period later: that second lobe then passes as the first
   // major peak and V comes out 10-12 % low (docs/paper/fit.md, rough RLP at 0.1 MPa on narrow
-  // samples). It is recognised by the major opposite-sign lobe between the two: no answer then. In
-  // 260 stored waves with a correct pick (paper-scale records included), the largest opposite-sign
-  // excursion before the pick reached 0.36 of it; in a missed first lobe it exceeds the pick.
+  // samples). It is recognised by the opposite-sign lobe between the two, larger than the pick: no
+  // answer then. In 260 stored waves with a correct pick (paper-scale records included) the largest
+  // opposite-sign excursion before the pick reached 0.36 of it, and 0.64-0.70 on four 6 D rough RLP
+  // records whose receiver drifts slowly before the arrival (their picks within 0.72 % of the
+  // paper-scale run); in the missed first lobes seen it was 2.3-5.2 times the pick.
   const double before = largest_along(w.receiver, -sign, T.t, R.t - rule.neighbourhood);
-  if (before >= rule.fraction * std::fabs(R.value)) {
+  if (before >= std::fabs(R.value)) {
     v.why = "receiver: a lobe of the opposite sign (" + std::to_string(-sign * before) +
             " Pa) comes before the first major peak (" + std::to_string(R.value) + " Pa at " +
             std::to_string(R.t) + " s): the arrival's first lobe is too weak to be picked";
