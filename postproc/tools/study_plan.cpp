@@ -660,14 +660,13 @@ int random_stage(const StateOptions &o) {
     if (frictionless) {
       inc.number("max_unbalanced", 5e-2, "net contact force / mean contact force accepted");
       inc.number("max_ke_ratio", 1e300, "kinetic / elastic energy accepted (none: a start)");
-      if (end_on_reaching && s.frictionless_end == "reached")
-        inc.number("end_on_reaching", 1,
-                   "the stage ends once the jammed packing's mean stress is within the "
-                   "tolerance of sigma' (samples.frictionless_end = reached)");
-      else if (end_on_reaching)
-        inc.number("end_on_reaching", 2,
-                   "the stage ends once the jammed packing's mean stress is at least sigma' less "
-                   "the tolerance (samples.frictionless_end = at_least)");
+      if (end_on_reaching) {
+        const bool within = s.frictionless_end == "reached";
+        inc.number("end_on_reaching", within ? 1 : 2,
+                   std::string("the stage ends once the jammed packing's mean stress is ") +
+                       (within ? "within the tolerance of sigma'" : "at least sigma' less the tolerance") +
+                       " (samples.frictionless_end = " + s.frictionless_end + ")");
+      }
     }
     inc.write(o.out + ".inputs.liggghts");
     inputs.insert("acceptance", toml::table{{"equilibrium", !frictionless},
