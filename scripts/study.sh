@@ -40,6 +40,9 @@ safe_path --out "$out"
 effective=$out/study.toml
 "$BUILD/study-plan" check "$effective"
 echo "study started $(date +%T)"
+# wave.figures = false: the waves without their own PNGs (not an input of their simulations)
+figures=$("$BUILD/study-plan" get "$effective" wave.figures) || exit 2
+wave_figures=(); if [ "$figures" = false ]; then wave_figures=(--no-figures); fi
 
 # one job of study-plan's list: a preparation path, or a wave through one of its states
 run_job() {
@@ -52,7 +55,7 @@ run_job() {
     child bash "$ROOT/scripts/prepare-random.sh" --study "$effective" --packing "$packing" --S_q "$S_q" --out "$folder" --np "$np" "${shared[@]}" "${replace[@]}" | sed -u 's/^/  /'
   else
     echo "[$number/$total] $packing S_q = $S_q m, sigma' = $sigma Pa, $kind-wave, f = $f Hz ($(date +%T))"
-    child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --f "$f" --direction "$direction" --np "$np" "${replace[@]}" | sed -u 's/^/  /'
+    child bash "$ROOT/scripts/wave.sh" --study "$effective" --state "$state" --out "$wave" --f "$f" --direction "$direction" --np "$np" "${wave_figures[@]}" "${replace[@]}" | sed -u 's/^/  /'
   fi
 }
 

@@ -9,7 +9,7 @@
 #   scripts/wave.sh --state PREFIX --out PREFIX [--study FILE] [--direction x|z] [--dt S|auto] [--np 1]
 #                   [--f HZ] [--A M] [--pulse cosine|hann] [--cycles N] [--vtk-dt S|auto|0] [--mu X]
 #                   [--reseat-max-time S] [--reseat-quiet X] [--reseat-step half_critical|damping] [--energy-dt S]
-#                   [--replace]
+#                   [--no-figures] [--replace]
 # Wave parameters default to the study file's (default: studies/paper.toml). --packing, --S_q and
 # --sigma are accepted for old scripts and checked against the state.
 # --energy-dt records velocities and contacts at full precision every S seconds and runs wave-energy (the
@@ -18,13 +18,16 @@
 # (--reseat-max-time seconds of damped relaxation, default 2e-3 for random, 0 for FCC, whose restart
 # carries its meshes; --reseat-quiet X ends it once the kinetic energy is below X of the pulse's work;
 # --reseat-step: in steps of half the critical step, or, damping, in the first rule's smaller ones).
+# --no-figures (the study's wave.figures = false): the records and V_S without the wave's own PNGs,
+# and none of an earlier run's left beside them.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
-state=; out=; np=1; plan_args=()
+state=; out=; np=1; plan_args=(); figures=yes
 while [ $# -gt 0 ]; do
   case $1 in
-    -h|--help) sed -n 2,19p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,21p "$0"; exit 0 ;;
     --replace) plan_args+=(--replace); shift; continue ;;
+    --no-figures) figures=no; shift; continue ;;
   esac
   [ $# -ge 2 ] || die "option $1 needs a value (see --help)"
   case $1 in
@@ -44,8 +47,13 @@ decision=$("$BUILD/study-plan" wave --state "$state" --out "$out" "${plan_args[@
 # the numbers drawn from the run's records: V_S by the three methods, then the spectrum (its gain needs
 # the P-P transit); a method without an answer (exit 3) is recorded in the CSV files, not a failure
 postprocess() {
-  "$BUILD/wave-velocity" --run "$out" "$@" || [ $? -eq 3 ] || return 1
-  "$BUILD/wave-spectrum" --run "$out" "$@" || [ $? -eq 3 ] || return 1
+  local plots=()
+  if [ "$figures" = no ]; then
+    plots=(--no-plot)
+    rm -f "$out".{signals,line,spacetime,spectrum,snapshots}.png
+  fi
+  "$BUILD/wave-velocity" --run "$out" "${plots[@]}" "$@" || [ $? -eq 3 ] || return 1
+  "$BUILD/wave-spectrum" --run "$out" "${plots[@]}" "$@" || [ $? -eq 3 ] || return 1
 }
 
 # A kept run keeps its simulation (the manifest: the same inputs), not its numbers: the manifest records
@@ -84,5 +92,5 @@ fi
 compgen -G "${out}_*.vtu" > /dev/null && "$BUILD/vtk-series" --run "$out" > /dev/null
 postprocess
 # the wavefront for the report, rendered by VTK (on a virtual display when there is none)
-if [ -f "$out.pvd" ]; then with_display "$BUILD/wave-snapshots" --run "$out" > /dev/null || die "wave-snapshots failed on $out"; fi
+if [ -f "$out.pvd" ] && [ "$figures" = yes ]; then with_display "$BUILD/wave-snapshots" --run "$out" > /dev/null || die "wave-snapshots failed on $out"; fi
 "$BUILD/study-plan" finish --result "$out"

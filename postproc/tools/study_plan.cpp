@@ -304,6 +304,8 @@ int get(const std::string &path, const std::string &key) {
     v = join(s.frequencies);
   else if (key == "samples.shared_start")
     v = s.shared_start ? "true" : "false";
+  else if (key == "wave.figures")
+    v = s.figures ? "true" : "false";
   else {  // any other key as the file writes it (numbers in their short form)
     const toml::table root = study::parse_toml(path);
     const toml::node *n = root.at_path(key).node();

@@ -77,6 +77,7 @@ case_of preparation_step_large 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\nprep
 case_of compression_step_large 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\ncompression_step = 0.25/' "${f}compression_step_large.toml:[0-9]+: key 'samples.compression_step': 0.25 is outside \[0.01, 0.2\]"
 case_of frictionless_end_unknown 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\nfrictionless_end = "when_convenient"/' "${f}frictionless_end_unknown.toml:[0-9]+: key 'samples.frictionless_end': 'when_convenient' is not one of 'at_least', 'held', 'reached'"
 case_of reseat_time_long 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_time = 0.5/' "${f}reseat_time_long.toml:[0-9]+: key 'wave.reseat_time': 0.5 is outside \[1e-4, 1e-2\] s"
+case_of figures_word 's/^vtk_interval = .*/vtk_interval = "auto"\nfigures = "no"/' "${f}figures_word.toml:[0-9]+: key 'wave.figures': must be true or false, got a string"
 case_of falling_frequency 's/^frequency = .*/frequency = [4e4, 2e4]/' "${f}falling_frequency.toml:[0-9]+: key 'wave.frequency': the frequencies of a sweep must rise, got 20000 after 40000"
 case_of empty_frequency 's/^frequency = .*/frequency = []/' "key 'wave.frequency': must not be empty"
 echo "-- the driver refuses a bad study before it makes anything"

@@ -48,6 +48,9 @@ set_tests_properties(wave.fcc_study.no_arrival PROPERTIES FIXTURES_REQUIRED fcc_
 # study.sh --jobs 2: two paths at once, the results of one at a time
 add_test(NAME wave.study_jobs COMMAND ${WAVE_TESTS}/study_jobs.sh ${B} ${WAVE_WORK}/study_jobs)
 set_tests_properties(wave.study_jobs PROPERTIES LABELS wave TIMEOUT 600)
+# wave.figures = false: the waves without their own PNGs, V_S and the report's figures unchanged
+add_test(NAME wave.study_no_figures COMMAND ${WAVE_TESTS}/study_no_figures.sh ${B} ${WAVE_WORK}/study_no_figures)
+set_tests_properties(wave.study_no_figures PROPERTIES LABELS wave TIMEOUT 600)
 add_test(NAME wave.fcc_study.resume COMMAND ${WAVE_TESTS}/study_resume.sh ${B} ${STUDY} 9 ${STUDY_ARGS})
 set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;wave.fcc_study.records;wave.fcc_study.no_arrival;${checks}")
 

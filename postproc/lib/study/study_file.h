@@ -70,6 +70,10 @@ struct Study {
   std::string pulse = "cosine";
   int cycles = 3;
   AutoOr time_step, vtk_interval;
+  // wave.figures: each wave's own PNGs (stresses, line, space-time, spectrum, wavefront); false
+  // leaves them out (about 0.8 s of a wave's postprocessing), the records, V_S and the report's
+  // figures unchanged. Not an input of a wave's simulation: a kept wave is not remade for it.
+  bool figures = true;
   // wave.critical_fraction: the step of time_step = "auto" as a fraction of the state's critical
   // step, per packing (README, time step: the lattice needs a finer step than random packings).
   std::map<std::string, double> critical_fraction{{"fcc", 0.25}, {"rdp", 0.25}, {"rlp", 0.25}};
@@ -161,7 +165,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"stress", {"mean", "ratios"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
-        "critical_fraction", "reseat_time"}},
+        "figures", "critical_fraction", "reseat_time"}},
   };
   return keys;
 }
@@ -579,6 +583,7 @@ inline Study read_study(const std::string &path) {
                " s resolves the period 1/f = " + readable(1.0 / s.frequencies.back()) +
                " s with fewer than 20 steps: lower wave.time_step or wave.frequency");
   s.vtk_interval = r.auto_or("wave.vtk_interval", 0, 1, "[0, 1] s (0: no snapshots)", false);
+  s.figures = r.boolean("wave.figures", true);
   // A number for every packing, or a table of packings; below 1 (velocity Verlet is unstable at the
   // critical step), at most 0.9 (the critical step is that of the stiffest contact, estimated).
   if (const toml::node *n = r.find("wave.critical_fraction")) {
