@@ -18,13 +18,21 @@ safe_path() {
 
 # run_liggghts NP LOG DECK [-var ...]: serial for NP = 1, otherwise mpirun with LIGGGHTS' own domain
 # decomposition. Output goes to LOG.screen; on failure the LIGGGHTS error is shown and the script stops.
+# Open MPI's start, a cost of every LIGGGHTS run (the paper-fit preset starts about 110): its default
+# messaging-layer selection first initialises UCX, which probes the network devices and, on a machine
+# without them, is refused ("PML ucx cannot be selected") for ob1, shared memory between the ranks;
+# asking for ob1 saves those 0.2 s and changes no number (the runs are ob1 either way; wave records
+# identical to the byte). A serial run is an isolated singleton: no orted daemon to spawn. Both are
+# defaults only: a user's own OMPI_MCA_pml (ucx across InfiniBand nodes, say) or
+# OMPI_MCA_ess_singleton_isolated is kept.
 run_liggghts() {
   local np=$1 log=$2 deck=$3; shift 3
   local cmd=("$BUILD/liggghts-rough" -in "$deck" -log "$log" -echo none -var deckdir "$DECKS" "$@")
+  local mpi=(OMPI_MCA_pml="${OMPI_MCA_pml:-ob1}" OMPI_MCA_ess_singleton_isolated="${OMPI_MCA_ess_singleton_isolated:-1}")
   if [ "$np" -gt 1 ]; then
     cmd=(mpirun --allow-run-as-root --oversubscribe -np "$np" "${cmd[@]}")
   fi
-  if ! child "${cmd[@]}" > "$log.screen" 2>&1; then
+  if ! child env "${mpi[@]}" "${cmd[@]}" > "$log.screen" 2>&1; then
     echo "LIGGGHTS failed ($deck), see $log:" >&2
     grep -E "ERROR" "$log.screen" "$log" 2>/dev/null | head -3 >&2 || tail -5 "$log.screen" >&2
     exit 1

@@ -98,18 +98,24 @@ inline std::vector<Frame> read(const std::string &path) {
           throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[a] + "' named twice");
     f.source = path + ":" + std::to_string(number);
     f.atoms.reserve(std::min(count, 1000000L));  // a wrong count fails below, not in the allocator
+    // the atom lines are split in place (a wave's line record holds about 400,000 of them: a string
+    // stream per line was most of wave-velocity's time); a token ends at a blank or the line's end
+    const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; };
     for (long i = 0; i < count; ++i) {
-      std::istringstream row(next("an atom line"));
+      const std::string &row = next("an atom line");
       std::vector<double> values(f.columns.size());
-      std::string token;
       std::size_t k = 0;
-      for (; row >> token; ++k) {
+      for (const char *p = row.data(), *row_end = row.data() + row.size();; ++k) {
+        while (p < row_end && blank(*p)) ++p;
+        if (p == row_end) break;
+        const char *token = p;
+        while (p < row_end && !blank(*p)) ++p;
         if (k >= values.size())
           throw FormatError(path + ":" + std::to_string(number) + ": more than the header's " +
                             std::to_string(f.columns.size()) + " values on an atom line");
-        if (!strict::parse_double(token, values[k]))
-          throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[k] + "': '" + strict::printable(token) +
-                            "' is not a finite number below 1e100");
+        if (!strict::parse_double(token, p, values[k]))
+          throw FormatError(path + ":" + std::to_string(number) + ": column '" + f.columns[k] + "': '" +
+                            strict::printable(std::string(token, p)) + "' is not a finite number below 1e100");
       }
       if (k != values.size())
         throw FormatError(path + ":" + std::to_string(number) + ": atom line with " + std::to_string(k) + " of the header's " +

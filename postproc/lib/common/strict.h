@@ -5,6 +5,7 @@
 #define LIGGGHTS_ROUGH_STRICT_H
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +22,21 @@ inline bool parse_double(const std::string &token, double &v) {
   char *end = nullptr;
   v = std::strtod(token.c_str(), &end);
   return end == token.c_str() + token.size() && std::fabs(v) < 1e100;
+}
+
+// The same for the token [begin, end) inside a longer line (the dump reader's atom lines: no string
+// per token); `end` must be a blank or the line's end, which strtod does not read past.
+// std::from_chars (correctly rounded, as strtod, and several times faster) reads what LIGGGHTS
+// writes; strtod decides the rest (a leading '+', hexadecimal), so both accept the same tokens.
+inline bool parse_double(const char *begin, const char *end, double &v) {
+  if (begin == end) return false;
+  const auto [stop, error] = std::from_chars(begin, end, v);
+  if (error != std::errc() || stop != end) {
+    char *strtod_stop = nullptr;
+    v = std::strtod(begin, &strtod_stop);
+    if (strtod_stop != end) return false;
+  }
+  return std::fabs(v) < 1e100;
 }
 
 // An integer spelled by the whole token.
