@@ -10,16 +10,17 @@
 # The lattice does not depend on the seed: the later seeds start with a copy of the first seed's FCC
 # states and waves, which the driver keeps only because their manifests name the same inputs (it
 # remakes any that do not).
-#   bench/paper_fit.sh [--study studies/paper-fit.toml] [--reference "docs/paper/records-v5/results.csv docs/paper/spread/rlp_seed_*_np2/results.csv"]
+#   bench/paper_fit.sh [--study studies/paper-fit.toml] [--reference "docs/paper/records-v5/results.csv docs/paper/spread/rlp*_seed_*_np2/results.csv"]
 #                      [--seeds "15485863 67867967 86028121"] [--np 2] [--out runs/paper-fit]
 #                      [-- STUDY.SH OPTIONS, another candidate's sizes: e.g. --n 3410 --layers-z 100]
 # (docs/paper/fit.md: the candidates measured and why studies/paper-fit.toml has its sizes)
 set -euo pipefail
 source "$(dirname "$0")/../scripts/lib.sh"
 # the paper-scale run, then the further paper-scale realisations of RLP S_q = 0 (the path whose
-# realisations differ by 1 %: docs/paper/fit.md), each with every stress, made by the same code
+# realisations differ by 1 %: docs/paper/fit.md) and of the rough RLP paths (docs/paper/README.md),
+# each with every stress, made by the same code
 study=$ROOT/studies/paper-fit.toml
-reference="$ROOT/docs/paper/records-v5/results.csv $(printf "$ROOT/docs/paper/spread/rlp_seed_%s_np2/results.csv " 86028121 67867967 104395301)"
+reference="$ROOT/docs/paper/records-v5/results.csv $(printf "$ROOT/docs/paper/spread/rlp_seed_%s_np2/results.csv " 86028121 67867967 104395301)$ROOT/docs/paper/spread/rlp_rough_seed_86028121_np2/results.csv"
 seeds="15485863 67867967 86028121"; np=2; out=$ROOT/runs/paper-fit; extra=()
 while [ $# -gt 0 ]; do
   [ "$1" = -- ] && { shift; extra=("$@"); break; }
