@@ -20,7 +20,7 @@ source "$(dirname "$0")/../scripts/lib.sh"
 # realisations differ by 1 %: docs/paper/fit.md) and of the rough RLP paths (docs/paper/README.md),
 # each with every stress, made by the same code
 study=$ROOT/studies/paper-fit.toml
-reference="$ROOT/docs/paper/records-v5/results.csv $(printf "$ROOT/docs/paper/spread/rlp_seed_%s_np2/results.csv " 86028121 67867967 104395301)$ROOT/docs/paper/spread/rlp_rough_seed_86028121_np2/results.csv"
+reference="$ROOT/docs/paper/records-v5/results.csv $(printf "$ROOT/docs/paper/spread/rlp_seed_%s_np2/results.csv " 86028121 67867967 104395301)$(printf "$ROOT/docs/paper/spread/rlp_rough_seed_%s_np2/results.csv " 86028121 67867967)"
 seeds="15485863 67867967 86028121"; np=2; out=$ROOT/runs/paper-fit; extra=()
 while [ $# -gt 0 ]; do
   [ "$1" = -- ] && { shift; extra=("$@"); break; }
