@@ -58,7 +58,8 @@ postprocess() {
 
 # A kept run keeps its simulation (the manifest: the same inputs), not its numbers: the manifest records
 # the inputs, not the postprocessors' rules, so these are drawn again from the records, and a rule
-# changed since (a picking rule, say) reaches a resumed study; its figures are redrawn only if they moved.
+# changed since (a picking rule, say) reaches a resumed study; its figures are redrawn only if they moved,
+# or if they are asked for and a run without figures (--no-figures) left none.
 if [ "$decision" = keep ]; then
   stored=$(mktemp -d); trap 'rm -rf "$stored"' EXIT
   for product in velocity cutoff; do
@@ -66,11 +67,14 @@ if [ "$decision" = keep ]; then
   done
   postprocess --no-plot > /dev/null ||
     die "$out: kept, but its records no longer give V_S (see above); remake it with --replace"
-  if cmp -s "$stored/velocity.csv" "$out.velocity.csv" && cmp -s "$stored/cutoff.csv" "$out.cutoff.csv"; then
-    echo "kept   $out"
-  else
+  if ! cmp -s "$stored/velocity.csv" "$out.velocity.csv" || ! cmp -s "$stored/cutoff.csv" "$out.cutoff.csv"; then
     postprocess > /dev/null
     echo "kept   $out (its simulation; V_S or the cut-off frequency drawn again by the current postprocessors are not the stored ones, which they replace)"
+  elif [ "$figures" = yes ] && [ ! -f "$out.signals.png" ]; then
+    postprocess > /dev/null
+    echo "kept   $out (its simulation; its figures drawn from its records)"
+  else
+    echo "kept   $out"
   fi
   exit 0
 fi

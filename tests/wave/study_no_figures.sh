@@ -2,7 +2,8 @@
 # study_no_figures.sh BUILD WORK: wave.figures = false leaves out each wave's own PNGs and nothing else: a
 # one-wave FCC study writes none of them, its V_S and cut-off are those the postprocessors draw with their
 # figures from the same records, the report still has its own figures and says where the wave's are, and
-# a resumed study keeps the wave without drawing them.
+# a resumed study keeps the wave without drawing them; wave.sh asked for the figures of that kept wave
+# draws them from its records, its numbers unchanged.
 set -euo pipefail
 build=$1; work=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -32,3 +33,10 @@ bash "$root/scripts/study.sh" "$root/studies/paper.toml" --out "$study" "${args[
 grep -q "kept   $wave\$" "$work/resume.txt" || { echo "FAIL: the resumed study did not keep the wave: $(grep -m1 'wave\|kept' "$work/resume.txt")"; exit 1; }
 [ "$(find "$study/waves" -name '*.png' | wc -l)" -eq 0 ] || { echo "FAIL: the resumed study drew the wave's figures"; exit 1; }
 echo "ok: resumed, the wave kept without figures"
+
+cp "$wave.velocity.csv" "$work/velocity.before.csv"
+bash "$root/scripts/wave.sh" --study "$study/study.toml" --state "$study/states/fcc/fcc_Sq0_sigma1e5" --out "$wave" > "$work/figures.txt"
+grep -q "kept   $wave (its simulation; its figures drawn from its records)" "$work/figures.txt" || { echo "FAIL: the kept wave's figures were not drawn: $(cat "$work/figures.txt")"; exit 1; }
+[ -f "$wave.signals.png" ] && [ -f "$wave.spectrum.png" ] || { echo "FAIL: no figures beside the kept wave"; exit 1; }
+cmp "$work/velocity.before.csv" "$wave.velocity.csv" || { echo "FAIL: drawing the figures changed V_S"; exit 1; }
+echo "ok: the figures of a wave kept without them are drawn when asked for, V_S unchanged"

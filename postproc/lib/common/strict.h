@@ -17,15 +17,8 @@ namespace strict {
 
 // A finite double spelled by the whole token, of magnitude below 1e100: no quantity of this workflow's
 // files comes near that in SI units (positions, forces, energies, times), so a larger one is corrupt.
-inline bool parse_double(const std::string &token, double &v) {
-  if (token.empty()) return false;
-  char *end = nullptr;
-  v = std::strtod(token.c_str(), &end);
-  return end == token.c_str() + token.size() && std::fabs(v) < 1e100;
-}
-
-// The same for the token [begin, end) inside a longer line (the dump reader's atom lines: no string
-// per token); `end` must be a blank or the line's end, which strtod does not read past.
+// The token [begin, end), alone or inside a longer line (the dump reader's atom lines: no string per
+// token); `end` must be a blank or the line's end, which strtod does not read past.
 // std::from_chars (correctly rounded, as strtod, and several times faster) reads what LIGGGHTS
 // writes; strtod decides the rest (a leading '+', hexadecimal), so both accept the same tokens.
 inline bool parse_double(const char *begin, const char *end, double &v) {
@@ -37,6 +30,10 @@ inline bool parse_double(const char *begin, const char *end, double &v) {
     if (strtod_stop != end) return false;
   }
   return std::fabs(v) < 1e100;
+}
+
+inline bool parse_double(const std::string &token, double &v) {
+  return parse_double(token.data(), token.data() + token.size(), v);
 }
 
 // An integer spelled by the whole token.
