@@ -14,6 +14,10 @@
 // then the mean over the realisations that answer it, with their sample standard deviation beside it.
 // The first reference (the whole paper-scale run) names the states; the others (realisations of some
 // of its paths, other seeds) join the states they have.
+// Beside each mean its standard error: the trials' sample standard deviation over sqrt(answers),
+// combined in quadrature with the reference mean's (its spread over sqrt(realisations)), the two
+// being independent draws. A mean beyond the limit by less than about two standard errors is not
+// resolved by the seeds run: more seeds, not a bigger sample, decide it.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -113,10 +117,12 @@ int main(int argc, char **argv) {
     FILE *f = std::fopen((out + ".csv").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + out + ".csv");
     std::fprintf(f, "packing,S_q,sigma,method,reference,trials,answers,mean_difference,"
-                    "worst_difference,references,reference_spread\n");
+                    "worst_difference,references,reference_spread,trial_spread,standard_error\n");
     std::map<std::string, Worsts> per_packing;
     Worsts overall;
     int unanswered = 0, unreferenced = 0, averaged = 0;
+    // means beyond the limit, with their standard errors: resolved when the miss exceeds two of them
+    std::vector<std::string> resolved, unresolved;
     for (std::size_t i = 0; i < ref.rows(); ++i) {
       const std::string packing = ref.text(i, "packing");
       const double S_q = ref.number(i, "S_q"), sigma = ref.number(i, "sigma");
@@ -136,7 +142,7 @@ int main(int argc, char **argv) {
                       where.c_str(), r.realisations, v_ref, r.low, r.high, 100 * r.spread);
           ++averaged;
         }
-        double sum = 0;
+        double sum = 0, sum_sq = 0;
         int answers = 0;
         Worst row;
         for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -149,16 +155,40 @@ int main(int argc, char **argv) {
           }
           const double d = v / v_ref - 1;
           sum += d;
+          sum_sq += d * d;
           ++answers;
           row.offer(d, where + " (" + trials[k] + ")");
         }
         const double mean = answers ? sum / answers : NAN;
-        std::fprintf(f, "%s,%s,%s,%s,%.9g,%zu,%d,%s,%s,%d,%s\n", packing.c_str(),
+        // the spread of the trials' differences (NaN below two answers) and the mean's standard
+        // error with the reference's own (a single reference has none that is known)
+        const double trial_spread =
+            answers > 1
+                ? std::sqrt(std::fmax((sum_sq - answers * mean * mean) / (answers - 1), 0.0))
+                : NAN;
+        const double reference_error =
+            r.realisations > 1 ? r.spread / std::sqrt(static_cast<double>(r.realisations)) : 0.0;
+        const double standard_error =
+            answers > 1 ? std::hypot(trial_spread / std::sqrt(static_cast<double>(answers)),
+                                     reference_error)
+                        : NAN;
+        std::fprintf(f, "%s,%s,%s,%s,%.9g,%zu,%d,%s,%s,%d,%s,%s,%s\n", packing.c_str(),
                      ref.text(i, "S_q").c_str(), ref.text(i, "sigma").c_str(), method, v_ref,
                      runs.size(), answers, format::cell(mean).c_str(),
                      format::cell(answers ? row.difference : NAN).c_str(), r.realisations,
-                     format::cell(r.spread).c_str());
+                     format::cell(r.spread).c_str(), format::cell(trial_spread).c_str(),
+                     format::cell(standard_error).c_str());
         if (!answers) continue;
+        if (std::fabs(mean) > limit) {
+          char miss[96];
+          if (std::isnan(standard_error))
+            std::snprintf(miss, sizeof miss, " %+.3f %% (one answer: no standard error)", 100 * mean);
+          else
+            std::snprintf(miss, sizeof miss, " %+.3f %% +- %.3f %%", 100 * mean, 100 * standard_error);
+          const bool is_resolved = !std::isnan(standard_error) &&
+                                   std::fabs(mean) - limit > 2 * standard_error;
+          (is_resolved ? resolved : unresolved).push_back(where + miss);
+        }
         const std::string of_mean = where + " (mean of " + std::to_string(answers) + ")";
         for (Worsts *w : {&per_packing[packing], &overall}) {
           w->mean.offer(mean, of_mean);
@@ -178,6 +208,15 @@ int main(int argc, char **argv) {
       std::printf("fit-compare: %zu reference realisations; %d state-methods referenced to a mean "
                   "of several\n",
                   refs.size(), averaged);
+    const auto list = [](const std::vector<std::string> &v) {
+      std::string t;
+      for (const auto &x : v) t += (t.empty() ? "" : "; ") + x;
+      return t.empty() ? std::string("none") : t;
+    };
+    std::printf("fit-compare: means beyond the %.3g %% limit by more than two standard errors: %s\n",
+                100 * limit, list(resolved).c_str());
+    std::printf("fit-compare: means beyond it by less (not resolved by these trials): %s\n",
+                list(unresolved).c_str());
     std::printf("fit-compare: %zu trials, %d without an answer, %d without a reference value; "
                 "worst mean %+.3f %% (%s): %s the %.3g %% limit; worst trial %+.3f %% (%s): %s "
                 "it; %s.csv\n",

@@ -5,7 +5,9 @@
 # answer are counted, not taken for agreement, a state without a reference value is left out, and
 # both verdicts follow the limit. With several references, a state's reference is the mean of those
 # that answer it (their spread beside it), the first naming the states, and a file given twice is
-# refused.
+# refused. Each mean has its standard error (the trials' spread over sqrt(answers), with the
+# reference mean's in quadrature), and a mean beyond the limit is called resolved only when it misses
+# by more than two of them.
 set -euo pipefail
 build=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -72,4 +74,32 @@ awk -F, 'NR > 1 && $1 == "rdp" && $4 == "V_dl" { d = $8 } END { exit !(d > 0.004
 # one file twice (here as a reference and a trial) is refused, by name
 if "$build/fit-compare" --reference ref.csv refb.csv --trials ./refb.csv --out fit9 > out9.txt 2>&1; then fail "a repeated file was accepted"; fi
 grep -q 'refb.csv is given twice' out9.txt || fail "the repeated file is not named"
+# the standard error of a mean: rdp V_pp of a and b (-1.5 %, +1 %): sample s.d. 1.7678 %, over sqrt(2)
+# 1.25 % (one reference: no error of its own)
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+  $c["packing"] == "rdp" && $c["method"] == "V_pp" { s = $c["trial_spread"]; e = $c["standard_error"]
+    exit !(s > 0.017677 && s < 0.017679 && e > 0.012499 && e < 0.012501) }' fit.csv ||
+  fail "the trial spread and standard error of rdp V_pp are not 1.7678 % and 1.25 %"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+  $c["packing"] == "fcc" && $c["method"] == "V_dl" { exit !($c["trial_spread"] == "" && $c["standard_error"] == "") }' fit.csv ||
+  fail "a mean of one answer has a spread or a standard error"
+# resolved and unresolved misses: rdp V_pp +2.0 % and +2.2 % (mean 2.1 %, standard error 0.1 %: past
+# 1 % by 11 of them), fcc V_pp +0.5 % and +2.5 % (mean 1.5 %, standard error 1 %: by half of one)
+printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,502.5,510,,1e5" "rdp,5e-7,1e5,0,0.57,6,306,290,,2e4" > e.csv
+printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,512.5,510,,1e5" "rdp,5e-7,1e5,0,0.57,6,306.6,290,,2e4" > f.csv
+"$build/fit-compare" --reference ref.csv --trials e.csv f.csv --out fit10 > out10.txt
+grep -q "more than two standard errors: rdp S_q 5e-7 sigma. 1e5 V_pp +2.100 % +- 0.100 %$" out10.txt ||
+  fail "the resolved miss"
+grep -q "not resolved by these trials): fcc S_q 0 sigma. 1e5 V_pp +1.500 % +- 1.000 %$" out10.txt ||
+  fail "the unresolved miss"
+# against the mean of two references (300 and 310 m/s: 2.318 % over sqrt(2) = 1.639 %), +2.0 % and
+# +2.2 % of 305 m/s (311.1 and 311.71): mean +2.1 %, standard error hypot(0.1, 1.639) % = 1.642 %
+printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,500,510,,1e5" "rdp,5e-7,1e5,0,0.57,6,311.1,290,,2e4" > g.csv
+printf '%s\n' "$header" "fcc,0,1e5,200,0.35,12,500,510,,1e5" "rdp,5e-7,1e5,0,0.57,6,311.71,290,,2e4" > h.csv
+"$build/fit-compare" --reference ref.csv refb.csv --trials g.csv h.csv --out fit11 > out11.txt
+grep -q "not resolved by these trials): rdp S_q 5e-7 sigma. 1e5 V_pp +2.100 % +- 1.642 %$" out11.txt ||
+  fail "the reference's own error is not in the standard error"
+grep -q "more than two standard errors: none$" out11.txt || fail "a miss within two standard errors called resolved"
+grep -q "not resolved by these trials): rdp S_q 5e-7 sigma. 1e5 V_pp -3.115 % (one answer: no standard error)$" out7.txt ||
+  fail "a miss of one answer"
 echo "fit-compare: worst case, mean, missing answers and the verdict as constructed"
