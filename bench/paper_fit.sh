@@ -4,7 +4,9 @@
 # under 15 minutes on 2 cores) against the paper-scale run. For each seed the study is run whole into
 # OUT/seed_S (time-stamped in OUT/seed_S.log; rerun to resume), its wall time printed; then fit-compare
 # puts every V_S,P-P and V_S,dL/dt against the reference results.csv: per state the mean and the worst
-# over the seeds, the worst mean and the worst seed per packing and overall against 1 % (OUT/fit.csv).
+# over the seeds, the worst mean and the worst seed per packing and overall against 1 % (OUT/fit.csv),
+# each mean with its standard error (the seeds' spread and the reference realisations'), and which
+# misses of 1 % the seeds run resolve (by more than two standard errors) and which they do not.
 # --reference may list several paper-scale results.csv: the first (the whole run) names the states,
 # and a state that further realisations (other seeds) share is referenced to their mean.
 # The lattice does not depend on the seed: the later seeds start with a copy of the first seed's FCC
