@@ -281,10 +281,13 @@ int get(const std::string &path, const std::string &key) {
   } else if (key == "samples.fcc_layers")
     v = std::to_string(s.fcc_layers[0]) + " " + std::to_string(s.fcc_layers[1]) + " " +
         std::to_string(s.fcc_layers[2]);
-  else if (key == "samples.random_particles")
-    v = std::to_string(s.random_particles);
-  else if (key == "samples.random_aspect")
-    v = short_number(s.random_aspect);
+  else if (key == "samples.random_particles") {  // per random packing studied: "rdp 6096, rlp 8297"
+    for (const auto &p : s.packings)
+      if (p != "fcc") v += (v.empty() ? "" : ", ") + p + " " + std::to_string(s.random_particles.at(p));
+  } else if (key == "samples.random_aspect") {
+    for (const auto &p : s.packings)
+      if (p != "fcc") v += (v.empty() ? "" : ", ") + p + " " + short_number(s.random_aspect.at(p));
+  }
   else if (key == "samples.random_seed")
     v = std::to_string(s.random_seed);
   else if (key == "wave.kind")
@@ -476,8 +479,13 @@ int random_stage(const StateOptions &o) {
     }
   }
   const bool first = o.previous.empty();
-  const long n = o.n != -1 ? o.n : s.random_particles;
-  const double aspect = o.aspect != -1 ? o.aspect : s.random_aspect;
+  if ((o.n == -1 && !s.random_particles.count(o.packing)) ||
+      (o.aspect == -1 && !s.random_aspect.count(o.packing)))
+    throw study::Error(o.study + ": samples.random_particles and samples.random_aspect give no "
+                       "sample for the packing '" + o.packing + "' (add it to their tables, or "
+                       "give --n and --aspect)");
+  const long n = o.n != -1 ? o.n : s.random_particles.at(o.packing);
+  const double aspect = o.aspect != -1 ? o.aspect : s.random_aspect.at(o.packing);
   const long seed = o.seed != -1 ? o.seed : s.random_seed;
   if (n < 10 || n > 100000000)
     throw study::Error("--n must be an integer in [10, 1e8], got " + std::to_string(n));

@@ -57,3 +57,5 @@ add_test(NAME study_file.frictionless_at_least COMMAND ${STUDY_TESTS}/frictionle
 set_tests_properties(study_file.frictionless_at_least PROPERTIES FIXTURES_REQUIRED "rdp_small;frictionless_reached" LABELS "study_file;preparation" TIMEOUT 1200)
 add_test(NAME study_file.reseat_time COMMAND ${STUDY_TESTS}/reseat_time.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/reseat_time ${RDP_DIR}/rdp_sigma1e5)
 set_tests_properties(study_file.reseat_time PROPERTIES FIXTURES_REQUIRED rdp_small LABELS "study_file")
+add_test(NAME study_file.packing_sizes COMMAND ${STUDY_TESTS}/packing_sizes.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/packing_sizes)
+set_tests_properties(study_file.packing_sizes PROPERTIES LABELS "study_file")

@@ -50,8 +50,12 @@ struct Study {
   double mu_preparation = 0.0, mu_wave = 0.0;
   std::vector<std::string> packings;
   std::array<int, 3> fcc_layers{};  // spheres per row in x and y, (001) layers in z
-  long random_particles = 0;
-  double random_aspect = 0.0;
+  // samples.random_particles, samples.random_aspect (cloud length / width): one number for every
+  // random packing, or a table of them ({ rdp = ..., rlp = ... }): each packing's sample as large
+  // as its own V_S needs (studies/paper-fit.toml, docs/paper/fit.md). Keyed by the random packings
+  // of `packings`.
+  std::map<std::string, long> random_particles;
+  std::map<std::string, double> random_aspect;
   long random_seed = 0;
   std::vector<double> stresses;  // stress.mean [Pa], rising: the mean stress p' of each state
   // stress.ratios: sigma_x / sigma_z, sigma_y / sigma_z of every state above a random path's 1 kPa
@@ -216,11 +220,13 @@ class Reader {
   }
   long integer(const std::string &key, long lo, long hi, bool required, long fallback) {
     const toml::node *n = required ? &require(key, "an integer") : find(key);
-    if (!n) return fallback;
-    const auto v = n->value_exact<int64_t>();
-    if (!v) fail(n, key, "must be an integer, got " + type_name(*n));
+    return n ? integer_of(*n, key, lo, hi) : fallback;
+  }
+  long integer_of(const toml::node &n, const std::string &key, long lo, long hi) const {
+    const auto v = n.value_exact<int64_t>();
+    if (!v) fail(&n, key, "must be an integer, got " + type_name(n));
     if (*v < lo || *v > hi)
-      fail(n, key,
+      fail(&n, key,
            std::to_string(*v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
                "]");
     return static_cast<long>(*v);
@@ -486,9 +492,38 @@ inline Study read_study(const std::string &path) {
              "the lattice is square in x and y: the first two entries must be equal");
   }
   if (s.has_random()) {
-    s.random_particles = r.integer("samples.random_particles", 10, 100000000, true, 0);
-    s.random_aspect =
-        r.number("samples.random_aspect", 0.5, 100, "[0.5, 100] (cloud length / width)");
+    // a number for both random packings, or a table naming (at least) each random packing studied
+    const auto per_random_packing = [&](const std::string &key, const char *type,
+                                        const auto &read, auto &out) {
+      const toml::node &n = r.require(key, type);
+      const toml::table *t = n.as_table();
+      if (!t) {
+        out["rdp"] = out["rlp"] = read(n);
+        return;
+      }
+      for (const auto &[name, value] : *t) {
+        const std::string p(name.str());
+        if (p != "rdp" && p != "rlp")
+          r.fail(&value, key, "'" + p + "' is not a random packing (\"rdp\" or \"rlp\")");
+        out[p] = read(value);
+      }
+      for (const auto &p : s.packings)
+        if (p != "fcc" && !out.count(p))
+          r.fail(&n, key, "the table has no entry for the packing '" + p + "'");
+    };
+    per_random_packing(
+        "samples.random_particles", "an integer or a table of them",
+        [&](const toml::node &v) {
+          return r.integer_of(v, "samples.random_particles", 10, 100000000);
+        },
+        s.random_particles);
+    per_random_packing(
+        "samples.random_aspect", "a number or a table of them",
+        [&](const toml::node &v) {
+          return r.in_range(v, "samples.random_aspect", r.as_number(v, "samples.random_aspect"),
+                            0.5, 100, "[0.5, 100] (cloud length / width)");
+        },
+        s.random_aspect);
     s.random_seed = r.integer("samples.random_seed", 10001, 2147483647, false, 15485863);
     const toml::node *seed = r.find("samples.random_seed");
     if (!is_prime(s.random_seed))
