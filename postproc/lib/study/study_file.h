@@ -50,10 +50,10 @@ struct Study {
   double mu_preparation = 0.0, mu_wave = 0.0;
   std::vector<std::string> packings;
   std::array<int, 3> fcc_layers{};  // spheres per row in x and y, (001) layers in z
-  // samples.random_particles, samples.random_aspect (cloud length / width): one number for every
-  // random packing, or a table of them ({ rdp = ..., rlp = ... }): each packing's sample as large
-  // as its own V_S needs (studies/paper-fit.toml, docs/paper/fit.md). Keyed by the random packings
-  // of `packings`.
+  // samples.random_particles, samples.random_aspect (cloud length / width): one number for both
+  // random packings, or a table of them ({ rdp = ..., rlp = ... }) naming each random packing
+  // studied, so that each packing's sample is as large as its own V_S needs (docs/paper/fit.md:
+  // the rough RLP needs a wider sample than RDP). Keyed "rdp", "rlp".
   std::map<std::string, long> random_particles;
   std::map<std::string, double> random_aspect;
   long random_seed = 0;
