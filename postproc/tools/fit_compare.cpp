@@ -18,6 +18,7 @@
 // combined in quadrature with the reference mean's (its spread over sqrt(realisations)), the two
 // being independent draws. A mean beyond the limit by less than about two standard errors is not
 // resolved by the seeds run: more seeds, not a bigger sample, decide it.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -104,6 +105,11 @@ int main(int argc, char **argv) {
       ->required();
   app.add_option("--trials", trials, "results.csv of each trial study")->required();
   app.add_option("--limit", limit, "relative difference allowed")->check(CLI::Range(1e-6, 1.0));
+  std::vector<std::string> packings;
+  app.add_option("--packings", packings,
+                 "compare only these packings' states (a candidate run of some packings only); "
+                 "default: every state of the first reference")
+      ->check(CLI::IsMember({"fcc", "rdp", "rlp"}));
   app.add_option("--out", out, "prefix of the CSV written (OUT.csv)")->required();
   return tool::run(app, argc, argv, [&] {
     std::vector<std::string> all = references;
@@ -123,8 +129,14 @@ int main(int argc, char **argv) {
     int unanswered = 0, unreferenced = 0, averaged = 0;
     // means beyond the limit, with their standard errors: resolved when the miss exceeds two of them
     std::vector<std::string> resolved, unresolved;
+    int other_packings = 0;
     for (std::size_t i = 0; i < ref.rows(); ++i) {
       const std::string packing = ref.text(i, "packing");
+      if (!packings.empty() &&
+          std::find(packings.begin(), packings.end(), packing) == packings.end()) {
+        ++other_packings;
+        continue;
+      }
       const double S_q = ref.number(i, "S_q"), sigma = ref.number(i, "sigma");
       for (const char *method : {"V_pp", "V_dl"}) {
         const Reference r = reference_of(refs, packing, S_q, sigma, method);
@@ -204,6 +216,9 @@ int main(int argc, char **argv) {
     const auto verdict = [&](const Worst &w) {
       return std::fabs(w.difference) <= limit && unanswered == 0 ? "within" : "NOT within";
     };
+    if (other_packings)
+      std::printf("fit-compare: %d states of packings not asked for (--packings) left out\n",
+                  other_packings);
     if (refs.size() > 1)
       std::printf("fit-compare: %zu reference realisations; %d state-methods referenced to a mean "
                   "of several\n",

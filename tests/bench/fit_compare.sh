@@ -7,7 +7,7 @@
 # that answer it (their spread beside it), the first naming the states, and a file given twice is
 # refused. Each mean has its standard error (the trials' spread over sqrt(answers), with the
 # reference mean's in quadrature), and a mean beyond the limit is called resolved only when it misses
-# by more than two of them.
+# by more than two of them. --packings leaves the other packings' states out.
 set -euo pipefail
 build=$1; work=$2
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -102,4 +102,12 @@ grep -q "not resolved by these trials): rdp S_q 5e-7 sigma. 1e5 V_pp +2.100 % +-
 grep -q "more than two standard errors: none$" out11.txt || fail "a miss within two standard errors called resolved"
 grep -q "not resolved by these trials): rdp S_q 5e-7 sigma. 1e5 V_pp -3.115 % (one answer: no standard error)$" out7.txt ||
   fail "a miss of one answer"
+# --packings: only rdp's states are compared, so b's missing fcc answer is not counted; an unknown
+# packing is refused
+"$build/fit-compare" --reference ref.csv --trials a.csv b.csv --packings rdp --out fit12 > out12.txt
+grep -q '1 states of packings not asked for (--packings) left out' out12.txt || fail "the left-out states are not counted"
+grep -q '0 without an answer, 0 without a reference value; worst mean +0.500 % (rdp' out12.txt || fail "--packings rdp"
+! grep -q '^fcc' fit12.csv || fail "fit12.csv holds fcc rows"
+if "$build/fit-compare" --reference ref.csv --trials a.csv --packings hcp --out fit13 > out13.txt 2>&1; then fail "--packings hcp accepted"; fi
+grep -q 'hcp' out13.txt || fail "the unknown packing is not named"
 echo "fit-compare: worst case, mean, missing answers and the verdict as constructed"
