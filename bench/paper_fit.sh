@@ -56,6 +56,7 @@ for seed in $seeds; do
   echo "seed $seed: the whole study in $SECONDS s of wall time (a resumed study: this session's part only)"
   trials+=("$dir/results.csv")
 done
-# only the packings the candidate studies (a candidate of some packings is not held to the others)
-packings=$("$BUILD/study-plan" get "$study" samples.packings)
+# only the packings the candidate studies (a candidate of some packings is not held to the others),
+# as its effective study has them (study.sh's --packings included)
+packings=$("$BUILD/study-plan" get "$first/study.toml" samples.packings)
 "$BUILD/fit-compare" --reference "${references[@]}" --trials "${trials[@]}" --packings $packings --out "$out/fit"

@@ -65,13 +65,16 @@ if [ "$decision" = keep ]; then
   for product in velocity cutoff; do
     [ -f "$out.$product.csv" ] && cp "$out.$product.csv" "$stored/$product.csv"
   done
-  postprocess --no-plot > /dev/null ||
+  # figures asked for and none there (a run made with --no-figures): drawn in the same pass; figures
+  # there: drawn again below only if the numbers moved
+  missing=no; [ "$figures" = yes ] && [ ! -f "$out.signals.png" ] && missing=yes
+  first=(); [ "$figures" = yes ] && [ "$missing" = no ] && first=(--no-plot)
+  postprocess "${first[@]}" > /dev/null ||
     die "$out: kept, but its records no longer give V_S (see above); remake it with --replace"
   if ! cmp -s "$stored/velocity.csv" "$out.velocity.csv" || ! cmp -s "$stored/cutoff.csv" "$out.cutoff.csv"; then
-    postprocess > /dev/null
+    [ ${#first[@]} -eq 0 ] || postprocess > /dev/null
     echo "kept   $out (its simulation; V_S or the cut-off frequency drawn again by the current postprocessors are not the stored ones, which they replace)"
-  elif [ "$figures" = yes ] && [ ! -f "$out.signals.png" ]; then
-    postprocess > /dev/null
+  elif [ "$missing" = yes ]; then
     echo "kept   $out (its simulation; its figures drawn from its records)"
   else
     echo "kept   $out"

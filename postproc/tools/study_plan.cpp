@@ -269,6 +269,13 @@ int get(const std::string &path, const std::string &key) {
     for (double x : v) out += (out.empty() ? "" : " ") + short_number(x);
     return out;
   };
+  // a per-packing value of each random packing studied, "rdp A, rlp B"
+  const auto per_random_packing = [&s](const auto &values, const auto &text) {
+    std::string out;
+    for (const auto &p : s.packings)
+      if (p != "fcc") out += (out.empty() ? "" : ", ") + p + " " + text(values.at(p));
+    return out;
+  };
   std::string v;
   if (key == "particles.roughness")
     v = join(s.roughness);
@@ -281,13 +288,10 @@ int get(const std::string &path, const std::string &key) {
   } else if (key == "samples.fcc_layers")
     v = std::to_string(s.fcc_layers[0]) + " " + std::to_string(s.fcc_layers[1]) + " " +
         std::to_string(s.fcc_layers[2]);
-  else if (key == "samples.random_particles") {  // per random packing studied: "rdp 6096, rlp 8297"
-    for (const auto &p : s.packings)
-      if (p != "fcc") v += (v.empty() ? "" : ", ") + p + " " + std::to_string(s.random_particles.at(p));
-  } else if (key == "samples.random_aspect") {
-    for (const auto &p : s.packings)
-      if (p != "fcc") v += (v.empty() ? "" : ", ") + p + " " + short_number(s.random_aspect.at(p));
-  }
+  else if (key == "samples.random_particles")  // per random packing studied: "rdp 6096, rlp 8297"
+    v = per_random_packing(s.random_particles, [](long n) { return std::to_string(n); });
+  else if (key == "samples.random_aspect")
+    v = per_random_packing(s.random_aspect, short_number);
   else if (key == "samples.random_seed")
     v = std::to_string(s.random_seed);
   else if (key == "wave.kind")
