@@ -255,8 +255,9 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
   return packing;
 }
 
-// Figs. 6 and 7: long tables (packing, S_q, sigma, then the record) so that each panel and curve is
-// a filter on one file.
+// Figs. 6 and 7: long tables (packing, S_q, sigma, then the record), each curve a contiguous range of
+// data rows that gnuplot reads with `every` (a filter on the columns parsed the whole table once per
+// curve: 13 of the report's 19 s on the fit preset's study).
 // Returns whether each figure has a panel.
 std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study::Job> &jobs,
                                   const std::string &dir, bool plots, Inputs &in) {
@@ -268,14 +269,18 @@ std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study
   std::fprintf(c7, "packing,S_q,sigma,cutoff_kHz,gain_at_cutoff\n");
   std::string p6, p7;  // the panels (a packing without any of the curve's records has none)
   int n6 = 0, n7 = 0;
-  // one curve of a long table: its rows of this wave, colour by S_q, dash by stress
+  std::size_t rows6 = 0, rows7 = 0;  // data rows written to fig6.csv, fig7.csv
+  // one curve of a long table: its data rows [first, rows) of this wave, colour by S_q, dash by
+  // stress (a wave without rows draws nothing)
   const auto add_curve = [](std::string &plot_command, const std::string &table,
-                            const study::Job &j, int colour, int dash) {
+                            std::size_t first, std::size_t rows, const study::Job &j, int colour,
+                            int dash) {
+    if (rows == first) return;
     plot_command += std::string(plot_command.empty() ? "plot " : ", ") + plot::quoted(table) +
-                    " using 4:(strcol(1) eq '" + j.packing + "' && strcol(2) eq '" + j.S_q +
-                    "' && strcol(3) eq '" + j.sigma + "' ? $5 : NaN) with lines lw 2 lc " +
-                    std::to_string(colour) + " dt " + std::to_string(dash) + " title '" +
-                    um(j.S_q_m) + " {/Symbol m}m, " + MPa(j.sigma_Pa) + " MPa'";
+                    " every ::" + std::to_string(first) + "::" + std::to_string(rows - 1) +
+                    " using 4:5 with lines lw 2 lc " + std::to_string(colour) + " dt " +
+                    std::to_string(dash) + " title '" + um(j.S_q_m) + " {/Symbol m}m, " +
+                    MPa(j.sigma_Pa) + " MPa'";
   };
   for (const auto &packing : s.packings) {
     std::string c6, cc7;
@@ -286,10 +291,11 @@ std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study
         const study::Job &j = job_at(jobs, packing, q, sigma);
         if (!in.have({j.wave + ".signals.csv"})) continue;
         const csv::Table t(j.wave + ".signals.csv");
-        for (std::size_t r = 0; r < t.rows(); ++r)
+        const std::size_t first = rows6;
+        for (std::size_t r = 0; r < t.rows(); ++r, ++rows6)
           std::fprintf(f6, "%s,%s,%s,%.9g,%.9g\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
                        t.number(r, "t_ms"), t.number(r, "sigma_receiver_Pa"));
-        add_curve(c6, dir + "/fig6.csv", j, colour, dash++);
+        add_curve(c6, dir + "/fig6.csv", first, rows6, j, colour, dash++);
       }
       dash = 1;
       for (double sigma : s7) {
@@ -305,8 +311,9 @@ std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study
         }
         if (!in.have({j.wave + ".spectrum.csv"})) continue;
         const csv::Table t(j.wave + ".spectrum.csv");
+        const std::size_t first = rows7;
         // (no gain where the transmitted spectrum is too small to divide by: NaN breaks the line)
-        for (std::size_t r = 0; r < t.rows(); ++r)
+        for (std::size_t r = 0; r < t.rows(); ++r, ++rows7)
           std::fprintf(f7, "%s,%s,%s,%.9g,%s\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
                        t.number(r, "f_kHz"),
                        t.text(r, "gain").empty()
@@ -316,7 +323,7 @@ std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study
           std::fprintf(c7, "%s,%s,%s,%.9g,%.9g\n", packing.c_str(), j.S_q.c_str(), j.sigma.c_str(),
                        1e-3 * cut.number(0, "cutoff_Hz"),
                        cut.number(0, "threshold") * cut.number(0, "pass_band_gain"));
-        add_curve(cc7, dir + "/fig7.csv", j, colour, dash++);
+        add_curve(cc7, dir + "/fig7.csv", first, rows7, j, colour, dash++);
       }
       ++colour;
     }

@@ -309,8 +309,11 @@ int get(const std::string &path, const std::string &key) {
       v += (v.empty() ? "" : ", ") + p + " " + readable(s.critical_fraction.at(p));
   } else if (key == "wave.frequency")
     v = join(s.frequencies);
-  else if (key == "samples.shared_start")
-    v = s.shared_start ? "true" : "false";
+  else if (key == "samples.shared_start") {  // "true" or "false", or per packing where they differ
+    v = per_random_packing(s.shared_start, [](bool b) { return b ? "true" : "false"; });
+    if (v.find("true") == std::string::npos) v = "false";
+    else if (v.find("false") == std::string::npos) v = "true";
+  }
   else if (key == "wave.figures")
     v = s.figures ? "true" : "false";
   else {  // any other key as the file writes it (numbers in their short form)

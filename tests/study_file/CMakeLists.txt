@@ -59,3 +59,5 @@ add_test(NAME study_file.reseat_time COMMAND ${STUDY_TESTS}/reseat_time.sh ${CMA
 set_tests_properties(study_file.reseat_time PROPERTIES FIXTURES_REQUIRED rdp_small LABELS "study_file")
 add_test(NAME study_file.packing_sizes COMMAND ${STUDY_TESTS}/packing_sizes.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/packing_sizes)
 set_tests_properties(study_file.packing_sizes PROPERTIES LABELS "study_file")
+add_test(NAME study_file.shared_start_per_packing COMMAND ${STUDY_TESTS}/shared_start_per_packing.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/shared_start_per_packing)
+set_tests_properties(study_file.shared_start_per_packing PROPERTIES LABELS "study_file")

@@ -44,7 +44,10 @@ case_of empty_list 's/^roughness = \[0, 1e-6\]/roughness = []/' "key 'particles.
 case_of fraction_too_large 's/^time_step = .*/time_step = "auto"\ncritical_fraction = 1.0/' "${f}fraction_too_large.toml:[0-9]+: key 'wave.critical_fraction': 1 is outside \[0.01, 0.9\]"
 case_of fraction_packing 's/^time_step = .*/time_step = "auto"\ncritical_fraction = { fcc = 0.25, hcp = 0.5 }/' "key 'wave.critical_fraction': 'hcp' is not a packing"
 case_of fraction_word 's/^time_step = .*/time_step = "auto"\ncritical_fraction = "half"/' "key 'wave.critical_fraction': must be a number, got a string"
-case_of shared_start_word 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\nshared_start = "yes"/' "key 'samples.shared_start': must be true or false, got a string"
+case_of shared_start_word 's/^fcc_layers = .*/fcc_layers = [4, 4, 40]\nshared_start = "yes"/' "key 'samples.shared_start': must be true or false \\(or a table of them per random packing\\), got a string"
+case_of shared_start_fcc 's/^packings = .*/packings = ["fcc", "rdp", "rlp"]\nrandom_particles = 500\nrandom_aspect = 10\nshared_start = { fcc = true, rdp = true, rlp = true }/' "${f}shared_start_fcc.toml:[0-9]+: key 'samples.shared_start': 'fcc' is not a random packing"
+case_of shared_start_missing 's/^packings = .*/packings = ["fcc", "rdp", "rlp"]\nrandom_particles = 500\nrandom_aspect = 10\nshared_start = { rdp = true }/' "${f}shared_start_missing.toml:[0-9]+: key 'samples.shared_start': the table has no entry for the packing 'rlp'"
+case_of shared_start_entry 's/^packings = .*/packings = ["fcc", "rdp", "rlp"]\nrandom_particles = 500\nrandom_aspect = 10\nshared_start = { rdp = true, rlp = 1 }/' "${f}shared_start_entry.toml:[0-9]+: key 'samples.shared_start.rlp': must be true or false, got an integer"
 case_of duplicate_roughness 's/^roughness = \[0, 1e-6\]/roughness = [1e-6, 1e-6]/' "key 'particles.roughness': 1e-06 m is listed twice"
 law() { echo "s/^\\[friction\\]/[law]\\n$1\\n\\n[friction]/"; }  # a [law] table before [friction]
 case_of law_model_unknown "$(law 'model = "jkr"')" "${f}law_model_unknown.toml:[0-9]+: key 'law.model': 'jkr' is not one of 'rough', 'rough/cavarretta'"

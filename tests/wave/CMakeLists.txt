@@ -42,6 +42,9 @@ set_tests_properties(wave.fcc_study.report PROPERTIES FIXTURES_REQUIRED fcc_stud
 # The study's records alone (bench/paper_records.sh) give its tables and conclusions (records_report.sh).
 add_test(NAME wave.fcc_study.records COMMAND ${WAVE_TESTS}/records_report.sh ${B} ${STUDY} ${WAVE_WORK}/fcc_records)
 set_tests_properties(wave.fcc_study.records PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
+# each curve of Figs. 6-7 is the rows of the wave its title names (figure_curves.sh)
+add_test(NAME wave.fcc_study.figure_curves COMMAND ${WAVE_TESTS}/figure_curves.sh ${B} ${STUDY} ${WAVE_WORK}/figure_curves)
+set_tests_properties(wave.fcc_study.figure_curves PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
 # A wave without an arrival is collected (empty P-P and cut-off) and named as left out of Fig. 7.
 add_test(NAME wave.fcc_study.no_arrival COMMAND ${WAVE_TESTS}/no_arrival.sh ${B} ${STUDY} ${WAVE_WORK}/no_arrival)
 set_tests_properties(wave.fcc_study.no_arrival PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
@@ -52,7 +55,7 @@ set_tests_properties(wave.study_jobs PROPERTIES LABELS wave TIMEOUT 600)
 add_test(NAME wave.study_no_figures COMMAND ${WAVE_TESTS}/study_no_figures.sh ${B} ${WAVE_WORK}/study_no_figures)
 set_tests_properties(wave.study_no_figures PROPERTIES LABELS wave TIMEOUT 600)
 add_test(NAME wave.fcc_study.resume COMMAND ${WAVE_TESTS}/study_resume.sh ${B} ${STUDY} 9 ${STUDY_ARGS})
-set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;wave.fcc_study.records;wave.fcc_study.no_arrival;${checks}")
+set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;wave.fcc_study.records;wave.fcc_study.figure_curves;wave.fcc_study.no_arrival;${checks}")
 
 # P-wave (not in the paper) with the VTK series: 40 layers, against the chain; the .pvd indexes every
 # snapshot with its wave time.

@@ -52,7 +52,7 @@ inline std::vector<Job> jobs_of(const Study &s, const std::string &out) {
           j.kinds.emplace_back(s.wave_kinds[k], kind_wave(j.wave, s.wave_kinds[k]));
         // The shared start: the 1 kPa start of the first roughness' path (RDP: its frictionless
         // 1 kPa state, RLP: its 1 kPa state), named as scripts/prepare-random.sh names its stages.
-        if (p != "fcc" && s.shared_start && q != s.roughness.front())
+        if (p != "fcc" && s.shares_start(p) && q != s.roughness.front())
           j.start = out + "/states/" + p + "_Sq" + short_number(s.roughness.front()) + "/" + p +
                     "_sigma" + (p == "rdp" ? "1e3_frictionless" : "1e3");
         jobs.push_back(j);

@@ -87,9 +87,15 @@ struct Study {
   // 10 MPa (docs/paper/runs.md, fourteenth session).
   static constexpr double default_reseat_time = 2e-3;
   double reseat_time = default_reseat_time;
-  // samples.shared_start: the random paths of every roughness start from the 1 kPa start of the
-  // first roughness' path (README, "What is shared between roughnesses").
-  bool shared_start = false;
+  // samples.shared_start, per random packing: its paths of every roughness start from the 1 kPa
+  // start of the first roughness' path (README, "Shared start"). One boolean for both random
+  // packings, or a table naming each one studied ({ rdp = true, rlp = false }).
+  std::map<std::string, bool> shared_start{{"rdp", false}, {"rlp", false}};
+  bool shares_start(const std::string &packing) const {
+    const auto it = shared_start.find(packing);
+    return it != shared_start.end() && it->second && has_packing(packing);
+  }
+  bool any_shared_start() const { return shares_start("rdp") || shares_start("rlp"); }
   // samples.preparation_step: the random preparation's time step as a fraction of sqrt(m / k_N) at
   // ten times the stage's contact force (0.15 until issue 13; the servo's relaxation per update keeps
   // its physical length, so its steps scale by 0.15 / fraction).
@@ -635,7 +641,28 @@ inline Study read_study(const std::string &path) {
       for (auto &entry : s.critical_fraction) entry.second = v;
     }
   }
-  s.shared_start = r.boolean("samples.shared_start", false);
+  if (const toml::node *n = r.find("samples.shared_start")) {
+    const std::string key = "samples.shared_start";
+    if (const toml::table *t = n->as_table()) {
+      for (const auto &[name, value] : *t) {
+        const std::string p(name.str());
+        if (p != "rdp" && p != "rlp")
+          r.fail(&value, key, "'" + p + "' is not a random packing (\"rdp\" or \"rlp\")");
+        const auto v = value.value_exact<bool>();
+        if (!v) r.fail(&value, key + "." + p, "must be true or false, got " + r.type_name(value));
+        s.shared_start[p] = *v;
+      }
+      for (const auto &p : s.packings)
+        if (p != "fcc" && !t->contains(p))
+          r.fail(n, key, "the table has no entry for the packing '" + p + "'");
+    } else {
+      const auto v = n->value_exact<bool>();
+      if (!v)
+        r.fail(n, key, "must be true or false (or a table of them per random packing), got " +
+                           r.type_name(*n));
+      s.shared_start["rdp"] = s.shared_start["rlp"] = *v;
+    }
+  }
   // A spread of roughness lives in atom types that only the random preparation assigns: the FCC
   // lattice is built at the overlaps of one law (docs/fcc_prestress.md), and a shared start would
   // hand one roughness' types to another.
@@ -645,7 +672,7 @@ inline Study read_study(const std::string &path) {
       r.fail(cv, "particles.roughness_cv",
              "a spread of roughness needs random packings: the FCC lattice is built at the overlaps "
              "of one law (docs/fcc_prestress.md); remove \"fcc\" from samples.packings");
-    if (s.shared_start)
+    if (s.any_shared_start())
       r.fail(cv, "particles.roughness_cv",
              "a spread of roughness gives each roughness its own atom types; samples.shared_start "
              "must be false");

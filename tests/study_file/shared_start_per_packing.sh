@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# shared_start_per_packing.sh BUILD WORK: samples.shared_start as a table ({ rdp = true, rlp = false })
+# shares the start of the packings it names true and no other: the planner starts RDP's rough paths
+# from RDP S_q = 0's frictionless 1 kPa state and gives every RLP path a cloud of its own; one boolean
+# still shares both (or neither); `study-plan get` prints the table per packing and a single word
+# where the packings agree; the report names what is shared.
+set -euo pipefail
+build=$1; work=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rm -rf "$work"; mkdir -p "$work"
+fail() { echo "FAIL: $1"; exit 1; }
+study() {  # study NAME VALUE: studies/paper.toml with samples.shared_start = VALUE
+  sed "s/^random_seed = .*/&\nshared_start = $2/" "$root/studies/paper.toml" > "$work/$1.toml"
+  "$build/study-plan" check "$work/$1.toml" > /dev/null
+}
+# starts NAME PACKING: the start= of each rough path of PACKING, one line each ("own" for none)
+starts() {
+  "$build/study-plan" jobs "$work/$1.toml" --out "$work/$1" --kind run |
+    grep "step=prepare packing=$2 " | grep -v 'S_q=0 ' |
+    sed -E "s/.*start='([^']*)'.*/\1/; s/^$/own/"
+}
+study mixed '{ rdp = true, rlp = false }'
+study both true
+study neither false
+rdp_start=$work/mixed/states/rdp_Sq0/rdp_sigma1e3_frictionless
+[ "$(starts mixed rdp | sort -u)" = "$rdp_start" ] || fail "RDP's rough paths do not start from $rdp_start: $(starts mixed rdp | tr '\n' ' ')"
+[ "$(starts mixed rlp | wc -l)" -eq 2 ] && [ "$(starts mixed rlp | sort -u)" = own ] || fail "an RLP path has a shared start: $(starts mixed rlp | tr '\n' ' ')"
+echo "mixed: RDP's rough paths start from its smooth path's frictionless state, RLP's paths are their own"
+[ "$(starts both rlp | sort -u)" = "$work/both/states/rlp_Sq0/rlp_sigma1e3" ] || fail "true does not share RLP's start"
+[ "$(starts neither rdp | sort -u)" = own ] || fail "false shares RDP's start"
+echo "one boolean: both packings or neither"
+[ "$("$build/study-plan" get "$work/mixed.toml" samples.shared_start)" = "rdp true, rlp false" ] || fail "get of the table"
+[ "$("$build/study-plan" get "$work/both.toml" samples.shared_start)" = true ] || fail "get of true"
+[ "$("$build/study-plan" get "$work/neither.toml" samples.shared_start)" = false ] || fail "get of false"
+echo "get: per packing where they differ"
