@@ -13,8 +13,8 @@
 # wave.time_step, wave.vtk_interval); --set any key, VALUE written as in the study file
 # (--set 'law.tangential_form="total"'). Without STUDY.toml: studies/paper.toml (paper scale: hours, see README).
 # --jobs J runs up to J preparation paths at once (each with its waves, each LIGGGHTS run on --np
-# ranks: J x NP cores); paths are independent (a shared start joins its packing's paths into one),
-# and each path's states and waves are those it makes alone. Lines are prefixed with their path.
+# ranks: J x NP cores); a path that starts from a shared start waits for that state, and each path's
+# states and waves are those it makes alone. Lines are prefixed with their path.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 study=$ROOT/studies/paper.toml; out=study; np=1; jobs=1; replace=(); overrides=()
@@ -66,22 +66,46 @@ mapfile -t all_jobs < <("$BUILD/study-plan" jobs "$effective" --out "$out" --kin
 if [ "$jobs" -eq 1 ]; then
   for job in "${all_jobs[@]}"; do run_job "$job" || exit 1; done
 else
-  # paths: a preparation line and the waves after it; a path with a shared start (start=...) waits for
-  # the path it starts from, so it joins the path before it (the planner lists a packing's paths together)
+  # paths: a preparation line and the waves after it. A path with a shared start (start=...) waits, in
+  # its lane, until the state it starts from is finished (its manifest), and fails if the path that
+  # makes it ends without it. Order: the paths whose start others share, the paths of their own, the
+  # paths that start from a shared state, the lattice's (the shortest) last: the shared state is made
+  # early, the long paths go first, and the short ones fill the cores at the end.
   start_of() { local step packing S_q folder start; eval "$1"; printf '%s' "$start"; }
+  folder_of() { local step packing S_q folder start; eval "$1"; printf '%s' "$folder"; }
   paths=()
   for job in "${all_jobs[@]}"; do
-    if [[ $job == step=prepare* ]] && [ -z "$(start_of "$job")" ]; then paths+=("$job")
-    else paths[${#paths[@]}-1]+=$'\n'$job
-    fi
+    if [[ $job == step=prepare* ]]; then paths+=("$job"); else paths[${#paths[@]}-1]+=$'\n'$job; fi
   done
-  # the lattice's paths, the shortest, last: they fill the cores while the last random paths finish
-  random=(); lattice=()
-  for p in "${paths[@]}"; do if [[ $p == "step=prepare packing=fcc "* ]]; then lattice+=("$p"); else random+=("$p"); fi; done
-  paths=("${random[@]}" "${lattice[@]}")
+  declare -A shares=()   # folder of a path whose 1 kPa start others start from
+  for p in "${paths[@]}"; do
+    s=$(start_of "$(head -n 1 <<< "$p")"); [ -z "$s" ] || shares[$(dirname "$s")]=1
+  done
+  makers=(); own=(); sharing=(); lattice=()
+  for p in "${paths[@]}"; do
+    first=$(head -n 1 <<< "$p")
+    if [[ $first == "step=prepare packing=fcc "* ]]; then lattice+=("$p")
+    elif [ -n "$(start_of "$first")" ]; then sharing+=("$p")
+    elif [ -n "${shares[$(folder_of "$first")]:-}" ]; then makers+=("$p")
+    else own+=("$p"); fi
+  done
+  paths=("${makers[@]}" "${own[@]}" "${sharing[@]}" "${lattice[@]}")
+  declare -A index_of=()  # a path's folder -> its index in that order
+  for i in "${!paths[@]}"; do index_of[$(folder_of "$(head -n 1 <<< "${paths[$i]}")")]=$i; done
   echo "study: ${#paths[@]} path(s), up to $jobs at once"
   run_path() {
-    local job
+    local job start maker
+    start=$(start_of "$(head -n 1 <<< "$1")")
+    if [ -n "$start" ] && [ ! -f "$start.manifest.toml" ]; then
+      maker=${index_of[$(dirname "$start")]}
+      echo "waiting for the shared start $start"
+      while [ ! -f "$start.manifest.toml" ]; do
+        if [ -f "$status/$maker" ] && [ ! -f "$start.manifest.toml" ]; then
+          echo "study.sh: the path that makes the shared start $start ended without it" >&2; return 1
+        fi
+        sleep 2
+      done
+    fi
     while IFS= read -r job; do run_job "$job" || return 1; done <<< "$1"
   }
   # each path writes its status (0 or 1) to a file: a path killed before it finished leaves none

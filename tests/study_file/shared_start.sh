@@ -4,8 +4,8 @@
 # path's frictionless 1 kPa state (its first manifest names that state's digest), keeps that fabric (e
 # moves by no more than the compression its softer law needs at 1 kPa, below 0.5 %: an overlap of about
 # delta_1 = 1.2 um more per contact, delta/D = 4.6e-4, a volumetric strain of 1.4e-3 and (1 + e)/e times
-# that in e, 0.4 %; measured on 2,000 spheres: -0.1 %), the report says what is shared, and a rerun keeps
-# everything.
+# that in e, 0.4 %; measured on 2,000 spheres: -0.1 %), the report says what is shared, a rerun keeps
+# everything, and with --jobs 2 the rough path waits for the shared state and gives the same results.
 set -euo pipefail
 build=$1; work=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -34,5 +34,15 @@ grep -q "^Shared between roughnesses (samples.shared_start = true)" st/report.md
 [ -f st/waves/rdp_Sq1e-6_sigma1e5.velocity.csv ] && ok "the rough state's wave ran"
 run > second.txt
 ! grep -q "^  \[.*\] rdp sigma'\|^  wave " second.txt && [ "$(grep -c "kept" second.txt)" -ge 6 ] && ok "a rerun keeps every state and wave"
+# two paths at once: the rough path waits in its lane for the shared state, then makes the same states
+bash "$root/scripts/study.sh" shared.toml --out two --packings rdp --S_q '0 1e-6' --sigma 1e5 --n 500 --vtk-dt 0 --jobs 2 > jobs.txt
+grep -q "^\[rdp S_q=1e-6\] waiting for the shared start two/states/rdp_Sq0/rdp_sigma1e3_frictionless" jobs.txt &&
+  cmp -s st/results.csv two/results.csv && ok "with --jobs 2 the rough path waits for the shared state and gives the same results.csv"
+# ... and fails, naming the shared state, when the path that makes it cannot (a user's file in its place)
+mkdir -p bad/states/rdp_Sq0; cp two/study.toml bad/study.toml
+echo "a user's file" > bad/states/rdp_Sq0/rdp_sigma1e3_frictionless.log
+! bash "$root/scripts/study.sh" shared.toml --out bad --packings rdp --S_q '0 1e-6' --sigma 1e5 --n 500 --vtk-dt 0 --jobs 2 > bad.txt 2>&1 &&
+  grep -q "the path that makes the shared start bad/states/rdp_Sq0/rdp_sigma1e3_frictionless ended without it" bad.txt &&
+  [ "$(cat bad/states/rdp_Sq0/rdp_sigma1e3_frictionless.log)" = "a user's file" ] && ok "a shared start that cannot be made fails the paths waiting for it"
 echo "$checks checks passed"
-[ "$checks" -eq 7 ]
+[ "$checks" -eq 9 ]
