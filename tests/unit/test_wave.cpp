@@ -235,6 +235,30 @@ TEST(Picking, WeakFirstLobeOfADispersedArrival) {
   EXPECT_NEAR(v.time, 2e-4 + 1.6e-4 - t_T, 1e-8);
 }
 
+// A receiver that drifts: a same-sign ramp to 1 (kPa) over 0.4 ms with ripples of 3 % every 20 us (a
+// packing still creeping after a short re-seating), then an arrival lobe of 0.6 on top at 0.5 ms. The
+// ramp's ripples pass for the first major peak near 0.32 ms (V 56 % high here); it does not fall back,
+// so there is no answer. A broad lobe (60 us wide, the 10 kHz of the weakest arrivals) falls back
+// within two periods and is picked.
+TEST(Picking, DriftingReceiverIsNoArrival) {
+  const wave::RunInfo r = synthetic_run();
+  const double t_T = 1.25e-5;
+  wave::WallSignals w = synthetic(0, 0, 1e-7, 8e-4);
+  for (std::size_t i = 0; i < w.receiver.t.size(); ++i) {
+    const double t = w.receiver.t[i];
+    w.receiver.y[i] = -1000 * (std::fmin(t / 4e-4, 1.0) + 0.03 * std::sin(2 * M_PI * t / 2e-5) +
+                               0.6 * std::exp(-std::pow((t - 5e-4) / 2e-5, 2)));
+  }
+  wave::Velocity v = wave::peak_to_peak(r, w);
+  EXPECT_FALSE(v.ok) << v.time;
+  EXPECT_NE(v.why.find("drifting receiver"), std::string::npos) << v.why;
+  for (std::size_t i = 0; i < w.receiver.t.size(); ++i)
+    w.receiver.y[i] = -1000 * std::exp(-std::pow((w.receiver.t[i] - 3e-4) / 6e-5, 2));
+  v = wave::peak_to_peak(r, w);
+  ASSERT_TRUE(v.ok) << v.why;
+  EXPECT_NEAR(v.time, 3e-4 - t_T, 1e-7);
+}
+
 TEST(Spectrum, KnownTransforms) {
   // a cosine on a bin: |X_k0| = n/2
   const std::size_t n = 1024, k0 = 37;

@@ -176,6 +176,23 @@ inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
             std::to_string(R.t) + " s): the arrival's first lobe is too weak to be picked";
     return v;
   }
+  // An arrival's lobe passes: the receiver falls back below half of the pick within two pulse
+  // periods. A receiver that drifts (a packing still creeping after a short re-seating: 180 Pa over
+  // the first millisecond on a 7 D rough RLP state re-seated for 1 ms, docs/paper/fit.md) has
+  // ripples on its ramp that pass for a major peak and give V twice too high; its "peak" does not
+  // fall back: no answer then.
+  const double passes_by = R.t + 2.0 / r.f;
+  bool falls_back = false;
+  for (std::size_t i = 0; i < w.receiver.t.size() && !falls_back; ++i)
+    falls_back = w.receiver.t[i] > R.t && w.receiver.t[i] <= passes_by &&
+                 sign * w.receiver.y[i] < 0.5 * std::fabs(R.value);
+  if (!falls_back) {
+    v.why = "receiver: the first major peak (" + std::to_string(R.value) + " Pa at " +
+            std::to_string(R.t) +
+            " s) does not fall back below half within two pulse periods: a drifting receiver, "
+            "not an arrival";
+    return v;
+  }
   v.time = R.t - T.t;
   if (!(v.time > 0)) {
     v.why = "receiver peak before the transmitter peak";
