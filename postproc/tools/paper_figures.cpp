@@ -224,6 +224,7 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
                      const std::string &dir, bool plots, Inputs &in) {
   const std::string packing = figure_5_packing(s);
   std::string panels;
+  std::vector<std::string> drawn;  // the traces in gnuplot's form, removed once drawn
   double t_max = 0;  // one time axis for both panels
   for (double q : figure_5_roughness(s)) {
     const study::Job &j = job_at(jobs, packing, q, s.stresses.front());
@@ -236,11 +237,24 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
       if (velocity.text(r, "method") == "dl-dt" && velocity.text(r, "status") == "ok")
         V = format::cell(velocity.number(r, "V_m_per_s"), "%.1f") + " m/s";
     t_max = std::max(t_max, traces.number(traces.rows() - 1, "t_ms"));
-    const std::size_t columns = traces.columns();
+    // gnuplot reads a wide table once per column (137 passes per panel, 5 s of the report): the
+    // traces go to it one after the other, a blank line between spheres, and are drawn in one pass
+    const std::string data = dir + "/fig5." + std::to_string(drawn.size()) + ".traces.tmp";
+    if (plots) {
+      FILE *f = open_out(data);
+      std::fprintf(f, "t_ms,trace_mm\n");
+      for (std::size_t c = 1; c < traces.columns(); ++c) {
+        for (std::size_t r = 0; r < traces.rows(); ++r)
+          std::fprintf(f, "%.9g,%.9g\n", traces.number(r, "t_ms"),
+                       traces.number(r, traces.name(c)));
+        std::fprintf(f, "\n");
+      }
+      std::fclose(f);
+    }
+    drawn.push_back(data);
     panels += "set title '" + packing + ", S_q = " + um(q) + " {/Symbol m}m, " + MPa(j.sigma_Pa) +
-              " MPa: V_{S,dL/dt} = " + V + "'\nplot for [i=2:" + std::to_string(columns) + "] " +
-              plot::quoted(j.wave + ".line_traces.csv") +
-              " using 1:i with lines lc rgb '#606060' notitle, " +
+              " MPa: V_{S,dL/dt} = " + V + "'\nplot " + plot::quoted(data) +
+              " using 1:2 with lines lc rgb '#606060' notitle, " +
               plot::quoted(j.wave + ".arrivals.csv") +
               " using 3:2 with points pt 7 ps 0.5 lc rgb 'blue' title 'maxima'\n";
   }
@@ -252,6 +266,8 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
               "pulse)'\nset key top left\nset xrange [0:" +
                   rough::Material::number(t_max) + "]\n" + panels + "unset multiplot",
               1400, 700);
+  if (plots)
+    for (const auto &d : drawn) std::remove(d.c_str());
   return packing;
 }
 

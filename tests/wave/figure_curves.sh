@@ -2,8 +2,9 @@
 # figure_curves.sh BUILD STUDY WORK: each curve of Figs. 6 and 7 as paper-figures hands it to gnuplot
 # (every ::FIRST::LAST of its long table) is exactly the rows of the wave its title names: every row
 # of the range has that packing, S_q and sigma', the rows either side belong to other waves, and the
-# figure has one curve per wave of its table. A copy of the study is drawn with a gnuplot that keeps
-# its scripts.
+# figure has one curve per wave of its table. Fig. 5's traces, handed to gnuplot one sphere after
+# the other, are its wave's line traces, and are removed once drawn. A copy of the study is drawn with
+# a gnuplot that keeps its scripts and data.
 set -euo pipefail
 build=$1; study=$2; work=$3
 rm -rf "$work"; mkdir -p "$work/bin" "$work/scripts"
@@ -11,6 +12,7 @@ cp -a "$study" "$work/study"
 cat > "$work/bin/gnuplot" <<WRAP
 #!/usr/bin/env bash
 cp "\$1" "$work/scripts/\$(basename "\$1")"
+cp "\$(dirname "\$1")"/*.traces.tmp "$work/scripts/" 2>/dev/null || true
 exec /usr/bin/gnuplot "\$@"
 WRAP
 chmod +x "$work/bin/gnuplot"
@@ -41,3 +43,27 @@ for fig in fig6 fig7; do
       printf "%s: %d curves, each all the rows of the wave its title names\n", fig, n
     }' "$table"
 done
+# Fig. 5: each panel's data (one block per sphere) is its wave's line_traces.csv, column by column
+packing=$(grep -oE "set title '[a-z]+, S_q" "$work/scripts/fig5.png.gp" | head -1 | sed -E "s/set title '([a-z]+),.*/\1/")
+sigma=$("$build/study-plan" get "$work/study/study.toml" stress.mean | cut -d' ' -f1)
+roughness=$("$build/study-plan" get "$work/study/study.toml" particles.roughness)
+panel=0
+for q in $(echo "$roughness" | tr ' ' '\n' | sort -g | sed -n '1p;$p'); do
+  data=$work/scripts/fig5.$panel.traces.tmp wide=$work/study/waves/${packing}_Sq${q}_sigma${sigma}.line_traces.csv
+  [ -f "$data" ] && [ -f "$wide" ] || { echo "FAIL: fig5 panel $panel: no data ($data) or traces ($wide)"; exit 1; }
+  grep -q "$(basename "$data")" "$work/scripts/fig5.png.gp" || { echo "FAIL: fig5's script does not draw $data"; exit 1; }
+  awk -F, -v wide="$wide" '
+    BEGIN { while ((getline line < wide) > 0) { n = split(line, c, ","); if (rows++ == 0) { cols = n; continue }
+            for (k = 1; k <= n; k++) v[rows - 2, k] = c[k] } rows--; r = 0; block = 0 }
+    NR == 1 { next }
+    $0 == "" { block++; r = 0; next }
+    { if (($1 - v[r, 1]) ^ 2 > 1e-16 * v[r, 1] ^ 2 + 1e-30 || ($2 - v[r, block + 2]) ^ 2 > 1e-16 * v[r, block + 2] ^ 2 + 1e-30) {
+        printf "FAIL: %s block %d row %d: %s, %s against %s, %s\n", FILENAME, block, r, $1, $2, v[r, 1], v[r, block + 2]; bad = 1; exit 1 }
+      r++ }
+    END { if (bad) exit 1
+          if (block != cols - 1) { printf "FAIL: %s has %d traces, the wave %d\n", FILENAME, block, cols - 1; exit 1 }
+          printf "fig5 panel: %d traces of %d samples, the wave'"'"'s own\n", block, rows }' "$data"
+  panel=$((panel + 1))
+done
+if ls "$work/study/"*.traces.tmp > /dev/null 2>&1; then echo "FAIL: fig5's data left in the study folder"; exit 1; fi
+echo "fig5: its data removed once drawn"

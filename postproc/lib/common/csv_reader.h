@@ -53,6 +53,7 @@ class Table {
   std::size_t rows() const { return rows_.size(); }
   const std::string &path() const { return path_; }
   std::size_t columns() const { return header_.size(); }
+  const std::string &name(std::size_t column) const { return header_.at(column); }
   std::size_t column(const std::string &name) const {
     for (std::size_t c = 0; c < header_.size(); ++c)
       if (header_[c] == name) return c;
