@@ -5,7 +5,8 @@
 # moves by no more than the compression its softer law needs at 1 kPa, below 0.5 %: an overlap of about
 # delta_1 = 1.2 um more per contact, delta/D = 4.6e-4, a volumetric strain of 1.4e-3 and (1 + e)/e times
 # that in e, 0.4 %; measured on 2,000 spheres: -0.1 %), the report says what is shared, a rerun keeps
-# everything, and with --jobs 2 the rough path waits for the shared state and gives the same results.
+# everything, with --jobs 2 the rough path waits for the shared state and gives the same results, and
+# the study's records give its tables.
 set -euo pipefail
 build=$1; work=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -44,5 +45,9 @@ echo "a user's file" > bad/states/rdp_Sq0/rdp_sigma1e3_frictionless.log
 ! bash "$root/scripts/study.sh" shared.toml --out bad --packings rdp --S_q '0 1e-6' --sigma 1e5 --n 500 --vtk-dt 0 --jobs 2 > bad.txt 2>&1 &&
   grep -q "the path that makes the shared start bad/states/rdp_Sq0/rdp_sigma1e3_frictionless ended without it" bad.txt &&
   [ "$(cat bad/states/rdp_Sq0/rdp_sigma1e3_frictionless.log)" = "a user's file" ] && ok "a shared start that cannot be made fails the paths waiting for it"
+# the records of a random study (bench/paper_records.sh) give its tables, the 1 kPa starts' rows included
+{ bash "$root/bench/paper_records.sh" --run st --to records && bash "$root/scripts/study-postprocess.sh" records --records; } > records.txt 2>&1 &&
+  grep -q '| rdp | 1e-06 | 1000 |' records/states.md && cmp -s st/states.md records/states.md && cmp -s st/results.csv records/results.csv &&
+  ok "its records give the study's state table (the 1 kPa starts' rows included) and results" || tail -3 records.txt
 echo "$checks checks passed"
-[ "$checks" -eq 9 ]
+[ "$checks" -eq 10 ]
