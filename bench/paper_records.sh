@@ -33,20 +33,18 @@ copy() {   # copy RUN_PREFIX SUFFIX...: RUN_PREFIX.SUFFIX to the same place unde
   mkdir -p "$(dirname "$dest")"
   for suffix in "$@"; do cp "$prefix.$suffix" "$dest.$suffix"; done
 }
+# every finished state, those no wave goes through included (a random path's 1 kPa start, RDP's
+# frictionless one): the state table (Tables 1-2) lists every state of a path
+for manifest in "$run"/states/*/*.manifest.toml; do
+  state=${manifest%.manifest.toml}
+  [ -f "$state.summary.csv" ] || continue
+  copy "$state" summary.csv manifest.toml
+  for s in "${forces_states[@]}"; do [ "$s" = "$state" ] && copy "$state" forces.csv; done
+done
 while IFS= read -r -u 3 job; do
   eval "$job"   # packing, S_q, sigma, state, wave
-  if [ -f "$state.manifest.toml" ]; then
-    copy "$state" summary.csv manifest.toml
-    for s in "${forces_states[@]}"; do [ "$s" = "$state" ] && copy "$state" forces.csv; done
-  fi
   if [ -f "$wave.manifest.toml" ]; then copy "$wave" velocity.csv cutoff.csv manifest.toml wave.txt; fi
 done 3< <("$BUILD/study-plan" jobs "$run/study.toml" --out "$run" --kind wave)
-# the states no wave goes through (a random path's 1 kPa start, RDP's frictionless one): the state
-# table (Tables 1-2) lists every state of a path
-for manifest in "$run"/states/*/*.manifest.toml; do
-  prefix=${manifest%.manifest.toml}
-  [ -f "$prefix.summary.csv" ] && copy "$prefix" summary.csv manifest.toml
-done
 # the wave records the paper's figures use (Figs. 5-7), at plot resolution, so that the figures can
 # be drawn from the records when the run's traces are gone (paper-figures --keep)
 "$BUILD/paper-figures" --study "$run/study.toml" --dir "$run" --keep "$to/waves" | tail -1

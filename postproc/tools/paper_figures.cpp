@@ -241,12 +241,15 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
     // traces go to it one after the other, a blank line between spheres, and are drawn in one pass
     const std::string data = dir + "/fig5." + std::to_string(drawn.size()) + ".traces.tmp";
     if (plots) {
+      std::vector<double> t(traces.rows());
+      for (std::size_t r = 0; r < t.size(); ++r) t[r] = traces.number(r, "t_ms");
+      const std::size_t t_column = traces.column("t_ms");
       FILE *f = open_out(data);
       std::fprintf(f, "t_ms,trace_mm\n");
-      for (std::size_t c = 1; c < traces.columns(); ++c) {
-        for (std::size_t r = 0; r < traces.rows(); ++r)
-          std::fprintf(f, "%.9g,%.9g\n", traces.number(r, "t_ms"),
-                       traces.number(r, traces.name(c)));
+      for (std::size_t c = 0; c < traces.columns(); ++c) {
+        if (c == t_column) continue;
+        for (std::size_t r = 0; r < t.size(); ++r)
+          std::fprintf(f, "%.9g,%.9g\n", t[r], traces.number_at(r, c));
         std::fprintf(f, "\n");
       }
       std::fclose(f);

@@ -310,9 +310,11 @@ int get(const std::string &path, const std::string &key) {
   } else if (key == "wave.frequency")
     v = join(s.frequencies);
   else if (key == "samples.shared_start") {  // "true" or "false", or per packing where they differ
-    v = per_random_packing(s.shared_start, [](bool b) { return b ? "true" : "false"; });
-    if (v.find("true") == std::string::npos) v = "false";
-    else if (v.find("false") == std::string::npos) v = "true";
+    const bool all = (!s.has_packing("rdp") || s.shares_start("rdp")) &&
+                     (!s.has_packing("rlp") || s.shares_start("rlp"));
+    v = !s.any_shared_start() ? "false"
+        : all ? "true"
+              : per_random_packing(s.shared_start, [](bool b) { return b ? "true" : "false"; });
   }
   else if (key == "wave.figures")
     v = s.figures ? "true" : "false";

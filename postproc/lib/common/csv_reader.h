@@ -53,7 +53,6 @@ class Table {
   std::size_t rows() const { return rows_.size(); }
   const std::string &path() const { return path_; }
   std::size_t columns() const { return header_.size(); }
-  const std::string &name(std::size_t column) const { return header_.at(column); }
   std::size_t column(const std::string &name) const {
     for (std::size_t c = 0; c < header_.size(); ++c)
       if (header_[c] == name) return c;
@@ -70,11 +69,19 @@ class Table {
     return text(row, name).empty() ? NAN : number(row, name);
   }
   double number(std::size_t row, const std::string &name) const {
-    const std::string t = text(row, name);
+    return number_at(row, column(name));
+  }
+  // the same by the column's index (a table read column by column without looking names up)
+  double number_at(std::size_t row, std::size_t column) const {
+    if (row >= rows_.size())
+      throw FormatError(path_ + ": no data row " + std::to_string(row + 1) + " (" +
+                        std::to_string(rows_.size()) + " rows)");
+    const std::string &t = rows_[row].at(column);
     double v = 0;
     if (!strict::parse_double(t, v))
-      throw FormatError(path_ + ": row " + std::to_string(row + 1) + ", column '" + name +
-                        "' is not a finite number below 1e100: '" + strict::printable(t) + "'");
+      throw FormatError(path_ + ": row " + std::to_string(row + 1) + ", column '" +
+                        header_.at(column) + "' is not a finite number below 1e100: '" +
+                        strict::printable(t) + "'");
     return v;
   }
 

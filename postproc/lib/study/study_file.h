@@ -497,35 +497,38 @@ inline Study read_study(const std::string &path) {
       r.fail(layers[0], "samples.fcc_layers",
              "the lattice is square in x and y: the first two entries must be equal");
   }
+  // A value for both random packings, or a table naming (at least) each random packing studied;
+  // read(node, packing) reads one value (packing: the table's entry, empty for the single value).
+  // An optional key that is absent leaves `out` as it is.
+  const auto per_random_packing = [&](const std::string &key, const char *type, bool required,
+                                      const auto &read, auto &out) {
+    const toml::node *n = required ? &r.require(key, type) : r.find(key);
+    if (!n) return;
+    const toml::table *t = n->as_table();
+    if (!t) {
+      out["rdp"] = out["rlp"] = read(*n, std::string());
+      return;
+    }
+    for (const auto &[name, value] : *t) {
+      const std::string p(name.str());
+      if (p != "rdp" && p != "rlp")
+        r.fail(&value, key, "'" + p + "' is not a random packing (\"rdp\" or \"rlp\")");
+      out[p] = read(value, p);
+    }
+    for (const auto &p : s.packings)
+      if (p != "fcc" && !t->contains(p))
+        r.fail(n, key, "the table has no entry for the packing '" + p + "'");
+  };
   if (s.has_random()) {
-    // a number for both random packings, or a table naming (at least) each random packing studied
-    const auto per_random_packing = [&](const std::string &key, const char *type,
-                                        const auto &read, auto &out) {
-      const toml::node &n = r.require(key, type);
-      const toml::table *t = n.as_table();
-      if (!t) {
-        out["rdp"] = out["rlp"] = read(n);
-        return;
-      }
-      for (const auto &[name, value] : *t) {
-        const std::string p(name.str());
-        if (p != "rdp" && p != "rlp")
-          r.fail(&value, key, "'" + p + "' is not a random packing (\"rdp\" or \"rlp\")");
-        out[p] = read(value);
-      }
-      for (const auto &p : s.packings)
-        if (p != "fcc" && !out.count(p))
-          r.fail(&n, key, "the table has no entry for the packing '" + p + "'");
-    };
     per_random_packing(
-        "samples.random_particles", "an integer or a table of them",
-        [&](const toml::node &v) {
+        "samples.random_particles", "an integer or a table of them", true,
+        [&](const toml::node &v, const std::string &) {
           return r.integer_of(v, "samples.random_particles", 10, 100000000);
         },
         s.random_particles);
     per_random_packing(
-        "samples.random_aspect", "a number or a table of them",
-        [&](const toml::node &v) {
+        "samples.random_aspect", "a number or a table of them", true,
+        [&](const toml::node &v, const std::string &) {
           return r.in_range(v, "samples.random_aspect", r.as_number(v, "samples.random_aspect"),
                             0.5, 100, "[0.5, 100] (cloud length / width)");
         },
@@ -641,28 +644,18 @@ inline Study read_study(const std::string &path) {
       for (auto &entry : s.critical_fraction) entry.second = v;
     }
   }
-  if (const toml::node *n = r.find("samples.shared_start")) {
-    const std::string key = "samples.shared_start";
-    if (const toml::table *t = n->as_table()) {
-      for (const auto &[name, value] : *t) {
-        const std::string p(name.str());
-        if (p != "rdp" && p != "rlp")
-          r.fail(&value, key, "'" + p + "' is not a random packing (\"rdp\" or \"rlp\")");
-        const auto v = value.value_exact<bool>();
-        if (!v) r.fail(&value, key + "." + p, "must be true or false, got " + r.type_name(value));
-        s.shared_start[p] = *v;
-      }
-      for (const auto &p : s.packings)
-        if (p != "fcc" && !t->contains(p))
-          r.fail(n, key, "the table has no entry for the packing '" + p + "'");
-    } else {
-      const auto v = n->value_exact<bool>();
-      if (!v)
-        r.fail(n, key, "must be true or false (or a table of them per random packing), got " +
-                           r.type_name(*n));
-      s.shared_start["rdp"] = s.shared_start["rlp"] = *v;
-    }
-  }
+  per_random_packing(
+      "samples.shared_start", "true or false, or a table of them", false,
+      [&](const toml::node &v, const std::string &p) {
+        const auto b = v.value_exact<bool>();
+        if (!b)
+          r.fail(&v, p.empty() ? "samples.shared_start" : "samples.shared_start." + p,
+                 "must be true or false" +
+                     std::string(p.empty() ? " (or a table of them per random packing)" : "") +
+                     ", got " + r.type_name(v));
+        return *b;
+      },
+      s.shared_start);
   // A spread of roughness lives in atom types that only the random preparation assigns: the FCC
   // lattice is built at the overlaps of one law (docs/fcc_prestress.md), and a shared start would
   // hand one roughness' types to another.

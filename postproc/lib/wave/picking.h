@@ -183,9 +183,9 @@ inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
   // fall back: no answer then.
   const double passes_by = R.t + 2.0 / r.f;
   bool falls_back = false;
-  for (std::size_t i = 0; i < w.receiver.t.size() && !falls_back; ++i)
-    falls_back = w.receiver.t[i] > R.t && w.receiver.t[i] <= passes_by &&
-                 sign * w.receiver.y[i] < 0.5 * std::fabs(R.value);
+  for (std::size_t i = 0; i < w.receiver.t.size() && w.receiver.t[i] <= passes_by && !falls_back;
+       ++i)
+    falls_back = w.receiver.t[i] > R.t && sign * w.receiver.y[i] < 0.5 * std::fabs(R.value);
   if (!falls_back) {
     v.why = "receiver: the first major peak (" + std::to_string(R.value) + " Pa at " +
             std::to_string(R.t) +
