@@ -5,7 +5,8 @@
 # differ only in samples.random_particles, samples.random_aspect (per packing: 6 D RDP, 7 D RLP),
 # samples.fcc_layers (100 layers against 200, the same cross-section), samples.shared_start (true),
 # samples.frictionless_end ("at_least"), wave.vtk_interval (0) and wave.figures (false). How close its V_S come to the paper-scale run is
-# a benchmark (bench/paper_fit.sh, docs/paper/fit.md), not this test.
+# a benchmark (bench/paper_fit.sh, docs/paper/fit.md), not this test. The values are read back with
+# `study-plan get`, as the planner reads them, not matched in the TOML writer's float rendering.
 set -euo pipefail
 build=$1; work=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -18,14 +19,16 @@ cat "$work/differences.txt"
 changed=$(grep -E '^[<>]' "$work/differences.txt" | sed -E 's/^[<>] *([a-z_]+) *=.*/\1/' | sort -u | tr '\n' ' ')
 [ "$changed" = "fcc_layers figures frictionless_end random_aspect random_particles shared_start vtk_interval " ] ||
   { echo "FAIL: paper-fit.toml changes '$changed', not only the samples' sizes, the shared start, the frictionless stage's end, the snapshots and the wave figures"; exit 1; }
-grep -Eq '^> random_particles = \{ *rdp = 6096, *rlp = 8297 *\}$' "$work/differences.txt" ||
-  { echo "FAIL: not the measured sizes (RDP 6,096 and RLP 8,297 spheres)"; exit 1; }
-grep -Eq '^> random_aspect = \{ *rdp = 23\.83330*[0-9]*, *rlp = 20\.4285[0-9]* *\}$' "$work/differences.txt" ||
-  { echo "FAIL: not the measured aspect ratios (143 / 6 and 143 / 7)"; exit 1; }
-grep -Eq "^> frictionless_end = ['\"]at_least['\"]$" "$work/differences.txt" ||
-  { echo "FAIL: the preset's RDP frictionless stage does not end at_least"; exit 1; }
-grep -Eq '^> fcc_layers = \[ *4, *4, *100 *\]$' "$work/differences.txt" || { echo "FAIL: not the measured lattice (4 x 4 x 100)"; exit 1; }
-grep -Eq '^> shared_start = true$' "$work/differences.txt" || { echo "FAIL: the preset's random paths do not share their start"; exit 1; }
-grep -Eq '^> vtk_interval = 0(\.0)?$' "$work/differences.txt" || { echo "FAIL: the preset writes VTK snapshots"; exit 1; }
-grep -Eq '^> figures = false$' "$work/differences.txt" || { echo "FAIL: the preset draws each wave's figures"; exit 1; }
+# the values, as the planner reads them from the effective study
+value() { "$build/study-plan" get "$work/fit/study.toml" "$1"; }
+expect() {  # KEY VALUE WHAT
+  [ "$(value "$1")" = "$2" ] || { echo "FAIL: $3 ($1 is '$(value "$1")', not '$2')"; exit 1; }
+}
+expect samples.random_particles "rdp 6096, rlp 8297" "not the measured sizes (RDP 6,096 and RLP 8,297 spheres)"
+expect samples.random_aspect "rdp 2.38333e1, rlp 2.04286e1" "not the measured aspect ratios (143 / 6 and 143 / 7)"
+expect samples.frictionless_end at_least "the preset's RDP frictionless stage does not end at_least"
+expect samples.fcc_layers "4 4 100" "not the measured lattice (4 x 4 x 100)"
+expect samples.shared_start true "the preset's random paths do not share their start"
+expect wave.vtk_interval 0 "the preset writes VTK snapshots"
+expect wave.figures false "the preset draws each wave's figures"
 echo "paper-fit.toml: the paper's study with random samples of 6,096 (RDP) and 8,297 (RLP) spheres and a 4 x 4 x 100 lattice, a shared start, RDP's frictionless stage ended at_least, no VTK snapshots, no wave figures"
