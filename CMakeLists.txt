@@ -54,7 +54,7 @@ target_compile_definitions(liggghts_rough_lib INTERFACE
 foreach(tool rough-law compare-dumps packing-state wave-spectrum lattice-chain wave-plan
              force-distribution g0-table wave-signal-difference wave-energy study-plan velocity-compare state-table
              paper-figures study-conclusions run-times realisation-spread results-compare wave-phase wave-sweep
-             roughness-types grading-curve fit-compare)
+             roughness-types grading-curve fit-compare bench-figures)
   string(REPLACE "-" "_" source ${tool})
   add_executable(${tool} postproc/tools/${source}.cpp)
   target_link_libraries(${tool} PRIVATE liggghts_rough_lib)

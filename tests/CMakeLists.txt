@@ -166,3 +166,5 @@ add_subdirectory(fuzz)
 # The benchmarks' comparison tools on made-up results whose differences are known by construction.
 add_test(NAME bench_tools.fit_compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/fit_compare.sh ${CMAKE_BINARY_DIR} ${WORK}/bench_tools.fit_compare)
 set_tests_properties(bench_tools.fit_compare PROPERTIES LABELS unit)
+add_test(NAME bench_tools.bench_figures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_figures.sh ${CMAKE_BINARY_DIR} ${WORK}/bench_tools.bench_figures)
+set_tests_properties(bench_tools.bench_figures PROPERTIES LABELS unit)

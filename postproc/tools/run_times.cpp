@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "common/strict.h"
+#include "common/liggghts_log.h"
 #include "common/tool.h"
 #include "study/jobs.h"
 #include "study/study_file.h"
@@ -42,41 +42,28 @@ double clock_of(const std::string &text) {
   return static_cast<double>(std::mktime(&tm));
 }
 
-double number_after(const std::string &line, const std::string &key, const std::string &path) {
-  const std::size_t at = line.find(key);
-  std::istringstream in(line.substr(at + key.size()));
-  std::string token;
-  in >> token;
-  double v = 0;
-  if (!strict::parse_double(token, v))
-    throw std::runtime_error(path + ": '" + strict::printable(token) + "' after '" + key +
-                             "' is not a number");
-  return v;
-}
-
 void read_log(Part &p) {
   std::ifstream in(p.log);
   if (!in) return;
   p.found = true;
   double first = -1, last = -1;
+  long number = 0;
   for (std::string line; std::getline(in, line);) {
+    ++number;
     if (line.rfind("Setting up run at ", 0) == 0 && first < 0) first = clock_of(line.substr(18));
-    if (line.rfind("Loop time of ", 0) == 0) {
-      p.loop_s += number_after(line, "Loop time of ", p.log);
-      p.procs = static_cast<int>(number_after(line, " on ", p.log));
-      p.steps += number_after(line, " for ", p.log);
-      p.atoms = number_after(line, " with ", p.log);
+    if (liggghts_log::is_loop_line(line)) {
+      const liggghts_log::Loop l =
+          liggghts_log::parse_loop(line, p.log + ":" + std::to_string(number));
+      p.loop_s += l.seconds;
+      p.procs = l.procs;
+      p.steps += l.steps;
+      p.atoms = l.atoms;
       ++p.runs;
-      const std::size_t at = line.find("finish time ");
-      if (at != std::string::npos) last = clock_of(line.substr(at + 12));
+      if (!l.finish.empty()) last = clock_of(l.finish);
     }
-    for (const char *key : {"Pair", "Neigh", "Comm", "Outpt", "Other"})
-      if (line.rfind(key, 0) == 0 && line.find("time (%) =") != std::string::npos) {
-        const std::size_t open = line.rfind('(');
-        double v = 0;
-        if (strict::parse_double(line.substr(open + 1, line.size() - open - 2), v))
-          p.split[key] = v;
-      }
+    std::string key;
+    double seconds = 0, percent = 0;
+    if (liggghts_log::parse_split(line, key, seconds, percent)) p.split[key] = percent;
   }
   if (first >= 0 && last >= first) p.span_s = last - first;
 }
