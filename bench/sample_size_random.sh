@@ -25,8 +25,8 @@ mkdir -p "$out"
 echo "L_over_D,W_over_D,seed,n,e,C_N_no_rattlers,V_pp,V_dl,V_xcorr" > "$out/runs.csv"
 for size in $sizes; do
   L=${size%x*}; W=${size#*x}
-  n=$(awk -v l="$L" -v w="$W" 'BEGIN { printf "%d", 0.62 * w * w * l / (3.141592653589793 / 6) + 0.5 }')
-  aspect=$(awk -v l="$L" -v w="$W" 'BEGIN { printf "%.6g", l / w }')
+  n=$("$BUILD/bench-figures" random-sample --length "$L" --width "$W" --print n)
+  aspect=$("$BUILD/bench-figures" random-sample --length "$L" --width "$W" --print aspect)
   for seed in $seeds; do
     dir="$out/L${L}_W${W}_s$seed"
     echo "== $size D: $n spheres, aspect $aspect, seed $seed"
@@ -41,25 +41,6 @@ for size in $sizes; do
   done
 done
 # per size: mean, standard error of the mean (sd / sqrt(k)); difference from the reference size with
-# the standard errors combined in quadrature
-awk -F, 'NR == 1 { next }
-  { key = $1 "x" $2; if (!(key in k)) order[++m] = key; k[key]++; n[key] = $4
-    for (j = 7; j <= 8; j++) if ($j != "") { s[key, j] += $j; q[key, j] += $j * $j; c[key, j]++ } }
-  END {
-    print "L_over_D,W_over_D,n,realizations,V_pp,se_pp,V_dl,se_dl,diff_pp_percent,se_diff_pp,diff_dl_percent,se_diff_dl"
-    for (i = 1; i <= m; i++) { key = order[i]
-      for (j = 7; j <= 8; j++) { mu[key, j] = c[key, j] ? s[key, j] / c[key, j] : ""
-        var = c[key, j] > 1 ? (q[key, j] - c[key, j] * mu[key, j]^2) / (c[key, j] - 1) : 0
-        se[key, j] = c[key, j] ? sqrt(var > 0 ? var : 0) / sqrt(c[key, j]) : "" } }
-    ref = order[1]
-    for (i = 1; i <= m; i++) { key = order[i]; split(key, lw, "x")
-      line = lw[1] "," lw[2] "," n[key] "," k[key]
-      for (j = 7; j <= 8; j++) line = line "," (mu[key, j] == "" ? "" : sprintf("%.2f,%.2f", mu[key, j], se[key, j]))
-      for (j = 7; j <= 8; j++) {
-        if (mu[key, j] == "" || mu[ref, j] == "") { line = line ",,"; continue }
-        if (key == ref) { line = line ",0,"; continue }  # the reference itself
-        d = 100 * (mu[key, j] / mu[ref, j] - 1)
-        e = 100 * sqrt((se[key, j] / mu[ref, j])^2 + (mu[key, j] * se[ref, j] / mu[ref, j]^2)^2)
-        line = line "," sprintf("%.2f,%.2f", d, e) }
-      print line } }' "$out/runs.csv" > "$out/sizes.csv"
+# the standard errors combined in quadrature (bench-figures size-summary)
+"$BUILD/bench-figures" size-summary --runs "$out/runs.csv" --out "$out/sizes.csv"
 column -t -s, "$out/sizes.csv"

@@ -11,7 +11,8 @@
 # excursion oscillates at twice the pulse frequency (period 2.5e-5 s at 20 kHz), so records every 1e-5 s
 # caught its peaks only by chance (40-layer FCC: 0.98e-3 of the wave's energy at dt = 7e-7 s and 0.97e-3
 # at 1e-6 s, against 1.1e-3 and 2.0e-3 from (omega dt)^2 / 8); hence records every 2e-6 s.
-# Writes OUT/sweep.csv and OUT/sweep.png (error against wall time).
+# Writes OUT/sweep.csv and OUT/sweep.png (error against wall time); the figures of each step are
+# bench-figures sweep-row's, from the run's log, clock and records.
 #   bench/timestep_sweep.sh --state PREFIX --packing fcc|random --S_q M --sigma PA --out DIR
 #                           [--steps "1e-9 2e-9 ... 2e-6"] [--label TEXT] [--energy-dt 2e-6]
 #   bench/timestep_sweep.sh --out DIR --report-only [--label TEXT]   (table and chart again from DIR/sweep.raw)
@@ -32,52 +33,37 @@ done
 if [ "$report_only" = 1 ]; then
   [ -n "$out" ] && [ -f "$out/sweep.raw" ] && [ -f "$out/critical.csv" ] || die "--report-only needs --out DIR with sweep.raw and critical.csv"
   label=${label:-$(basename "$out")}
-  dt_crit=$(awk -F, 'NR == 2 { print $6 }' "$out/critical.csv")
 else
 for v in state packing S_q sigma out; do [ -n "${!v}" ] || die "--$v is required"; done
 label=${label:-$(basename "$state")}
 mkdir -p "$out"
 "$BUILD/critical-timestep" --state "$state" --S_q "$S_q" --csv "$out/critical.csv" | sed 's/^/  /'
-dt_crit=$(awk -F, 'NR == 2 { print $6 }' "$out/critical.csv")
-spheres=$(awk 'NR == 4 { print $1 }' "$state.atoms.dump")
 echo "dt,dt_over_critical,wall_s,particle_steps,V_pp,V_dl,ke_max_J,status,loop_s,signal_rms_percent,signal_max_percent,energy_balance_percent" > "$out/sweep.raw"
 finest=""
 for dt in $steps; do
   run="$out/dt$dt"; rm -f "$run".*
-  t0=$(date +%s.%N); status=ok
+  start=$(date +%s.%N); status=ok
   bash "$ROOT/scripts/wave.sh" --state "$state" --packing "$packing" --S_q "$S_q" --sigma "$sigma" --dt "$dt" --vtk-dt 0 \
     --out "$run" > "$run.txt" 2>&1 || status=$([ $? -eq 3 ] && echo unstable || echo failed)
-  t1=$(date +%s.%N)
-  steps_run=$(grep -h "pulse (" "$run.log" | grep "steps of" | head -1 | awk '{ for (i = 1; i <= NF; i++) if ($i == "x") print $(i-1) * $(i+1) }')
-  ke=$(awk '$1 ~ /^[0-9]+$/ && NF == 9 { if ($7 > m) m = $7 } END { print m + 0 }' "$run.log")
-  loop=$(awk '/^Loop time of/ { s += $4 } END { printf "%.2f", s }' "$run.log")
-  limit=$(awk '/above the limit/ { for (i = 1; i <= NF; i++) if ($i == "limit") print $(i+1) }' "$run.txt" | head -1)
+  printf 'start %s\nend %s\n' "$start" "$(date +%s.%N)" > "$run.clock"
   # the received signal against the finest step's (wave-signal-difference: RMS and largest difference
-  # relative to the reference peak, in per cent)
+  # relative to the reference peak)
   finest=${finest:-$run}
-  signal=""
-  if [ "$status" = ok ]; then
-    signal=$("$BUILD/wave-signal-difference" --reference "$finest" --run "$run" 2>/dev/null | tail -1 | awk '{ printf "%.4g,%.4g", 100 * $1, 100 * $2 }' || true)
-  fi
+  [ "$status" = ok ] && "$BUILD/wave-signal-difference" --reference "$finest" --run "$run" > "$run.signal.txt" 2>&1 || true
   # energy drift: the same step again with the energy record (its dumps are large: only the balance is kept)
-  energy=""
-  if awk -v e="$energy_dt" 'BEGIN { exit !(e > 0) }'; then
+  if [ "$energy_dt" != 0 ]; then
     bash "$ROOT/scripts/wave.sh" --state "$state" --packing "$packing" --S_q "$S_q" --sigma "$sigma" --dt "$dt" --vtk-dt 0 \
       --energy-dt "$energy_dt" --out "$run.energy_run" > "$run.energy_run.txt" 2>&1 || true
-    energy=$(tail -1 "$run.energy_run.energy.txt" 2>/dev/null | awk 'NF == 2 { printf "%.6g", 100 * $1 }' || true)
     rm -f "$run".energy_run.energy_*.dump
   fi
-  echo "$dt,$(awk -v a="$dt" -v b="$dt_crit" 'BEGIN { printf "%.4g", a / b }'),$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }'),$(awk -v s="${steps_run:-0}" -v n="$spheres" 'BEGIN { printf "%.4g", s * n }'),$(velocity_of "$run" p-p 2>/dev/null),$(velocity_of "$run" dl-dt 2>/dev/null),$ke,$status,$loop,${signal:-,},$energy" >> "$out/sweep.raw"
+  "$BUILD/bench-figures" sweep-row --run "$run" --dt "$dt" --critical "$out/critical.csv" --status "$status" \
+    --signal "$run.signal.txt" --energy "$run.energy_run.energy.txt" >> "$out/sweep.raw"
   tail -1 "$out/sweep.raw" | sed 's/^/  /'
 done
 fi
-# errors against the finest step (first row); the energy drift beyond the finest step's balance, which in
-# a random packing holds the friction of the few contacts that slide (docs/energy_balance.md)
-awk -F, 'NR == 1 { print $0 ",err_pp_percent,err_dl_percent,energy_drift_vs_finest_percent"; next }
-         NR == 2 { pp = $5; dl = $6; eb = $12 }
-         { e1 = ($5 != "" && pp != "") ? 100 * ($5 / pp - 1) : ""; e2 = ($6 != "" && dl != "") ? 100 * ($6 / dl - 1) : ""
-           e3 = ($12 != "" && eb != "") ? sprintf("%.4g", $12 - eb) : ""
-           print $0 "," e1 "," e2 "," e3 }' "$out/sweep.raw" > "$out/sweep.csv"
+dt_crit=$(csv_value "$out/critical.csv" dt_critical)
+# errors against the finest step (first row); the energy drift beyond the finest step's balance
+"$BUILD/bench-figures" sweep-table --raw "$out/sweep.raw" --out "$out/sweep.csv"
 cat > "$out/sweep.gp" <<GP
 set terminal pngcairo size 900,650 enhanced font 'sans,11'
 set output '$out/sweep.png'

@@ -7,6 +7,11 @@
 //   fine-run      the end time of a run of N steps of the paper's step (bench/fcc_study_cost.sh)
 //   fcc-cost      the paper-scale FCC study at the default step against the paper's 1e-9 s
 //   path-cost     one random preparation path, stage by stage (bench/preparation_cost.sh)
+//   sweep-row     one time step of bench/timestep_sweep.sh: its row of OUT/sweep.raw
+//   sweep-table   OUT/sweep.raw with each row's differences from the finest step's (the first row)
+//   length-table  bench/sample_length.sh's V_S per lattice length against the paper's 200 layers
+//   random-sample the spheres and aspect ratio of a random sample L x W (bench/sample_size_random.sh)
+//   size-summary  its realisations per size: mean V_S, standard error, difference from the first size
 // A clock file is the `key value` text the scripts write around a run: `start S` and `end S`, in
 // seconds since the epoch (date +%s.%N).
 #include <algorithm>
@@ -15,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,6 +31,7 @@
 #include "common/sample_stats.h"
 #include "common/strict.h"
 #include "common/tool.h"
+#include "packing/random_sample.h"
 #include "wave/velocity_record.h"
 
 namespace fs = std::filesystem;
@@ -213,6 +220,188 @@ int path_cost(const std::vector<std::string> &logs, double spheres, const std::s
   return 0;
 }
 
+// sweep-row: the figures of one wave run of the time-step sweep, from its files: PREFIX.clock (wall),
+// PREFIX.log (loop time; particle-steps = steps x atoms over every run, the re-seating included; the
+// largest kinetic energy from the thermo column named KinEng), PREFIX.velocity.csv (V_S where the
+// run answered), and the text the scripts kept of wave-signal-difference and wave-energy (read by
+// their wording: "receiver stress: RMS difference X %, largest Y %", "balance (...): largest Z %").
+double percent_in(const std::string &path, const std::string &line_start, const std::string &key) {
+  std::ifstream in(path);
+  if (!in) return NAN;  // the step had none (unstable, or no energy run)
+  long number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (line.rfind(line_start, 0) == 0)
+      return liggghts_log::number_after(line, key, path + ":" + std::to_string(number));
+  }
+  return NAN;
+}
+
+std::string velocity_cell(const std::string &prefix, const std::string &method) {
+  if (!fs::exists(prefix + ".velocity.csv")) return "";
+  const csv::Table t(prefix + ".velocity.csv");
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (t.text(r, "method") == method) return t.text(r, "status") == "ok" ? t.text(r, "V_m_per_s") : "";
+  return "";
+}
+
+int sweep_row(const std::string &run, const std::string &dt_text, const std::string &critical, const std::string &status,
+              const std::string &signal, const std::string &energy) {
+  double dt = 0;
+  if (!strict::parse_double(dt_text, dt) || !(dt > 0))
+    throw tool::UsageError("--dt: '" + strict::printable(dt_text) + "' is not a positive time step");
+  const double dt_critical = csv::Table(critical).number(0, "dt_critical");
+  const double wall = wall_seconds(run + ".clock");
+  std::ifstream in(run + ".log");
+  if (!in) throw std::runtime_error(run + ".log: cannot read the wave's LIGGGHTS log");
+  double particle_steps = 0, loop = 0, ke_max = 0;
+  int ke_column = -1;
+  std::size_t thermo_words = 0;
+  long number = 0, step = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string t; words >> t;) w.push_back(t);
+    if (liggghts_log::is_loop_line(line)) {
+      const auto l = liggghts_log::parse_loop(line, run + ".log:" + std::to_string(number));
+      particle_steps += l.steps * l.atoms, loop += l.seconds;
+      ke_column = -1;  // a thermo block ends with its run
+    } else if (!w.empty() && w[0] == "Step") {
+      const auto it = std::find(w.begin(), w.end(), "KinEng");
+      ke_column = it == w.end() ? -1 : static_cast<int>(it - w.begin());
+      thermo_words = w.size();
+    } else if (ke_column >= 0 && w.size() == thermo_words && strict::parse_long(w[0], step)) {  // a thermo row
+      double v = 0;
+      if (strict::parse_double(w[ke_column], v)) ke_max = std::max(ke_max, v);
+    }
+  }
+  std::printf("%s,%s,%.2f,%s,%s,%s,%.6g,%s,%.2f,%s,%s,%s\n", dt_text.c_str(), wave::cell(dt / dt_critical, "%.4g").c_str(),
+              wall, wave::cell(particle_steps, "%.4g").c_str(), velocity_cell(run, "p-p").c_str(),
+              velocity_cell(run, "dl-dt").c_str(), ke_max, status.c_str(), loop,
+              wave::cell(percent_in(signal, "receiver stress:", "RMS difference "), "%.4g").c_str(),
+              wave::cell(percent_in(signal, "receiver stress:", "largest "), "%.4g").c_str(),
+              wave::cell(percent_in(energy, "balance (", "largest "), "%.6g").c_str());
+  return 0;
+}
+
+// sweep-table: the raw table with err_pp_percent and err_dl_percent (V_S against the first row's, in
+// per cent) and energy_drift_vs_finest_percent (the energy balance beyond the first row's: in a
+// random packing the finest step's balance holds the friction of the few contacts that slide,
+// docs/energy_balance.md), empty where either has no value.
+int sweep_table(const std::string &raw, const std::string &out) {
+  const csv::Table t(raw);
+  std::ofstream o(out);
+  std::ifstream header(raw);
+  std::string first;
+  std::getline(header, first);
+  o << first << ",err_pp_percent,err_dl_percent,energy_drift_vs_finest_percent\n";
+  const double pp0 = t.number_or_nan(0, "V_pp"), dl0 = t.number_or_nan(0, "V_dl"),
+               eb0 = t.number_or_nan(0, "energy_balance_percent");
+  std::ifstream rows(raw);
+  std::string line;
+  std::getline(rows, line);
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    do std::getline(rows, line); while (line.empty());
+    const double pp = t.number_or_nan(r, "V_pp"), dl = t.number_or_nan(r, "V_dl"),
+                 eb = t.number_or_nan(r, "energy_balance_percent");
+    o << line << "," << wave::cell(100 * (pp / pp0 - 1)) << "," << wave::cell(100 * (dl / dl0 - 1)) << ","
+      << wave::cell(eb - eb0, "%.4g") << "\n";
+  }
+  if (!o) throw std::runtime_error("cannot write " + out);
+  return 0;
+}
+
+// length-table: rows S_q,sigma,layers,V_pp,V_dl (the lattice chain's V_S); for every (S_q, sigma)
+// each length against that pair's row at the reference length, in per cent (empty without answer).
+int length_table(const std::string &raw, const std::string &out, double reference_layers) {
+  const csv::Table t(raw);
+  std::ofstream o(out);
+  o << "S_q,sigma,layers,V_pp,V_dl,err_pp_percent,err_dl_percent\n";
+  const auto reference_row = [&](std::size_t r) {
+    for (std::size_t i = 0; i < t.rows(); ++i)
+      if (t.text(i, "S_q") == t.text(r, "S_q") && t.text(i, "sigma") == t.text(r, "sigma") &&
+          t.number(i, "layers") == reference_layers)
+        return i;
+    throw std::runtime_error(raw + ": no row of " + wave::cell(reference_layers) + " layers for S_q " +
+                             t.text(r, "S_q") + ", sigma " + t.text(r, "sigma"));
+  };
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (t.number(r, "layers") == reference_layers) continue;
+    const std::size_t ref = reference_row(r);
+    o << t.text(r, "S_q") << "," << t.text(r, "sigma") << "," << t.text(r, "layers") << "," << t.text(r, "V_pp")
+      << "," << t.text(r, "V_dl") << ","
+      << wave::cell(100 * (t.number_or_nan(r, "V_pp") / t.number_or_nan(ref, "V_pp") - 1), "%.3f") << ","
+      << wave::cell(100 * (t.number_or_nan(r, "V_dl") / t.number_or_nan(ref, "V_dl") - 1), "%.3f") << "\n";
+  }
+  if (!o) throw std::runtime_error("cannot write " + out);
+  return 0;
+}
+
+// size-summary: OUT/runs.csv (a row per realisation: L_over_D, W_over_D, n, V_pp, V_dl) -> per size,
+// in the order first met: the mean of each V_S, its standard error sd / sqrt(k) (0 for one
+// realisation), and the difference from the first size in per cent, standard errors in quadrature.
+int size_summary(const std::string &runs, const std::string &out) {
+  const csv::Table t(runs);
+  struct Size {
+    std::string L, W, n;
+    int realisations = 0;
+    std::map<std::string, std::vector<double>> v;
+  };
+  std::vector<Size> sizes;
+  const std::vector<std::string> methods{"V_pp", "V_dl"};
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string L = t.text(r, "L_over_D"), W = t.text(r, "W_over_D");
+    auto it = std::find_if(sizes.begin(), sizes.end(), [&](const Size &z) { return z.L == L && z.W == W; });
+    if (it == sizes.end()) it = sizes.insert(sizes.end(), Size{L, W, t.text(r, "n"), 0, {}});
+    ++it->realisations;
+    for (const auto &m : methods) {
+      const double v = t.number_or_nan(r, m);
+      if (std::isfinite(v)) it->v[m].push_back(v);
+    }
+  }
+  const auto mean_se = [](const std::vector<double> &v, double &mean, double &se) {
+    if (v.empty()) return false;
+    mean = 0;
+    for (double x : v) mean += x;
+    mean /= v.size();
+    double ss = 0;
+    for (double x : v) ss += (x - mean) * (x - mean);
+    se = v.size() > 1 ? std::sqrt(ss / (v.size() - 1)) / std::sqrt(static_cast<double>(v.size())) : 0;
+    return true;
+  };
+  std::ofstream o(out);
+  o << "L_over_D,W_over_D,n,realizations,V_pp,se_pp,V_dl,se_dl,diff_pp_percent,se_diff_pp,diff_dl_percent,"
+       "se_diff_dl\n";
+  for (const Size &z : sizes) {
+    o << z.L << "," << z.W << "," << z.n << "," << z.realisations;
+    for (const auto &m : methods) {
+      double mu = 0, se = 0;
+      const auto it = z.v.find(m);
+      if (it != z.v.end() && mean_se(it->second, mu, se))
+        o << "," << wave::cell(mu, "%.2f") << "," << wave::cell(se, "%.2f");
+      else
+        o << ",,";
+    }
+    for (const auto &m : methods) {
+      double mu = 0, se = 0, mu0 = 0, se0 = 0;
+      const Size &first = sizes.front();
+      const auto it = z.v.find(m), it0 = first.v.find(m);
+      if (it == z.v.end() || it0 == first.v.end() || !mean_se(it->second, mu, se) ||
+          !mean_se(it0->second, mu0, se0))
+        o << ",,";
+      else if (&z == &first)
+        o << ",0,";  // the reference itself
+      else
+        o << "," << wave::cell(100 * (mu / mu0 - 1), "%.2f") << ","
+          << wave::cell(100 * std::hypot(se / mu0, mu * se0 / (mu0 * mu0)), "%.2f");
+    }
+    o << "\n";
+  }
+  if (!o) throw std::runtime_error("cannot write " + out);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -220,7 +409,7 @@ int main(int argc, char **argv) {
                "the logs, clocks and records their runs left"};
   app.name("bench-figures");
   app.require_subcommand(1);
-  std::string log, dir, state, prepare_txt, clock;
+  std::string log, dir, state, prepare_txt, clock, out_csv;
   int repeats = 3;
   long measure = 20000;
   double fine_dt = 1e-9, spheres = 0;
@@ -245,7 +434,43 @@ int main(int argc, char **argv) {
   pc->add_option("--spheres", spheres, "spheres of the path")->required()->check(CLI::Range(1.0, 1e9));
   pc->add_option("--prepare-txt", prepare_txt, "prepare-random.sh's output (its 'stage took' lines)");
   pc->add_option("--clock", clock, "this invocation's clock file");
+  std::string run, critical, status = "ok", signal, energy, raw;
+  std::string dt;
+  CLI::App *sr = app.add_subcommand("sweep-row", "one time step's row of the time-step sweep");
+  sr->add_option("--run", run, "prefix of the wave run (.clock, .log, .velocity.csv)")->required();
+  sr->add_option("--dt", dt, "its time step [s], as the sweep names it")->required();
+  sr->add_option("--critical", critical, "critical-timestep's CSV of the state")->required();
+  sr->add_option("--status", status, "ok, unstable or failed")->check(CLI::IsMember({"ok", "unstable", "failed"}));
+  sr->add_option("--signal", signal, "wave-signal-difference's output against the finest step");
+  sr->add_option("--energy", energy, "wave-energy's output of the energy run");
+  CLI::App *st = app.add_subcommand("sweep-table", "the sweep with its differences from the finest step");
+  st->add_option("--raw", raw, "OUT/sweep.raw")->required();
+  st->add_option("--out", out_csv, "the table to write (OUT/sweep.csv)")->required();
+  double reference_layers = 200, length = 0, width = 0;
+  std::string print = "n";
+  CLI::App *lt = app.add_subcommand("length-table", "the lattice chain's V_S per length against the reference length");
+  lt->add_option("--raw", raw, "rows S_q,sigma,layers,V_pp,V_dl")->required();
+  lt->add_option("--out", out_csv, "the table to write")->required();
+  lt->add_option("--reference-layers", reference_layers, "the reference length (the paper's 200 layers)");
+  CLI::App *rs = app.add_subcommand("random-sample", "spheres (n) or aspect ratio of a random sample L x W x W (in D)");
+  rs->add_option("--length", length, "L / D")->required()->check(CLI::Range(1.0, 1e5));
+  rs->add_option("--width", width, "W / D (periodic)")->required()->check(CLI::Range(1.0, 1e5));
+  rs->add_option("--print", print, "n or aspect")->check(CLI::IsMember({"n", "aspect"}));
+  CLI::App *ss = app.add_subcommand("size-summary", "per sample size: mean V_S, standard error, difference from the first size");
+  ss->add_option("--runs", raw, "OUT/runs.csv (a row per realisation)")->required();
+  ss->add_option("--out", out_csv, "OUT/sizes.csv")->required();
   return tool::run(app, argc, argv, [&] {
+    if (lt->parsed()) return length_table(raw, out_csv, reference_layers);
+    if (rs->parsed()) {
+      if (print == "n")
+        std::printf("%ld\n", packing::spheres_of(length, width));
+      else
+        std::printf("%.6g\n", length / width);
+      return 0;
+    }
+    if (ss->parsed()) return size_summary(raw, out_csv);
+    if (sr->parsed()) return sweep_row(run, dt, critical, status, signal, energy);
+    if (st->parsed()) return sweep_table(raw, out_csv);
     if (cc->parsed()) return contact_cost(log);
     if (sc->parsed()) return scaling(dir, repeats, state);
     if (fr->parsed()) {

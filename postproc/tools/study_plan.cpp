@@ -19,6 +19,7 @@
 #include "common/keyvalue.h"
 #include "material.h"
 #include "packing/fcc_prestress.h"
+#include "packing/random_sample.h"
 #include "rough_law.h"
 #include "study/jobs.h"
 #include "study/manifest.h"
@@ -534,13 +535,13 @@ int random_stage(const StateOptions &o) {
   if (end_on_reaching) sample.insert("frictionless_end", s.frictionless_end);
   const rough::Stages st = m.stages_pair();
   // Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample.
-  // Length at aspect ratio a and solid fraction 0.62: L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the
+  // Length at aspect ratio a and solid fraction 0.62 (packing/random_sample.h): L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the
   // step below (dt = 0.15 sqrt(m / k_N(10 N))) and V_S about 0.5 D sqrt(k_N(N) / m) (measured on
   // the random packings) a transit takes (2 / 0.15) 10^(1/6) L/D = 19.6 L/D steps for Hertzian
   // contacts; 23.5 L/D, at least 1,300 steps. (The rounding of each number as the shell driver
   // used to write it.)
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4g", std::cbrt(aspect * aspect * n * M_PI / 6 / 0.62));
+  std::snprintf(buffer, sizeof buffer, "%.4g", packing::sample_length_of(n, aspect));
   const double L_over_D = std::strtod(buffer, nullptr);
   // (at another step fraction f the same relaxation time takes 0.15 / f times the steps)
   const double per_step = study::Study::default_preparation_step / step_fraction;

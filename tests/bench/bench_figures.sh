@@ -80,4 +80,43 @@ grep -q '^wall time of the stages run here (scripts included): 12 s = 0.00 h ove
 grep -q '^wall 15 s this invocation$' path.txt || fail "the invocation's wall time"
 echo "servo update x1: sigma_xx 0" > stage2.log
 "$here/expect_error.sh" "stage2.log:1: 'x1' is not a servo update number" "$build/bench-figures" path-cost --logs stage2.log --spheres 10
+# sweep-row: two runs in the log (100 + 50 steps of 50 atoms: 7,500 particle-steps, 2 + 1 s of loops),
+# the largest KinEng of the thermo rows 5e-9 J (a printed line between them is not a row), 1e-6 s
+# against a critical 2e-6 s, P-P answered and dL/dt not, the signal's and the energy's figures as
+# the tools word them
+{ echo "Step Time KinEng CPU"; echo "0 0 1e-9 0"; echo "print 1 9e-3 2"; echo "10 1e-6 3e-9 0"; loop 2 1 100 50
+  echo "wave: x-pulse 55 steps"; echo "    Step Time KinEng CPU"; echo "100 2e-6 5e-9 0"; loop 1 1 50 50; } > dt1e-6.log
+printf 'start 1\nend 3\n' > dt1e-6.clock
+printf '%s\n' method,V_m_per_s,time_s,distance_m,status,detail "p-p,300,1e-3,0.3,ok,x" "dl-dt,,,,no answer,R^2 low" > dt1e-6.velocity.csv
+printf '%s\n' state,dt_critical s,2e-6 > critical.csv
+echo "receiver stress: RMS difference 0.2731 %, largest 1.234 % of the reference peak (10 records to t = 1 s)" > signal.txt
+echo "balance (kinetic + elastic - work): largest 0.0335 % of W_in (t = 1 s), at the end 0.01 %" > energy.txt
+row=$("$build/bench-figures" sweep-row --run dt1e-6 --dt 1e-6 --critical critical.csv --signal signal.txt --energy energy.txt)
+echo "$row"
+[ "$row" = "1e-6,0.5,2.00,7500,300,,5e-09,ok,3.00,0.2731,1.234,0.0335" ] || fail "the sweep row"
+row=$("$build/bench-figures" sweep-row --run dt1e-6 --dt 1e-6 --critical critical.csv --status unstable --signal none.txt --energy none.txt)
+[ "$row" = "1e-6,0.5,2.00,7500,300,,5e-09,unstable,3.00,,," ] || fail "a row without signal or energy: $row"
+"$here/expect_error.sh" "--dt: '1e-6s' is not a positive time step" "$build/bench-figures" sweep-row --run dt1e-6 --dt 1e-6s --critical critical.csv
+# sweep-table: differences from the first row, empty where a value is missing
+printf '%s\n' dt,V_pp,V_dl,energy_balance_percent 1e-9,300,290,2.8 1e-6,303,,2.9 > sweep.raw
+"$build/bench-figures" sweep-table --raw sweep.raw --out sweep.csv; cat sweep.csv
+[ "$(sed -n 2p sweep.csv)" = "1e-9,300,290,2.8,0,0,0" ] && [ "$(sed -n 3p sweep.csv)" = "1e-6,303,,2.9,1,,0.1" ] || fail "the sweep table's differences"
+# length-table: each length against the 200-layer row of its S_q and sigma; no answer stays empty
+printf '%s\n' S_q,sigma,layers,V_pp,V_dl 0,1e5,200,500,400 0,1e5,40,490,404 0,1e6,200,800,800 0,1e6,40,,808 > length.raw
+"$build/bench-figures" length-table --raw length.raw --out length.csv; cat length.csv
+[ "$(sed -n 2p length.csv)" = "0,1e5,40,490,404,-2.000,1.000" ] && [ "$(sed -n 3p length.csv)" = "0,1e6,40,,808,,1.000" ] ||
+  fail "the length table"
+printf '%s\n' S_q,sigma,layers,V_pp,V_dl 0,1e5,40,490,404 > noref.raw
+"$here/expect_error.sh" "noref.raw: no row of 200 layers for S_q 0, sigma 1e5" "$build/bench-figures" length-table --raw noref.raw --out x.csv
+# random-sample: 0.62 W^2 L / (pi / 6): the preset's 143 x 6 D RDP (6,096) and 143 x 7 D RLP (8,297)
+[ "$("$build/bench-figures" random-sample --length 143 --width 6)" = 6096 ] &&
+  [ "$("$build/bench-figures" random-sample --length 143 --width 7)" = 8297 ] &&
+  [ "$("$build/bench-figures" random-sample --length 143 --width 7 --print aspect)" = 20.4286 ] || fail "a random sample's size"
+# size-summary: size 40x6 V_pp 300 and 306 (mean 303, sd 4.243, se 3), dL/dt one answer 290 (se 0);
+# size 20x6 V_pp 297.5 (one realisation): -1.82 % of 303 with se 100 * 297.5 * 3 / 303^2 = 0.97 %
+printf '%s\n' L_over_D,W_over_D,seed,n,e,C_N_no_rattlers,V_pp,V_dl,V_xcorr 40,6,1,1705,0.57,6,300,290, 40,6,2,1705,0.57,6,306,, \
+  20,6,1,853,0.58,6,297.5,, > runs.csv
+"$build/bench-figures" size-summary --runs runs.csv --out sizes.csv; cat sizes.csv
+[ "$(sed -n 2p sizes.csv)" = "40,6,1705,2,303.00,3.00,290.00,0.00,0,,0," ] && [ "$(sed -n 3p sizes.csv)" = "20,6,853,1,297.50,0.00,,,-1.82,0.97,," ] ||
+  fail "the size summary"
 echo "bench-figures: every figure as constructed"
