@@ -128,10 +128,10 @@ std::vector<std::string> wave_prefixes(const std::string &waves) {
   return prefixes;
 }
 
-// fcc-cost: OUT/study (the default-step study, its wall time in OUT/study.clock), OUT/rate.log (MEASURE
-// steps of the smoothest 0.1 MPa state at the fine step): the steps every wave would need at the fine
+// fcc-cost: OUT/study (the default-step study, its wall time in OUT/study.clock), OUT/rate.log (a short
+// run of the smooth 0.1 MPa wave at the fine step): the steps every wave would need at the fine
 // step (OUT/extrapolation.csv), their loop time at the measured rate, and the ratios.
-int fcc_cost(const std::string &out, long measure, double fine_dt) {
+int fcc_cost(const std::string &out, double fine_dt) {
   const double default_s = wall_seconds(out + "/study.clock");
   const auto prefixes = wave_prefixes(out + "/study/waves");
   std::ofstream csv(out + "/extrapolation.csv");
@@ -146,14 +146,18 @@ int fcc_cost(const std::string &out, long measure, double fine_dt) {
     loop_default += liggghts_log::total_loop_seconds(w + ".log");
   }
   if (!csv) throw std::runtime_error("cannot write " + out + "/extrapolation.csv");
-  const double rate_loop = liggghts_log::total_loop_seconds(out + "/rate.log");
-  if (!(rate_loop > 0)) throw std::runtime_error(out + "/rate.log: no loop time (the rate run did not run?)");
-  const double rate = static_cast<double>(measure) / rate_loop, fine_s = fine_steps / rate;
+  // the rate from the rate run's own loops (the deck runs whole stability-check chunks, so its steps
+  // may exceed the MEASURE asked for)
+  double rate_loop = 0, rate_steps = 0;
+  for (const auto &l : liggghts_log::loops_of(out + "/rate.log")) rate_loop += l.seconds, rate_steps += l.steps;
+  if (!(rate_loop > 0 && rate_steps > 0))
+    throw std::runtime_error(out + "/rate.log: no loop time (the rate run did not run?)");
+  const double rate = rate_steps / rate_loop, fine_s = fine_steps / rate;
   std::printf("paper-scale FCC study, %zu waves: default step %.1f s wall (LIGGGHTS loops %.1f s, "
               "preparation and postprocessing included)\n",
               prefixes.size(), default_s, loop_default);
-  std::printf("at %g s: %.1f steps/s measured over %ld steps -> %.0f s of LIGGGHTS loops extrapolated\n",
-              fine_dt, rate, measure, fine_s);
+  std::printf("at %g s: %.1f steps/s measured over %.0f steps -> %.0f s of LIGGGHTS loops extrapolated\n",
+              fine_dt, rate, rate_steps, fine_s);
   std::printf("ratio %g s / default: %.0f x (wall of the whole default study), %.0f x (loops only)\n",
               fine_dt, fine_s / default_s, fine_s / loop_default);
   return 0;
@@ -428,7 +432,7 @@ int main(int argc, char **argv) {
   add_fine(fr);
   CLI::App *fc = app.add_subcommand("fcc-cost", "the FCC study at the default step against the fine step, extrapolated");
   fc->add_option("--dir", dir, "the benchmark's folder (study/, study.clock, rate.log)")->required();
-  add_fine(fc);
+  fc->add_option("--fine-dt", fine_dt, "the fine time step [s] (the paper's: 1e-9 s)")->check(CLI::Range(1e-15, 1e-3));
   CLI::App *pc = app.add_subcommand("path-cost", "one random preparation path, stage by stage");
   pc->add_option("--logs", logs, "the stages' LIGGGHTS logs, in the order to list them")->required();
   pc->add_option("--spheres", spheres, "spheres of the path")->required()->check(CLI::Range(1.0, 1e9));
@@ -477,7 +481,7 @@ int main(int argc, char **argv) {
       std::printf("%.9g\n", static_cast<double>(measure) * fine_dt);
       return 0;
     }
-    if (fc->parsed()) return fcc_cost(dir, measure, fine_dt);
+    if (fc->parsed()) return fcc_cost(dir, fine_dt);
     return path_cost(logs, spheres, prepare_txt, clock);
   });
 }

@@ -61,7 +61,7 @@ for w in "a 4e-7 1.5" "b 5e-7 2.5"; do set -- $w
 done
 loop 4 1 20000 3200 > fcc/rate.log
 printf 'start 100\nend 140\n' > fcc/study.clock
-"$build/bench-figures" fcc-cost --dir fcc --measure 20000 > fcc.txt; cat fcc.txt
+"$build/bench-figures" fcc-cost --dir fcc > fcc.txt; cat fcc.txt
 grep -q '^paper-scale FCC study, 2 waves: default step 40.0 s wall (LIGGGHTS loops 4.0 s' fcc.txt || fail "the default study's figures"
 grep -q '^at 1e-09 s: 5000.0 steps/s measured over 20000 steps -> 400 s of LIGGGHTS loops extrapolated$' fcc.txt || fail "the rate or the extrapolation"
 grep -q '^ratio 1e-09 s / default: 10 x (wall of the whole default study), 100 x (loops only)$' fcc.txt || fail "the ratios"
