@@ -241,12 +241,10 @@ double percent_in(const std::string &path, const std::string &line_start, const 
   return NAN;
 }
 
+// a failed run has no velocity record: its cells stay empty
 std::string velocity_cell(const std::string &prefix, const std::string &method) {
   if (!fs::exists(prefix + ".velocity.csv")) return "";
-  const csv::Table t(prefix + ".velocity.csv");
-  for (std::size_t r = 0; r < t.rows(); ++r)
-    if (t.text(r, "method") == method) return t.text(r, "status") == "ok" ? t.text(r, "V_m_per_s") : "";
-  return "";
+  return wave::velocity_text_of(csv::Table(prefix + ".velocity.csv"), method);
 }
 
 int sweep_row(const std::string &run, const std::string &dt_text, const std::string &critical, const std::string &status,
@@ -296,21 +294,19 @@ int sweep_row(const std::string &run, const std::string &dt_text, const std::str
 int sweep_table(const std::string &raw, const std::string &out) {
   const csv::Table t(raw);
   std::ofstream o(out);
-  std::ifstream header(raw);
-  std::string first;
-  std::getline(header, first);
-  o << first << ",err_pp_percent,err_dl_percent,energy_drift_vs_finest_percent\n";
+  const auto joined = [](const std::vector<std::string> &cells) {
+    std::string line;
+    for (std::size_t c = 0; c < cells.size(); ++c) line += (c ? "," : "") + cells[c];
+    return line;
+  };
+  o << joined(t.header()) << ",err_pp_percent,err_dl_percent,energy_drift_vs_finest_percent\n";
   const double pp0 = t.number_or_nan(0, "V_pp"), dl0 = t.number_or_nan(0, "V_dl"),
                eb0 = t.number_or_nan(0, "energy_balance_percent");
-  std::ifstream rows(raw);
-  std::string line;
-  std::getline(rows, line);
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    do std::getline(rows, line); while (line.empty());
     const double pp = t.number_or_nan(r, "V_pp"), dl = t.number_or_nan(r, "V_dl"),
                  eb = t.number_or_nan(r, "energy_balance_percent");
-    o << line << "," << wave::cell(100 * (pp / pp0 - 1)) << "," << wave::cell(100 * (dl / dl0 - 1)) << ","
-      << wave::cell(eb - eb0, "%.4g") << "\n";
+    o << joined(t.cells(r)) << "," << wave::cell(100 * (pp / pp0 - 1)) << "," << wave::cell(100 * (dl / dl0 - 1))
+      << "," << wave::cell(eb - eb0, "%.4g") << "\n";
   }
   if (!o) throw std::runtime_error("cannot write " + out);
   return 0;
@@ -364,41 +360,45 @@ int size_summary(const std::string &runs, const std::string &out) {
       if (std::isfinite(v)) it->v[m].push_back(v);
     }
   }
-  const auto mean_se = [](const std::vector<double> &v, double &mean, double &se) {
-    if (v.empty()) return false;
-    mean = 0;
-    for (double x : v) mean += x;
-    mean /= v.size();
-    double ss = 0;
-    for (double x : v) ss += (x - mean) * (x - mean);
-    se = v.size() > 1 ? std::sqrt(ss / (v.size() - 1)) / std::sqrt(static_cast<double>(v.size())) : 0;
-    return true;
+  // each size's mean and standard error per method, once (absent without an answer)
+  struct Stat {
+    double mean = 0, se = 0;
   };
+  std::vector<std::map<std::string, Stat>> stats(sizes.size());
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+    for (const auto &[m, v] : sizes[i].v) {
+      Stat st;
+      for (double x : v) st.mean += x;
+      st.mean /= v.size();
+      double ss = 0;
+      for (double x : v) ss += (x - st.mean) * (x - st.mean);
+      st.se = v.size() > 1 ? std::sqrt(ss / (v.size() - 1)) / std::sqrt(static_cast<double>(v.size())) : 0;
+      stats[i][m] = st;
+    }
   std::ofstream o(out);
   o << "L_over_D,W_over_D,n,realizations,V_pp,se_pp,V_dl,se_dl,diff_pp_percent,se_diff_pp,diff_dl_percent,"
        "se_diff_dl\n";
-  for (const Size &z : sizes) {
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const Size &z = sizes[i];
     o << z.L << "," << z.W << "," << z.n << "," << z.realisations;
     for (const auto &m : methods) {
-      double mu = 0, se = 0;
-      const auto it = z.v.find(m);
-      if (it != z.v.end() && mean_se(it->second, mu, se))
-        o << "," << wave::cell(mu, "%.2f") << "," << wave::cell(se, "%.2f");
+      const auto it = stats[i].find(m);
+      if (it != stats[i].end())
+        o << "," << wave::cell(it->second.mean, "%.2f") << "," << wave::cell(it->second.se, "%.2f");
       else
         o << ",,";
     }
     for (const auto &m : methods) {
-      double mu = 0, se = 0, mu0 = 0, se0 = 0;
-      const Size &first = sizes.front();
-      const auto it = z.v.find(m), it0 = first.v.find(m);
-      if (it == z.v.end() || it0 == first.v.end() || !mean_se(it->second, mu, se) ||
-          !mean_se(it0->second, mu0, se0))
+      const auto it = stats[i].find(m), it0 = stats[0].find(m);
+      if (it == stats[i].end() || it0 == stats[0].end())
         o << ",,";
-      else if (&z == &first)
+      else if (i == 0)
         o << ",0,";  // the reference itself
-      else
-        o << "," << wave::cell(100 * (mu / mu0 - 1), "%.2f") << ","
-          << wave::cell(100 * std::hypot(se / mu0, mu * se0 / (mu0 * mu0)), "%.2f");
+      else {
+        const Stat &x = it->second, &ref = it0->second;
+        o << "," << wave::cell(100 * (x.mean / ref.mean - 1), "%.2f") << ","
+          << wave::cell(100 * std::hypot(x.se / ref.mean, x.mean * ref.se / (ref.mean * ref.mean)), "%.2f");
+      }
     }
     o << "\n";
   }
@@ -424,12 +424,9 @@ int main(int argc, char **argv) {
   sc->add_option("--dir", dir, "the runs' folder (np1_1 ... np2_R: .log, .clock, .velocity.csv)")->required();
   sc->add_option("--repeats", repeats, "repeats per rank count")->check(CLI::Range(1, 1000));
   sc->add_option("--state", state, "the saved state the wave ran through (its sphere count)")->required();
-  const auto add_fine = [&](CLI::App *c) {
-    c->add_option("--measure", measure, "steps of the rate run")->check(CLI::Range(1L, 1000000000L));
-    c->add_option("--fine-dt", fine_dt, "the fine time step [s] (the paper's: 1e-9 s)")->check(CLI::Range(1e-15, 1e-3));
-  };
   CLI::App *fr = app.add_subcommand("fine-run", "the end time [s] of MEASURE steps of FINE_DT (the rate run's t_end)");
-  add_fine(fr);
+  fr->add_option("--measure", measure, "steps of the rate run")->check(CLI::Range(1L, 1000000000L));
+  fr->add_option("--fine-dt", fine_dt, "the fine time step [s] (the paper's: 1e-9 s)")->check(CLI::Range(1e-15, 1e-3));
   CLI::App *fc = app.add_subcommand("fcc-cost", "the FCC study at the default step against the fine step, extrapolated");
   fc->add_option("--dir", dir, "the benchmark's folder (study/, study.clock, rate.log)")->required();
   fc->add_option("--fine-dt", fine_dt, "the fine time step [s] (the paper's: 1e-9 s)")->check(CLI::Range(1e-15, 1e-3));

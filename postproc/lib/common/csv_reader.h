@@ -53,6 +53,8 @@ class Table {
   std::size_t rows() const { return rows_.size(); }
   const std::string &path() const { return path_; }
   std::size_t columns() const { return header_.size(); }
+  const std::vector<std::string> &header() const { return header_; }
+  const std::vector<std::string> &cells(std::size_t row) const { return rows_.at(row); }
   std::size_t column(const std::string &name) const {
     for (std::size_t c = 0; c < header_.size(); ++c)
       if (header_[c] == name) return c;

@@ -13,11 +13,20 @@
 
 namespace wave {
 
-inline double velocity_of(const csv::Table &t, const std::string &method) {
+// the row of the method (an error when the record has none)
+inline std::size_t velocity_row(const csv::Table &t, const std::string &method) {
   for (std::size_t r = 0; r < t.rows(); ++r)
-    if (t.text(r, "method") == method)
-      return t.text(r, "status") == "ok" ? t.number(r, "V_m_per_s") : NAN;
+    if (t.text(r, "method") == method) return r;
   throw std::runtime_error(t.path() + ": no row for method '" + method + "'");
+}
+inline double velocity_of(const csv::Table &t, const std::string &method) {
+  const std::size_t r = velocity_row(t, method);
+  return t.text(r, "status") == "ok" ? t.number(r, "V_m_per_s") : NAN;
+}
+// the velocity as the record writes it (every digit kept), empty without an answer
+inline std::string velocity_text_of(const csv::Table &t, const std::string &method) {
+  const std::size_t r = velocity_row(t, method);
+  return t.text(r, "status") == "ok" ? t.text(r, "V_m_per_s") : "";
 }
 inline double velocity_of(const std::string &prefix, const std::string &method) {
   return velocity_of(csv::Table(prefix + ".velocity.csv"), method);
