@@ -16,12 +16,14 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
   echo "Wave: $(get wave.kind)-wave, pulse $(get wave.pulse), f = $(get wave.frequency) Hz, 2A = $(get wave.double_amplitude) m;"
   echo "mu = $(get friction.wave) during the wave; no damping. Time step $(get wave.time_step)"
   echo "(auto: this fraction of each state's critical step: $(get wave.critical_fraction))."
+  echo "Simulated time: the pulse twice and two transits at this fraction of the analytic V: $(get wave.speed_bound)."
   shared=$(get samples.shared_start)
   if [ "$shared" != false ]; then
-    echo "Shared between roughnesses (samples.shared_start = $shared): the cloud of each random packing that"
-    echo "shares its start, and its compression to 1 kPa (RDP: frictionless; RLP: mu = $(get friction.preparation)),"
-    echo "are made once, with the first roughness' law; every other roughness' path starts from that state, makes"
-    echo "its 1 kPa state with its own law and mu = $(get friction.preparation), and is its own from there (README, shared start)."
+    echo "Shared between roughnesses (samples.shared_start = $shared; true: the first roughness): the cloud of each"
+    echo "random packing that shares its start, and its compression to 1 kPa (RDP: frictionless; RLP: mu = $(get friction.preparation)),"
+    echo "are made once, with the shared roughness' law; the path of every roughness listed after it starts from that"
+    echo "state, makes its 1 kPa state with its own law and mu = $(get friction.preparation), and is its own from there; a roughness"
+    echo "listed before it makes its own start (README, shared start)."
   fi
   echo "Picking rules and the analytical model: README.md (Picking rules) and docs/wave_analytic.md."
   echo

@@ -65,7 +65,7 @@ int run(const Options &o) {
   const double dt = o.dt;
   const double t_end =
       o.t_end > 0 ? o.t_end
-                  : wave::simulated_time(p.duration(), H, wave::lower_speed_bound(V, true));
+                  : wave::simulated_time(p.duration(), H, wave::lattice_speed_bound * V);
   const double record_dt = std::fmax(o.record_dt, dt), line_dt = std::fmax(o.line_dt, dt);
   const long record_every = std::max(1L, std::lround(record_dt / dt)),
              line_every = std::max(1L, std::lround(line_dt / dt));

@@ -321,9 +321,10 @@ std::pair<bool, bool> figures_6_7(const study::Study &s, const std::vector<study
         const study::Job &j = job_at(jobs, packing, q, sigma);
         if (!in.have({j.wave + ".cutoff.csv"})) continue;
         const csv::Table cut(j.wave + ".cutoff.csv");
-        // a wave with no P-P transit has no window for its spectrum (wave-spectrum): its cut-off
-        // record says so, and the figure names it instead of drawing it
-        if (cut.text(0, "status").rfind(wave::no_transit_status, 0) == 0) {
+        // a wave with no P-P transit has no window for its spectrum, nor one whose record ends
+        // inside the window (wave-spectrum): its cut-off record says so, and the figure names it
+        // instead of drawing it
+        if (wave::has_no_spectrum(cut.text(0, "status"))) {
           in.without_spectrum.push_back(std::filesystem::path(j.wave).filename().string() + ": " +
                                         cut.text(0, "status"));
           continue;

@@ -305,17 +305,22 @@ int get(const std::string &path, const std::string &key) {
     v = s.vtk_interval.text();
   else if (key == "wave.pulse")
     v = s.pulse;
-  else if (key == "wave.critical_fraction") {
-    for (const auto &p : s.packings)
-      v += (v.empty() ? "" : ", ") + p + " " + readable(s.critical_fraction.at(p));
+  else if (key == "wave.critical_fraction" || key == "wave.speed_bound") {
+    const auto &per = key == "wave.speed_bound" ? s.speed_bound : s.critical_fraction;
+    for (const auto &p : s.packings) v += (v.empty() ? "" : ", ") + p + " " + readable(per.at(p));
   } else if (key == "wave.frequency")
     v = join(s.frequencies);
-  else if (key == "samples.shared_start") {  // "true" or "false", or per packing where they differ
-    const bool all = (!s.has_packing("rdp") || s.shares_start("rdp")) &&
-                     (!s.has_packing("rlp") || s.shares_start("rlp"));
-    v = !s.any_shared_start() ? "false"
-        : all ? "true"
-              : per_random_packing(s.shared_start, [](bool b) { return b ? "true" : "false"; });
+  else if (key == "samples.shared_start") {
+    // "true" (the first roughness), "false" or the roughness shared, or per packing where they
+    // differ ("rdp true, rlp 5e-7")
+    const auto text = [&s](int k) {
+      return k < 0 ? std::string("false") : k == 0 ? std::string("true") : short_number(s.roughness[k]);
+    };
+    std::set<std::string> values;
+    for (const auto &p : s.packings)
+      if (p != "fcc") values.insert(text(s.shared_start_index(p)));
+    v = values.empty() ? "false" : values.size() == 1 ? *values.begin()
+                                                      : per_random_packing(s.shared_start, text);
   }
   else if (key == "wave.figures")
     v = s.figures ? "true" : "false";
@@ -819,6 +824,8 @@ int plan_wave(const WaveOptions &o) {
   }
   if (reseat_max > 0 && reseat_step == "half_critical")
     t["wave"].as_table()->insert("reseat_step", reseat_step);
+  // the simulated time: two transits at this fraction of the analytic V (wave-plan)
+  t["wave"].as_table()->insert("speed_bound", s.speed_bound.at(packing));
   if (dt == "auto")  // the step is this fraction of the state's critical step (wave-plan)
     t["wave"].as_table()->insert("critical_fraction", s.critical_fraction.at(packing));
   const study::Decision d = study::decide(o.out, t, o.replace, "wave run");

@@ -34,7 +34,7 @@ struct Plan {
 
 Plan plan_run(const std::string &state, const rough::Material &m, const std::string &packing,
               double sigma, const packing::StressRatios &ratios, const std::string &direction,
-              const wave::Pulse &p) {
+              const wave::Pulse &p, double speed_bound) {
   Plan out;
   const keyvalue::File walls(state + ".walls.txt");
   out.z_bottom = walls.number("z_bottom");
@@ -77,7 +77,7 @@ Plan plan_run(const std::string &state, const rough::Material &m, const std::str
   }
   const double H = out.z_top - out.z_bottom;
   out.t_end =
-      wave::simulated_time(p.duration(), H, wave::lower_speed_bound(out.V, packing == "fcc"));
+      wave::simulated_time(p.duration(), H, speed_bound * out.V);
   if (!(out.t_end > 0 && out.t_end < 10))
     throw std::runtime_error(state + ": the planned simulated time " + study::readable(out.t_end) +
                              " s is outside (0, 10) s (walls at " + study::readable(out.z_bottom) + " and " +
@@ -121,9 +121,15 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   p.cycles = static_cast<int>(need("cycles"));
   p.check();
   const std::string direction = w["direction"].value_or<std::string>("");
+  // wave.speed_bound: the slowest the wave may be, as a fraction of the analytic V (wave/plan.h)
+  const double speed_bound = need("speed_bound");
+  if (!(speed_bound >= 0.1 && speed_bound <= 1))
+    throw std::runtime_error(inputs_path + ": wave.speed_bound must be in [0.1, 1], got " +
+                             study::readable(speed_bound));
   const Plan plan =
       plan_run(state, m, packing == "fcc" ? "fcc" : "random", sigma,
-               study::state_ratios(state_manifest, state + ".manifest.toml"), direction, p);
+               study::state_ratios(state_manifest, state + ".manifest.toml"), direction, p,
+               speed_bound);
 
   const double dt_crit = csv::Table(critical_path).number(0, "dt_critical");
   const std::string dt_request = w["time_step"].value_or<std::string>("");
@@ -274,7 +280,8 @@ int main(int argc, char **argv) {
     p.cycles = cycles;
     p.check();
     const Plan plan = plan_run(state, m, kind, state_sigma,
-                               study::state_ratios(manifest, state + ".manifest.toml"), direction, p);
+                               study::state_ratios(manifest, state + ".manifest.toml"), direction, p,
+                               wave::default_speed_bound(kind == "fcc"));
     std::printf(
         "z_bottom=%.17g\nz_top=%.17g\nline_x=%.17g\nline_y=%.17g\nline_radius=%.17g\nV_estimate=%."
         "6g\nt_end=%.6g\n",

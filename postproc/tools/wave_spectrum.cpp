@@ -9,6 +9,7 @@
 
 #include "common/tool.h"
 #include "common/plot.h"
+#include "study/names.h"
 #include "wave/picking.h"
 #include "wave/run_files.h"
 #include "wave/spectrum.h"
@@ -21,9 +22,11 @@ struct Options {
   bool no_plot = false;
 };
 
-// PREFIX.cutoff.csv: the cut-off and its pass band, or (gain null: no P-P transit; or not resolved)
-// empty numbers and the reason, why, in the status, which is one CSV field (no commas)
-void write_cutoff(const std::string &out, const wave::Gain *g, double threshold, std::string why) {
+// PREFIX.cutoff.csv: the cut-off and its pass band, or (gain null: no spectrum, the status starting
+// with no_spectrum; or not resolved) empty numbers and the reason, why, in the status, which is one
+// CSV field (no commas)
+void write_cutoff(const std::string &out, const wave::Gain *g, double threshold, std::string why,
+                  const char *no_spectrum = wave::no_transit_status) {
   FILE *s = std::fopen((out + ".cutoff.csv").c_str(), "w");
   if (!s) throw std::runtime_error("cannot write " + out + ".cutoff.csv");
   std::fprintf(s, "cutoff_Hz,pass_band_gain,band_end_Hz,threshold,status\n");
@@ -35,7 +38,7 @@ void write_cutoff(const std::string &out, const wave::Gain *g, double threshold,
     std::fprintf(s, ",%.9g,%.9g,%.9g,not resolved: %s\n", g->pass_band, g->f_band_end, threshold,
                  why.c_str());
   else
-    std::fprintf(s, ",,,%.9g,%s %s\n", threshold, wave::no_transit_status, why.c_str());
+    std::fprintf(s, ",,,%.9g,%s %s\n", threshold, no_spectrum, why.c_str());
   if (std::fclose(s) != 0) throw std::runtime_error("cannot write " + out + ".cutoff.csv");
 }
 
@@ -58,6 +61,19 @@ int run(const Options &o) {
     return 3;
   }
   const double t_T = pp.t_T, t_R = pp.t_R;
+  // A record that ends inside the receiver's window was planned for a faster wave than this one
+  // (wave-plan: two transits at wave.speed_bound of the analytic V): a truncated window would give
+  // a gain, but not this wave's, so there is none.
+  const double record_end = w.receiver.t.empty() ? 0 : w.receiver.t.back();
+  if (t_R + pp.time > record_end) {
+    for (const char *stale : {".spectrum.csv", ".spectrum.png"}) std::remove((out + stale).c_str());
+    const std::string why = "(the receiver's window ends at " + study::readable(t_R + pp.time) +
+                            " s but the record at " + study::readable(record_end) +
+                            " s: the wave is slower than wave.speed_bound of the analytic V; lower it)";
+    write_cutoff(out, nullptr, threshold, why, wave::short_record_status);
+    std::printf("cut-off frequency %s %s\n", wave::short_record_status, why.c_str());
+    return 3;
+  }
   const std::vector<double> Ty = wave::windowed(w.transmitter, t_T + pp.time, 0.2),
                             Ry = wave::windowed(w.receiver, t_R + pp.time, 0.2);
   // pad to 8 x the record for a fine frequency grid (the spectra are smooth: no extra information)

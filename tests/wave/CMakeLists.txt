@@ -48,6 +48,9 @@ set_tests_properties(wave.fcc_study.figure_curves PROPERTIES FIXTURES_REQUIRED f
 # A wave without an arrival is collected (empty P-P and cut-off) and named as left out of Fig. 7.
 add_test(NAME wave.fcc_study.no_arrival COMMAND ${WAVE_TESTS}/no_arrival.sh ${B} ${STUDY} ${WAVE_WORK}/no_arrival)
 set_tests_properties(wave.fcc_study.no_arrival PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
+# A record that ends inside the receiver's window: P-P read, no spectrum, saying why.
+add_test(NAME wave.fcc_study.short_record COMMAND ${WAVE_TESTS}/short_record.sh ${B} ${STUDY} ${WAVE_WORK}/short_record)
+set_tests_properties(wave.fcc_study.short_record PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave)
 # study.sh --jobs 2: two paths at once, the results of one at a time
 add_test(NAME wave.study_jobs COMMAND ${WAVE_TESTS}/study_jobs.sh ${B} ${WAVE_WORK}/study_jobs)
 set_tests_properties(wave.study_jobs PROPERTIES LABELS wave TIMEOUT 600)
@@ -55,7 +58,7 @@ set_tests_properties(wave.study_jobs PROPERTIES LABELS wave TIMEOUT 600)
 add_test(NAME wave.study_no_figures COMMAND ${WAVE_TESTS}/study_no_figures.sh ${B} ${WAVE_WORK}/study_no_figures)
 set_tests_properties(wave.study_no_figures PROPERTIES LABELS wave TIMEOUT 600)
 add_test(NAME wave.fcc_study.resume COMMAND ${WAVE_TESTS}/study_resume.sh ${B} ${STUDY} 9 ${STUDY_ARGS})
-set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;wave.fcc_study.records;wave.fcc_study.figure_curves;wave.fcc_study.no_arrival;${checks}")
+set_tests_properties(wave.fcc_study.resume PROPERTIES FIXTURES_REQUIRED fcc_study LABELS wave DEPENDS "wave.fcc_study.report;wave.fcc_study.records;wave.fcc_study.figure_curves;wave.fcc_study.no_arrival;wave.fcc_study.short_record;${checks}")
 
 # P-wave (not in the paper) with the VTK series: 40 layers, against the chain; the .pvd indexes every
 # snapshot with its wave time.

@@ -35,8 +35,9 @@ inline std::string sweep_wave(const std::string &wave, double f, double main_f) 
 inline std::vector<Job> jobs_of(const Study &s, const std::string &out) {
   std::vector<Job> jobs;
   for (const auto &p : s.packings)
-    for (double q : s.roughness)
+    for (std::size_t k = 0; k < s.roughness.size(); ++k)
       for (double sigma : s.stresses) {
+        const double q = s.roughness[k];
         Job j;
         j.packing = p;
         j.S_q = short_number(q);
@@ -50,10 +51,10 @@ inline std::vector<Job> jobs_of(const Study &s, const std::string &out) {
         for (double f : s.frequencies) j.sweep.emplace_back(f, sweep_wave(j.wave, f, s.frequency));
         for (std::size_t k = 1; k < s.wave_kinds.size(); ++k)
           j.kinds.emplace_back(s.wave_kinds[k], kind_wave(j.wave, s.wave_kinds[k]));
-        // The shared start: the 1 kPa start of the first roughness' path (RDP: its frictionless
+        // The shared start: the 1 kPa start of the shared roughness' path (RDP: its frictionless
         // 1 kPa state, RLP: its 1 kPa state), named as scripts/prepare-random.sh names its stages.
-        if (p != "fcc" && s.shares_start(p) && q != s.roughness.front())
-          j.start = out + "/states/" + p + "_Sq" + short_number(s.roughness.front()) + "/" + p +
+        if (const int from = p == "fcc" ? -1 : s.start_roughness_of(p, k); from >= 0)
+          j.start = out + "/states/" + p + "_Sq" + short_number(s.roughness[from]) + "/" + p +
                     "_sigma" + (p == "rdp" ? "1e3_frictionless" : "1e3");
         jobs.push_back(j);
       }

@@ -20,6 +20,7 @@
 #include "packing/gradation.h"
 #include "packing/stress_state.h"
 #include "study/names.h"
+#include "wave/plan.h"
 
 namespace study {
 
@@ -81,19 +82,34 @@ struct Study {
   // wave.critical_fraction: the step of time_step = "auto" as a fraction of the state's critical
   // step, per packing (README, time step: the lattice needs a finer step than random packings).
   std::map<std::string, double> critical_fraction{{"fcc", 0.25}, {"rdp", 0.25}, {"rlp", 0.25}};
+  // wave.speed_bound: the slowest a wave may travel, as a fraction of wave-plan's analytic V, per
+  // packing; it sets the simulated time (wave/plan.h, which measured the defaults).
+  std::map<std::string, double> speed_bound{{"fcc", wave::lattice_speed_bound},
+                                            {"rdp", wave::random_speed_bound},
+                                            {"rlp", wave::random_speed_bound}};
   // wave.reseat_time: the random states' damped re-seating on the wave deck's mesh walls before the
   // pulse [s] (100 damping times of 2e-5 s by default; the lattice's restart carries its meshes and
   // has none). At paper scale 1 ms moved V_S,P-P by at most 0.031 % up to 1 MPa and by +0.38 % at
   // 10 MPa (docs/paper/runs.md, fourteenth session).
   static constexpr double default_reseat_time = 2e-3;
   double reseat_time = default_reseat_time;
-  // samples.shared_start, per random packing: its paths of every roughness start from the 1 kPa
-  // start of the first roughness' path (README, "Shared start"). One boolean for both random
-  // packings, or a table naming each one studied ({ rdp = true, rlp = false }).
-  std::map<std::string, bool> shared_start{{"rdp", false}, {"rlp", false}};
-  bool shares_start(const std::string &packing) const {
+  // samples.shared_start, per random packing: the position in particles.roughness of the roughness
+  // whose path's 1 kPa start the paths of the roughnesses listed after it start from (README,
+  // "Shared start"); -1: every path its own start. true is the first roughness, false none, a
+  // number names one of particles.roughness (the smooth path its own start, the rough ones one
+  // shared start: shared_start = 0.5e-6 with roughness [0, 0.5e-6, 1e-6]). One value for both
+  // random packings, or a table naming each one studied ({ rdp = true, rlp = 0.5e-6 }).
+  std::map<std::string, int> shared_start{{"rdp", -1}, {"rlp", -1}};
+  bool shares_start(const std::string &packing) const { return shared_start_index(packing) >= 0; }
+  int shared_start_index(const std::string &packing) const {
     const auto it = shared_start.find(packing);
-    return it != shared_start.end() && it->second && has_packing(packing);
+    return it != shared_start.end() && has_packing(packing) ? it->second : -1;
+  }
+  // the roughness (its position in particles.roughness) whose start the path of roughness position
+  // k starts from, or -1: the path makes its own
+  int start_roughness_of(const std::string &packing, std::size_t k) const {
+    const int from = shared_start_index(packing);
+    return from >= 0 && static_cast<int>(k) > from ? from : -1;
   }
   bool any_shared_start() const { return shares_start("rdp") || shares_start("rlp"); }
   // samples.preparation_step: the random preparation's time step as a fraction of sqrt(m / k_N) at
@@ -175,7 +191,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"stress", {"mean", "ratios"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
-        "figures", "critical_fraction", "reseat_time"}},
+        "figures", "critical_fraction", "speed_bound", "reseat_time"}},
   };
   return keys;
 }
@@ -628,32 +644,51 @@ inline Study read_study(const std::string &path) {
                " s with fewer than 20 steps: lower wave.time_step or wave.frequency");
   s.vtk_interval = r.auto_or("wave.vtk_interval", 0, 1, "[0, 1] s (0: no snapshots)", false);
   s.figures = r.boolean("wave.figures", true);
-  // A number for every packing, or a table of packings; below 1 (velocity Verlet is unstable at the
-  // critical step), at most 0.9 (the critical step is that of the stiffest contact, estimated).
-  if (const toml::node *n = r.find("wave.critical_fraction")) {
-    const std::string key = "wave.critical_fraction", range = "[0.01, 0.9] (of the critical step)";
+  // A number for every packing, or a table of packings (an absent key keeps the defaults).
+  const auto per_packing = [&](const std::string &key, double lo, double hi,
+                               const std::string &range, std::map<std::string, double> &out) {
+    const toml::node *n = r.find(key);
+    if (!n) return;
     if (const toml::table *t = n->as_table()) {
       for (const auto &[name, value] : *t) {
         const std::string p(name.str());
-        if (!s.critical_fraction.count(p))
+        if (!out.count(p))
           r.fail(&value, key, "'" + p + "' is not a packing (\"fcc\", \"rdp\" or \"rlp\")");
-        s.critical_fraction[p] = r.in_range(value, key, r.as_number(value, key), 0.01, 0.9, range);
+        out[p] = r.in_range(value, key, r.as_number(value, key), lo, hi, range);
       }
     } else {
-      const double v = r.in_range(*n, key, r.as_number(*n, key), 0.01, 0.9, range);
-      for (auto &entry : s.critical_fraction) entry.second = v;
+      const double v = r.in_range(*n, key, r.as_number(*n, key), lo, hi, range);
+      for (auto &entry : out) entry.second = v;
     }
-  }
+  };
+  // Below 1 (velocity Verlet is unstable at the critical step), at most 0.9 (the critical step is
+  // that of the stiffest contact, estimated).
+  per_packing("wave.critical_fraction", 0.01, 0.9, "[0.01, 0.9] (of the critical step)",
+              s.critical_fraction);
+  // At least 0.1: a tenth of the analytic V would simulate ten transits; at most 1 (the lattice's
+  // dispersion slows it; a random packing is slower than the homogeneous model, wave/plan.h).
+  per_packing("wave.speed_bound", 0.1, 1.0, "[0.1, 1] (of the analytic V)", s.speed_bound);
   per_random_packing(
-      "samples.shared_start", "true or false, or a table of them", false,
-      [&](const toml::node &v, const std::string &p) {
-        const auto b = v.value_exact<bool>();
-        if (!b)
-          r.fail(&v, p.empty() ? "samples.shared_start" : "samples.shared_start." + p,
-                 "must be true or false" +
+      "samples.shared_start", "true, false or a roughness, or a table of them", false,
+      [&](const toml::node &v, const std::string &p) -> int {
+        const std::string key = p.empty() ? "samples.shared_start" : "samples.shared_start." + p;
+        if (const auto b = v.value_exact<bool>()) return *b ? 0 : -1;
+        if (!v.is_number())
+          r.fail(&v, key,
+                 "must be true, false or one of particles.roughness" +
                      std::string(p.empty() ? " (or a table of them per random packing)" : "") +
                      ", got " + r.type_name(v));
-        return *b;
+        const double q = r.as_number(v, key);
+        for (std::size_t k = 0; k < s.roughness.size(); ++k)
+          if (s.roughness[k] == q) {
+            if (k + 1 == s.roughness.size())
+              r.fail(&v, key,
+                     readable(q) + " m is the last of particles.roughness: no path is listed "
+                     "after it to share its start");
+            return static_cast<int>(k);
+          }
+        r.fail(&v, key, readable(q) + " m is not one of particles.roughness (the paths listed after "
+                        "the roughness named start from its path's 1 kPa start)");
       },
       s.shared_start);
   // A spread of roughness lives in atom types that only the random preparation assigns: the FCC

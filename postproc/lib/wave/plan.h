@@ -1,15 +1,23 @@
 // How long a wave run must be: the pulse, two transits at a lower bound of the wave speed (the
 // spectra need the receiver up to its first peak plus one more transit, wave-spectrum), and one
-// more pulse length. The analytic V of a lattice is slowed a few per cent by dispersion (bound 0.85
-// V); the DEM wave of a random packing is slower than the homogeneous analytic model (bound 0.5 V;
-// paper: the model overestimates).
+// more pulse length. The lower bound is a fraction of wave-plan's analytic V (wave.speed_bound):
+// the analytic V of a lattice is slowed a few per cent by dispersion (0.85 V); the DEM wave of a
+// random packing is slower than the homogeneous analytic model (paper: the model overestimates).
+// Measured V_S,P-P / V over 503 random waves of 18 seeds of the paper-fit preset (6-7 D wide, the
+// paper's length and void ratios): RDP 0.80-0.85, RLP 0.70-0.82; their records cut at 0.65 V gave
+// the same P-P, dL/dt and cut-off, digit for digit (docs/paper/fit.md, twenty-fifth session; the
+// cross-correlation, taken over the whole record, moves with its length). A wave slower
+// than its bound is caught, not truncated silently: its receiver window then runs past the record
+// (wave-spectrum: record too short).
 #ifndef LIGGGHTS_ROUGH_WAVE_PLAN_H
 #define LIGGGHTS_ROUGH_WAVE_PLAN_H
 
 namespace wave {
 
-inline double lower_speed_bound(double V_analytic, bool lattice) {
-  return (lattice ? 0.85 : 0.5) * V_analytic;
+constexpr double lattice_speed_bound = 0.85, random_speed_bound = 0.65;  // of the analytic V
+
+inline double default_speed_bound(bool lattice) {
+  return lattice ? lattice_speed_bound : random_speed_bound;
 }
 
 inline double simulated_time(double pulse_duration, double wall_distance, double V_low) {

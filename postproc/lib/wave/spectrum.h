@@ -100,6 +100,12 @@ inline Spectrum amplitude_spectrum(const std::vector<double> &y, double dt, std:
 // The status a cut-off record (wave-spectrum's PREFIX.cutoff.csv) starts with when the wave has no
 // P-P transit time, so no window and no spectrum: paper-figures names such a wave instead of drawing it.
 inline const char *const no_transit_status = "not resolved: no P-P transit time";
+// ... or when the record ends inside the receiver's window (a wave slower than planned)
+inline const char *const short_record_status = "not resolved: record too short";
+inline bool has_no_spectrum(const std::string &cutoff_status) {
+  return cutoff_status.rfind(no_transit_status, 0) == 0 ||
+         cutoff_status.rfind(short_record_status, 0) == 0;
+}
 
 struct Gain {
   std::vector<double> f,
