@@ -5,7 +5,7 @@
 // random packing is slower than the homogeneous analytic model (paper: the model overestimates;
 // 0.5 V by default). Measured V_S,P-P / V over 503 random waves of 18 seeds of the paper-fit preset
 // (6-7 D wide, the paper's length and void ratios): RDP 0.80-0.85, RLP 0.70-0.82; their records
-// cut at 0.65 V gave the same P-P, dL/dt and cut-off, digit for digit, in 23 % less wave time
+// cut at 0.65 V gave the same P-P, dL/dt and cut-off, digit for digit, in 23 % less simulated time
 // (docs/paper/fit.md, twenty-fifth session), and studies/paper-fit.toml takes 0.65. The default
 // stays 0.5 for V_S,xc, which correlates the whole records: the reflections a longer record holds
 // (the transmitter's at two transits with the receiver's at three) carry its normalised peak, and
