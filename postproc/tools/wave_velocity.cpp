@@ -56,9 +56,11 @@ void write_line(const std::string &out, const wave::LineTraces &L,
                 const wave::RunInfo &r, bool plots) {
   FILE *f = std::fopen((out + ".arrivals.csv").c_str(), "w");
   if (!f) throw std::runtime_error("cannot write " + out + ".arrivals.csv");
-  std::fprintf(f, "id,z_mm,t_arrival_ms\n");
+  // on_line 0: a maximum more than half a period off the line of the others, left out of the fit
+  std::fprintf(f, "id,z_mm,t_arrival_ms,on_line\n");
   for (const auto &a : arrivals)
-    std::fprintf(f, "%ld,%.9g,%.9g\n", a.id, 1e3 * (a.z - r.z_bottom), 1e3 * a.t);
+    std::fprintf(f, "%ld,%.9g,%.9g,%d\n", a.id, 1e3 * (a.z - r.z_bottom), 1e3 * a.t,
+                 a.on_line ? 1 : 0);
   std::fclose(f);
   // traces offset by their height (Fig. 5): u scaled so that 2A spans 2 sphere diameters
   FILE *g = std::fopen((out + ".line_traces.csv").c_str(), "w");
@@ -86,11 +88,14 @@ void write_line(const std::string &out, const wave::LineTraces &L,
   if (!plots) return;
   std::string fit;
   if (v.ok) {
+    // drawn through a maximum of the fit (not one left out)
+    const auto through = std::find_if(arrivals.begin(), arrivals.end(),
+                                      [](const wave::Arrival &a) { return a.on_line; });
     char b[256];
     std::snprintf(
         b, sizeof b,
         ", (x - %.9g) * %.9g + %.9g with lines lw 2 dt 2 lc rgb 'red' title 'V_{dL/dt} = %.1f m/s'",
-        1e3 * arrivals.front().t, v.V, 1e3 * (arrivals.front().z - r.z_bottom), v.V);
+        1e3 * through->t, v.V, 1e3 * (through->z - r.z_bottom), v.V);
     fit = b;
   }
   // drawn from the space-time table (one block per sphere at most 600 moments, written before):
@@ -107,7 +112,10 @@ void write_line(const std::string &out, const wave::LineTraces &L,
           "]\n"
           "plot " + plot::quoted(out + ".spacetime.csv") + traces +
           " lc rgb '#606060' notitle, " + plot::quoted(out + ".arrivals.csv") +
-          " using 3:2 with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima'" + fit,
+          " using 3:($4 > 0 ? $2 : 1/0) with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima', " +
+          plot::quoted(out + ".arrivals.csv") +
+          " using 3:($4 > 0 ? 1/0 : $2) with points pt 6 ps 0.8 lc rgb 'orange' title 'maxima "
+          "left out (off the line by more than half a period)'" + fit,
       900, 800);
 }
 

@@ -259,6 +259,72 @@ TEST(Picking, DriftingReceiverIsNoArrival) {
   EXPECT_NEAR(v.time, 3e-4 - t_T, 1e-7);
 }
 
+// A line of 101 spheres within 10-90 % of 0.1 m: each moves by a cosine lobe (the pulse's
+// period, 50 us wide) arriving at z / V, V = 300 m/s. The least-squares slope through exact maxima is
+// V; independent reference: the arrival times set, not the fit.
+wave::LineTraces lobe_line(double V, const std::vector<std::size_t> &late, double late_by) {
+  wave::LineTraces L;
+  for (double t = 0; t < 8e-4; t += 1e-7) L.t.push_back(t);
+  for (std::size_t k = 0; k <= 100; ++k) {
+    const double z = 0.011 + 0.078 * k / 100.0;
+    double arrival = 5e-5 / 2 + z / V;
+    bool is_late = false;
+    for (std::size_t j : late) is_late = is_late || j == k;
+    // a late sphere: its first lobe far below the major-peak threshold, a full lobe later
+    std::vector<double> u(L.t.size());
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      const auto lobe = [&](double c) {
+        const double x = (L.t[i] - c) / 2.5e-5;
+        return std::fabs(x) < 1 ? 0.5 * (1 + std::cos(M_PI * x)) : 0.0;
+      };
+      u[i] = is_late ? 0.1 * lobe(arrival) + lobe(arrival + late_by) : lobe(arrival);
+    }
+    L.id.push_back(static_cast<long>(k));
+    L.z.push_back(z);
+    L.u.push_back(u);
+  }
+  return L;
+}
+
+TEST(Picking, LineSlopeLeavesOutMaximaOffTheLine) {
+  const wave::RunInfo r = synthetic_run();
+  std::vector<wave::Arrival> arrivals;
+  // every sphere on the line: V to the sampling's precision, none left out
+  wave::Velocity v = wave::line_slope(r, lobe_line(300, {}, 0), arrivals, 300);
+  ASSERT_TRUE(v.ok) << v.why;
+  EXPECT_NEAR(v.V / 300, 1.0, 1e-4);
+  EXPECT_EQ(v.points, 101);
+  EXPECT_EQ(v.detail.find("left out"), std::string::npos) << v.detail;
+  // seven neighbouring spheres whose maxima are a period (50 us) late, and one sphere's 0.3 ms late
+  // (a stored 7 D rough RLP wave: seven spheres 0.9 ms late): left out, V as before
+  arrivals.clear();
+  v = wave::line_slope(r, lobe_line(300, {30, 31, 32, 33, 34, 35, 36}, 5e-5), arrivals, 300);
+  ASSERT_TRUE(v.ok) << v.why;
+  EXPECT_NEAR(v.V / 300, 1.0, 1e-4);
+  EXPECT_EQ(v.points, 94);
+  EXPECT_NE(v.detail.find("7 left out"), std::string::npos) << v.detail;
+  std::size_t off = 0;
+  for (const auto &a : arrivals) off += !a.on_line;
+  EXPECT_EQ(off, 7u);
+  arrivals.clear();
+  v = wave::line_slope(r, lobe_line(300, {50}, 3e-4), arrivals, 300);
+  EXPECT_EQ(v.points, 100);
+  ASSERT_TRUE(v.ok) << v.why;
+  EXPECT_NEAR(v.V / 300, 1.0, 1e-4);
+  // a maximum a fifth of a period off (within half a period) is the sphere's own, kept
+  arrivals.clear();
+  v = wave::line_slope(r, lobe_line(300, {50}, 1e-5), arrivals, 300);
+  ASSERT_TRUE(v.ok) << v.why;
+  EXPECT_EQ(v.points, 101);
+  // more than a fifth of the spheres off the line: no answer, saying so
+  std::vector<std::size_t> many;
+  for (std::size_t k = 20; k < 45; ++k) many.push_back(k);
+  arrivals.clear();
+  v = wave::line_slope(r, lobe_line(300, many, 5e-5), arrivals, 300);
+  EXPECT_FALSE(v.ok) << v.V;
+  EXPECT_NE(v.why.find("25 more than half a period off the line"), std::string::npos) << v.why;
+}
+
 TEST(Spectrum, KnownTransforms) {
   // a cosine on a bin: |X_k0| = n/2
   const std::size_t n = 1024, k0 = 37;

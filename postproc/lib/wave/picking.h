@@ -210,6 +210,7 @@ inline Velocity peak_to_peak(const RunInfo &r, const WallSignals &w) {
 struct Arrival {
   double z = 0, t = 0;
   long id = 0;
+  bool on_line = true;  // false: more than half a period off the line of the others, left out
 };
 
 // V_dL/dt: least-squares slope of z against the arrival time of the displacement maxima of the
@@ -249,8 +250,34 @@ inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Ar
             " spheres without a clear maximum (" + first_failure + ")";
     return v;
   }
+  // A maximum more than half a period of the pulse off the line through the others (the median,
+  // Theil-Sen line, which the outliers do not pull) is closer to a neighbouring lobe's time than to
+  // its own: the sphere's first lobe fell below the major-peak threshold, or a slow drift carried its
+  // displacement past the arrival, and a later lobe was picked. Fitted with the others it moved
+  // V_S,dL/dt by up to 6 % (one such sphere of 101, R^2 still 0.953) or took the answer away (seven
+  // of 101, R^2 0.49), on stored 7 D rough RLP waves whose other maxima lie within 5 us of their line
+  // (docs/arrival_picking.md). They are left out, and count with the spheres
+  // without a clear maximum against the limit of a fifth. Not less than two record intervals, so
+  // that a coarse record (a VTK series) keeps its sampling's scatter.
+  const double step = L.t.size() > 1 ? (L.t.back() - L.t.front()) / (L.t.size() - 1) : 0.0;
+  const double off_limit = std::fmax(0.5 / r.f, 2 * step);
+  const fit::MedianLine median =
+      fit::median_line(arrivals, [](const auto &a) { return a.z; }, [](const auto &a) { return a.t; });
+  std::vector<Arrival> on_line;
+  for (auto &a : arrivals) {
+    a.on_line = !(std::fabs(a.t - (median.a + median.b * a.z)) > off_limit);
+    if (a.on_line) on_line.push_back(a);
+  }
+  const int off = static_cast<int>(arrivals.size() - on_line.size());
+  v.points = static_cast<int>(on_line.size());
+  if (failed + off > candidates / 5) {
+    v.why = std::to_string(failed) + " of " + std::to_string(candidates) +
+            " spheres without a clear maximum and " + std::to_string(off) +
+            " more than half a period off the line of the others";
+    return v;
+  }
   const fit::Line line = fit::line(
-      arrivals, [](const auto &a) { return a.t; }, [](const auto &a) { return a.z; });
+      on_line, [](const auto &a) { return a.t; }, [](const auto &a) { return a.z; });
   if (!(line.cxx > 0) || !(line.cyy > 0)) {
     v.why = "arrival times do not spread";
     return v;
@@ -266,6 +293,8 @@ inline Velocity line_slope(const RunInfo &r, const LineTraces &L, std::vector<Ar
   }
   v.ok = true;
   v.detail = std::to_string(v.points) + " spheres, R^2 " + std::to_string(v.quality);
+  if (off > 0)
+    v.detail += ", " + std::to_string(off) + " left out (more than half a period off the line)";
   return v;
 }
 
