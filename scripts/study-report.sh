@@ -19,11 +19,12 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
   echo "Simulated time: the pulse twice and two transits at this fraction of the analytic V: $(get wave.speed_bound)."
   shared=$(get samples.shared_start)
   if [ "$shared" != false ]; then
-    echo "Shared between roughnesses (samples.shared_start = $shared; true: the first roughness): the cloud of each"
-    echo "random packing that shares its start, and its compression to 1 kPa (RDP: frictionless; RLP: mu = $(get friction.preparation)),"
-    echo "are made once, with the shared roughness' law; the path of every roughness listed after it starts from that"
-    echo "state, makes its 1 kPa state with its own law and mu = $(get friction.preparation), and is its own from there; a roughness"
-    echo "listed before it makes its own start (README, shared start)."
+    echo "Shared between roughnesses (samples.shared_start = $shared): the cloud of each random packing that shares"
+    echo "its start, and its compression to 1 kPa (RDP: frictionless; RLP: mu = $(get friction.preparation)), are made once, with the law of"
+    echo "the roughness that makes it (true: the first roughness; a list: its first); the paths that share it (true: every"
+    echo "other roughness; a roughness: those listed after it in particles.roughness; a list: the others in it) start from that"
+    echo "state, make their 1 kPa state with their own law and mu = $(get friction.preparation), and are their own from there; any other"
+    echo "path makes its own start (README, shared start)."
   fi
   echo "Picking rules and the analytical model: README.md (Picking rules) and docs/wave_analytic.md."
   echo

@@ -2,6 +2,7 @@
 // include files the decks take their numbers from, writes the manifest of every state and wave it
 // plans, and decides whether a finished result can be kept (study/manifest.h). The drivers in
 // scripts/ call it; they do no arithmetic of their own.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -311,14 +312,22 @@ int get(const std::string &path, const std::string &key) {
   } else if (key == "wave.frequency")
     v = join(s.frequencies);
   else if (key == "samples.shared_start") {
-    // "true" (the first roughness), "false" or the roughness shared, or per packing where they
-    // differ ("rdp true, rlp 5e-7")
-    const auto text = [&s](int k) {
-      return k < 0 ? std::string("false") : k == 0 ? std::string("true") : short_number(s.roughness[k]);
+    // "true" (the first roughness for all), "false", the roughness shared with those after it, or
+    // the list (maker first); per packing where they differ ("rdp true, rlp [5e-7, 0, 1e-6]")
+    const auto text = [&s](const study::Study::SharedStart &shared) {
+      const int n = static_cast<int>(s.roughness.size());
+      if (shared.maker < 0) return std::string("false");
+      std::vector<int> after;
+      for (int k = shared.maker + 1; k < n; ++k) after.push_back(k);
+      if (shared.sharers == after) return shared.maker == 0 ? std::string("true")
+                                                            : short_number(s.roughness[shared.maker]);
+      std::string list = "[" + short_number(s.roughness[shared.maker]);
+      for (int k : shared.sharers) list += ", " + short_number(s.roughness[k]);
+      return list + "]";
     };
     std::set<std::string> values;
     for (const auto &p : s.packings)
-      if (p != "fcc") values.insert(text(s.shared_start_index(p)));
+      if (p != "fcc") values.insert(text(s.shared_start_of(p)));
     v = values.empty() ? "false" : values.size() == 1 ? *values.begin()
                                                       : per_random_packing(s.shared_start, text);
   }
@@ -875,8 +884,23 @@ int jobs(const std::string &path, const std::string &out, const std::string &kin
   } else if (kind == "run") {
     std::size_t number = 0;
     const std::size_t total = all.size() * (s.frequencies.size() + s.wave_kinds.size() - 1);
-    for (const auto &p : all) {
-      if (p.sigma != short_number(s.stresses.front())) continue;
+    // each packing's paths in roughness order, but the path whose start others share first
+    std::vector<const Job *> paths;
+    for (const auto &j : all)
+      if (j.sigma == short_number(s.stresses.front())) paths.push_back(&j);
+    const auto makes_start = [&](const Job *j) {
+      if (j->packing == "fcc" || !s.shares_start(j->packing)) return false;
+      return j->S_q_m == s.roughness[s.shared_start_of(j->packing).maker];
+    };
+    const auto packing_position = [&](const Job *j) {
+      return std::find(s.packings.begin(), s.packings.end(), j->packing) - s.packings.begin();
+    };
+    std::stable_sort(paths.begin(), paths.end(), [&](const Job *a, const Job *b) {
+      if (packing_position(a) != packing_position(b)) return packing_position(a) < packing_position(b);
+      return makes_start(a) && !makes_start(b);
+    });
+    for (const Job *path : paths) {
+      const Job &p = *path;
       std::printf("step=prepare packing=%s S_q=%s folder=%s start=%s\n", p.packing.c_str(),
                   p.S_q.c_str(), shell_quote(p.folder).c_str(), shell_quote(p.start).c_str());
       const auto wave_line = [&](const Job &j, double f, const std::string &kind,

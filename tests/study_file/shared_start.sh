@@ -31,7 +31,7 @@ grep -q "^previous_state = '$digest'" "$rough/rdp_sigma1e3.manifest.toml" &&
 e_shared=$(csv_value "$smooth.summary.csv" void_ratio); e_rough=$(csv_value "$rough/rdp_sigma1e3.summary.csv" void_ratio)
 awk -v a="$e_shared" -v b="$e_rough" 'BEGIN { d = b / a - 1; printf "e %.4f (shared start) -> %.4f (S_q = 1 um at 1 kPa): %.3f %%\n", a, b, 100 * d; exit !(d < 0.005 && d > -0.005) }' &&
   ok "the fabric is kept"
-grep -q "^Shared between roughnesses (samples.shared_start = true; true: the first roughness)" st/report.md && ok "the report says what is shared"
+grep -q "^Shared between roughnesses (samples.shared_start = true): the cloud" st/report.md && ok "the report says what is shared"
 [ -f st/waves/rdp_Sq1e-6_sigma1e5.velocity.csv ] && ok "the rough state's wave ran"
 run > second.txt
 ! grep -q "^  \[.*\] rdp sigma'\|^  wave " second.txt && [ "$(grep -c "kept" second.txt)" -ge 6 ] && ok "a rerun keeps every state and wave"

@@ -5,6 +5,7 @@
 #ifndef LIGGGHTS_ROUGH_STUDY_FILE_H
 #define LIGGGHTS_ROUGH_STUDY_FILE_H
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -93,23 +94,33 @@ struct Study {
   // 10 MPa (docs/paper/runs.md, fourteenth session).
   static constexpr double default_reseat_time = 2e-3;
   double reseat_time = default_reseat_time;
-  // samples.shared_start, per random packing: the position in particles.roughness of the roughness
-  // whose path's 1 kPa start the paths of the roughnesses listed after it start from (README,
-  // "Shared start"); -1: every path its own start. true is the first roughness, false none, a
-  // number names one of particles.roughness (the smooth path its own start, the rough ones one
-  // shared start: shared_start = 0.5e-6 with roughness [0, 0.5e-6, 1e-6]). One value for both
-  // random packings, or a table naming each one studied ({ rdp = true, rlp = 0.5e-6 }).
-  std::map<std::string, int> shared_start{{"rdp", -1}, {"rlp", -1}};
-  bool shares_start(const std::string &packing) const { return shared_start_index(packing) >= 0; }
-  int shared_start_index(const std::string &packing) const {
+  // samples.shared_start, per random packing: the path (its position in particles.roughness) whose
+  // 1 kPa start other paths start from, and those paths (README, "Shared start"). true: the first
+  // roughness', for all the others; false: none; a roughness: its start, for the roughnesses listed
+  // after it (those before make their own: shared_start = 0.5e-6 with roughness [0, 0.5e-6, 1e-6]);
+  // a list of roughnesses: the first one's start, for the others listed ([0.5e-6, 0, 1e-6]: the
+  // 0.5 um law jams the cloud for all three). One value for both random packings, or a table naming
+  // each one studied ({ rdp = true, rlp = [0.5e-6, 0, 1e-6] }).
+  struct SharedStart {
+    int maker = -1;            // -1: every path its own start
+    std::vector<int> sharers;  // the paths that start from the maker's start
+  };
+  std::map<std::string, SharedStart> shared_start{{"rdp", {}}, {"rlp", {}}};
+  const SharedStart &shared_start_of(const std::string &packing) const {
+    static const SharedStart none;
     const auto it = shared_start.find(packing);
-    return it != shared_start.end() && has_packing(packing) ? it->second : -1;
+    return it != shared_start.end() && has_packing(packing) ? it->second : none;
+  }
+  bool shares_start(const std::string &packing) const {
+    return shared_start_of(packing).maker >= 0;
   }
   // the roughness (its position in particles.roughness) whose start the path of roughness position
   // k starts from, or -1: the path makes its own
   int start_roughness_of(const std::string &packing, std::size_t k) const {
-    const int from = shared_start_index(packing);
-    return from >= 0 && static_cast<int>(k) > from ? from : -1;
+    const SharedStart &shared = shared_start_of(packing);
+    for (int j : shared.sharers)
+      if (j == static_cast<int>(k)) return shared.maker;
+    return -1;
   }
   bool any_shared_start() const { return shares_start("rdp") || shares_start("rlp"); }
   // samples.preparation_step: the random preparation's time step as a fraction of sqrt(m / k_N) at
@@ -669,26 +680,55 @@ inline Study read_study(const std::string &path) {
   // dispersion slows it; a random packing is slower than the homogeneous model, wave/plan.h).
   per_packing("wave.speed_bound", 0.1, 1.0, "[0.1, 1] (of the analytic V)", s.speed_bound);
   per_random_packing(
-      "samples.shared_start", "true, false or a roughness, or a table of them", false,
-      [&](const toml::node &v, const std::string &p) -> int {
+      "samples.shared_start", "true, false, a roughness or a list of them, or a table of them",
+      false,
+      [&](const toml::node &v, const std::string &p) -> Study::SharedStart {
         const std::string key = p.empty() ? "samples.shared_start" : "samples.shared_start." + p;
-        if (const auto b = v.value_exact<bool>()) return *b ? 0 : -1;
-        if (!v.is_number())
-          r.fail(&v, key,
-                 "must be true, false or one of particles.roughness" +
-                     std::string(p.empty() ? " (or a table of them per random packing)" : "") +
-                     ", got " + r.type_name(v));
-        const double q = r.as_number(v, key);
-        for (std::size_t k = 0; k < s.roughness.size(); ++k)
-          if (s.roughness[k] == q) {
-            if (k + 1 == s.roughness.size())
-              r.fail(&v, key,
-                     readable(q) + " m is the last of particles.roughness: no path is listed "
-                     "after it to share its start");
-            return static_cast<int>(k);
+        const int n = static_cast<int>(s.roughness.size());
+        Study::SharedStart shared;
+        const auto position = [&](const toml::node &q) -> int {
+          if (!q.is_number())
+            r.fail(&q, key,
+                   "must be true, false, one of particles.roughness or a list of them" +
+                       std::string(p.empty() ? " (or a table of them per random packing)" : "") +
+                       ", got " + r.type_name(q));
+          const double value = r.as_number(q, key);
+          for (int k = 0; k < n; ++k)
+            if (s.roughness[k] == value) return k;
+          r.fail(&q, key, readable(value) + " m is not one of particles.roughness (the paths listed "
+                          "after the roughness named start from its path's 1 kPa start)");
+        };
+        if (const auto b = v.value_exact<bool>()) {
+          if (*b)
+            for (int k = 1; k < n; ++k) shared.sharers.push_back(k);
+          shared.maker = *b ? 0 : -1;
+          return shared;
+        }
+        if (const toml::array *list = v.as_array()) {
+          // the first roughness listed makes the start, the others start from it
+          if (list->size() < 2)
+            r.fail(&v, key, "a list names the roughness whose start is shared, then at least one "
+                            "roughness that starts from it");
+          for (const toml::node &q : *list) {
+            const int k = position(q);
+            if (k == shared.maker || std::find(shared.sharers.begin(), shared.sharers.end(), k) !=
+                                         shared.sharers.end())
+              r.fail(&q, key, readable(s.roughness[k]) + " m is listed twice");
+            if (shared.maker < 0)
+              shared.maker = k;
+            else
+              shared.sharers.push_back(k);
           }
-        r.fail(&v, key, readable(q) + " m is not one of particles.roughness (the paths listed after "
-                        "the roughness named start from its path's 1 kPa start)");
+          return shared;
+        }
+        const int k = position(v);
+        if (k + 1 == n)
+          r.fail(&v, key,
+                 readable(s.roughness[k]) + " m is the last of particles.roughness: no path is "
+                 "listed after it to share its start");
+        shared.maker = k;
+        for (int j = k + 1; j < n; ++j) shared.sharers.push_back(j);
+        return shared;
       },
       s.shared_start);
   // A spread of roughness lives in atom types that only the random preparation assigns: the FCC
