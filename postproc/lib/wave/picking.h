@@ -214,7 +214,8 @@ struct Arrival {
 };
 
 // V_dL/dt: least-squares slope of z against the arrival time of the displacement maxima of the
-// spheres on the line between 10 % and 90 % of the wall distance (Fig. 5). Displacements follow X:
+// spheres on the line between 10 % and 90 % of the wall distance (Fig. 5), without the maxima more
+// than half a period off the median line of the others (below). Displacements follow X:
 // positive first. With a velocity guess V_guess > 0 (the P-P value), a sphere at height z is
 // searched only until the reflection from the receiver can reach it, T_pulse + (2 L - z) / V_guess.
 // sign: of the maxima picked (1: the cosine pulse's positive displacement; 0: the first extremum of
