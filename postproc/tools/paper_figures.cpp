@@ -255,24 +255,16 @@ std::string figure_5(const study::Study &s, const std::vector<study::Job> &jobs,
       std::fclose(f);
     }
     drawn.push_back(data);
-    // the maxima V_S,dL/dt left out (more than half a period off the line of the others: on_line 0,
-    // docs/arrival_picking.md) apart; records written before that rule have no on_line column
+    // records written before the maxima off the line were left out have no on_line column
     const auto &header = arrivals.header();
     const bool marked = std::find(header.begin(), header.end(), "on_line") != header.end();
     std::size_t left_out = 0;
     for (std::size_t r = 0; marked && r < arrivals.rows(); ++r)
       left_out += arrivals.number(r, "on_line") == 0;
-    const std::string maxima = plot::quoted(j.wave + ".arrivals.csv");
-    std::string points =
-        maxima + (marked ? " using 3:($4 > 0 ? $2 : 1/0)" : " using 3:2") +
-        " with points pt 7 ps 0.5 lc rgb 'blue' title 'maxima'";
-    if (left_out > 0)
-      points += ", " + maxima +
-                " using 3:($4 > 0 ? 1/0 : $2) with points pt 6 ps 0.7 lc rgb 'orange' title "
-                "'maxima left out'";
     panels += "set title '" + packing + ", S_q = " + um(q) + " {/Symbol m}m, " + MPa(j.sigma_Pa) +
               " MPa: V_{S,dL/dt} = " + V + "'\nplot " + plot::quoted(data) +
-              " using 1:2 with lines lc rgb '#606060' notitle, " + points + "\n";
+              " using 1:2 with lines lc rgb '#606060' notitle, " +
+              plot::arrival_maxima(j.wave + ".arrivals.csv", 0.5, marked, left_out) + "\n";
   }
   if (panels.empty()) return "";  // (--available: neither wave's record is in the folder)
   if (plots)

@@ -111,11 +111,11 @@ void write_line(const std::string &out, const wave::LineTraces &L,
           std::to_string(1e3 * r.length() + 10) +
           "]\n"
           "plot " + plot::quoted(out + ".spacetime.csv") + traces +
-          " lc rgb '#606060' notitle, " + plot::quoted(out + ".arrivals.csv") +
-          " using 3:($4 > 0 ? $2 : 1/0) with points pt 7 ps 0.6 lc rgb 'blue' title 'maxima', " +
-          plot::quoted(out + ".arrivals.csv") +
-          " using 3:($4 > 0 ? 1/0 : $2) with points pt 6 ps 0.8 lc rgb 'orange' title 'maxima "
-          "left out (off the line by more than half a period)'" + fit,
+          " lc rgb '#606060' notitle, " +
+          plot::arrival_maxima(out + ".arrivals.csv", 0.6, true,
+                               std::count_if(arrivals.begin(), arrivals.end(),
+                                             [](const wave::Arrival &a) { return !a.on_line; })) +
+          fit,
       900, 800);
 }
 

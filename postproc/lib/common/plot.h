@@ -26,6 +26,27 @@ inline std::string quoted(const std::string &text) {
   return out + "'";
 }
 
+// The line's displacement maxima in a wave's PREFIX.arrivals.csv (written by wave-velocity: z_mm in
+// column 2, t_arrival_ms in 3, on_line in 4) as gnuplot plot items, t across and z up: the maxima of
+// the V_S,dL/dt fit as blue dots, and those left out of it (on_line 0, docs/arrival_picking.md) as
+// slightly larger orange rings when there are any. marked: the file has the on_line column (a record
+// written before that rule does not, and all its maxima are drawn as dots).
+inline std::string arrival_maxima(const std::string &arrivals_csv, double point_size, bool marked,
+                                  std::size_t left_out) {
+  const auto size = [](double ps) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2g", ps);
+    return std::string(b);
+  };
+  std::string items = quoted(arrivals_csv) + (marked ? " using 3:($4 > 0 ? $2 : 1/0)" : " using 3:2") +
+                      " with points pt 7 ps " + size(point_size) + " lc rgb 'blue' title 'maxima'";
+  if (marked && left_out > 0)
+    items += ", " + quoted(arrivals_csv) +
+             " using 3:($4 > 0 ? 1/0 : $2) with points pt 6 ps " + size(point_size + 0.2) +
+             " lc rgb 'orange' title 'maxima left out (off the line by more than half a period)'";
+  return items;
+}
+
 // Runs `gnuplot` on `commands` after a PNG terminal header; throws with gnuplot's messages on
 // failure.
 inline void png(const std::string &png_path, const std::string &commands, int width = 900,
