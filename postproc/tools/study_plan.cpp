@@ -719,7 +719,7 @@ int random_stage(const StateOptions &o) {
 // made).
 struct WaveOptions {
   std::string state, out, study, packing, S_q, sigma, direction, dt, vtk_dt, pulse, f, A, cycles,
-      mu, reseat_max, reseat_quiet, reseat_step, energy_dt;
+      mu, reseat_max, reseat_quiet, reseat_step, reseat_tau, energy_dt;
   bool replace = false;
 };
 
@@ -790,6 +790,12 @@ int plan_wave(const WaveOptions &o) {
   const std::string reseat_step = o.reseat_step.empty() ? "half_critical" : o.reseat_step;
   if (!wave::is_reseat_rule(reseat_step))
     throw study::Error("--reseat-step must be half_critical or damping, got '" + reseat_step + "'");
+  const double reseat_tau =
+      number(o.reseat_tau, s.reseat_damping_time, "--reseat-damping-time", 1e-6, 1e-3);
+  if (reseat_max > 0 && reseat_tau > 0.1 * reseat_max)
+    throw study::Error("--reseat-damping-time " + readable(reseat_tau) +
+                       " s is more than a tenth of the re-seating (" + readable(reseat_max) +
+                       " s): the damping would not act long enough to settle the sample");
   const double energy_dt = number(o.energy_dt, 0, "--energy-dt", 0, 1);
   const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag,
                            double lo, double hi) {
@@ -833,6 +839,8 @@ int plan_wave(const WaveOptions &o) {
   }
   if (reseat_max > 0 && reseat_step == "half_critical")
     t["wave"].as_table()->insert("reseat_step", reseat_step);
+  if (reseat_max > 0 && reseat_tau != wave::default_reseat_tau)  // (wave/reseat_step.h)
+    t["wave"].as_table()->insert("reseat_damping_time", reseat_tau);
   // the simulated time: two transits at this fraction of the analytic V (wave-plan)
   t["wave"].as_table()->insert("speed_bound", s.speed_bound.at(packing));
   if (dt == "auto")  // the step is this fraction of the state's critical step (wave-plan)
@@ -1063,6 +1071,8 @@ int main(int argc, char **argv) {
                 "end the relaxation once the kinetic energy is below this fraction of the pulse's work (default 0: the whole time)");
   w->add_option("--reseat-step", wo.reseat_step,
                 "step of the relaxation: half_critical (half the critical step, at most tau / 20; default) or damping (tau / 40, at most a third of the critical step: the waves before the fifteenth session)");
+  w->add_option("--reseat-damping-time", wo.reseat_tau,
+                "damping time constant tau of the relaxation [s] (default: the study's wave.reseat_damping_time, 2e-5)");
   w->add_option("--energy-dt", wo.energy_dt, "energy record interval [s] (0: none)");
   w->add_flag("--replace", wo.replace,
               "remove a finished run made from other inputs and make it again");

@@ -215,7 +215,8 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
   // criterion)
   // Its step: wave/reseat_step.h (absent in the waves made before the rule had a name: "damping").
   const bool quiet_criterion = w["reseat_quiet"].value<double>().has_value();
-  const double reseat_tau = 2e-5, reseat_check = 1e-4,
+  const double reseat_tau = w["reseat_damping_time"].value_or(wave::default_reseat_tau),
+               reseat_check = 1e-4,
                reseat_max = need(quiet_criterion ? "reseat_max_time" : "reseat_time");
   const std::string reseat_rule = w["reseat_step"].value_or<std::string>("damping");
   if (!wave::is_reseat_rule(reseat_rule))

@@ -22,6 +22,7 @@
 #include "packing/stress_state.h"
 #include "study/names.h"
 #include "wave/plan.h"
+#include "wave/reseat_step.h"
 
 namespace study {
 
@@ -94,6 +95,8 @@ struct Study {
   // 10 MPa (docs/paper/runs.md, fourteenth session).
   static constexpr double default_reseat_time = 2e-3;
   double reseat_time = default_reseat_time;
+  // wave.reseat_damping_time: the re-seating's damping time constant tau [s] (wave/reseat_step.h).
+  double reseat_damping_time = wave::default_reseat_tau;
   // samples.shared_start, per random packing: the path (its position in particles.roughness) whose
   // 1 kPa start other paths start from, and those paths (README, "Shared start"). true: the first
   // roughness', for all the others; false: none; a roughness: its start, for the roughnesses listed
@@ -202,7 +205,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"stress", {"mean", "ratios"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
-        "figures", "critical_fraction", "speed_bound", "reseat_time"}},
+        "figures", "critical_fraction", "speed_bound", "reseat_time", "reseat_damping_time"}},
   };
   return keys;
 }
@@ -644,6 +647,14 @@ inline Study read_study(const std::string &path) {
   s.pulse = r.text("wave.pulse", {"cosine", "hann"}, false, "cosine");
   s.reseat_time = r.number_or("wave.reseat_time", Study::default_reseat_time, 1e-4, 1e-2,
                               "[1e-4, 1e-2] s (damped re-seating of a random state before the pulse)");
+  // At most a tenth of the re-seating: a damping that has not acted ten times leaves the wall's start.
+  s.reseat_damping_time =
+      r.number_or("wave.reseat_damping_time", wave::default_reseat_tau, 1e-6, 1e-3,
+                  "[1e-6, 1e-3] s (damping time constant of the re-seating)");
+  if (r.find("wave.reseat_damping_time") && s.reseat_damping_time > 0.1 * s.reseat_time)
+    r.fail(r.find("wave.reseat_damping_time"), "wave.reseat_damping_time",
+           readable(s.reseat_damping_time) + " s is more than a tenth of wave.reseat_time (" +
+               readable(s.reseat_time) + " s): the damping would not act long enough to settle the sample");
   s.cycles = static_cast<int>(r.integer("wave.cycles", 1, 100, false, 3));
   s.time_step = r.auto_or("wave.time_step", 1e-14, 1e-3, "[1e-14, 1e-3] s", true);
   // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20

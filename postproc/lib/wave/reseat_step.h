@@ -18,6 +18,15 @@
 
 namespace wave {
 
+// The re-seating's damping time constant tau [s] (wave.reseat_damping_time; each sphere is damped by
+// m / tau): 2e-5 s by default, with which every wave of the paper-scale runs was made. It damps the
+// contacts' vibrations within a few steps, but it overdamps the sample's slowest modes: a shear mode
+// of angular frequency omega relaxes at omega^2 tau, so a 143 D column's first mode (about 200 Hz at
+// 0.1 MPa) relaxes by about a quarter in 2 ms and swings, once the damping is removed, under the pulse
+// (docs/paper/fit.md, twenty-seventh session). A wave's manifest names tau only when it differs from
+// the default, so the waves made before the key existed are the same inputs.
+constexpr double default_reseat_tau = 2e-5;
+
 inline bool is_reseat_rule(const std::string &rule) {
   return rule == "half_critical" || rule == "damping";
 }
