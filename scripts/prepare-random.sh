@@ -21,13 +21,14 @@
 # (frictionless packings at 1 kPa are barely jammed). Every later state must stay within 1 %.
 # --start STATE: the path starts from STATE, a saved state of the same packing made by another path
 # (study file: samples.shared_start, README), instead of from a cloud: its first stage makes the 1 kPa
-# state with this path's law and mu = 0.15 from STATE's spheres, and the later stages follow as usual.
+# state with this path's law and mu = 0.15 from STATE's spheres, and the later stages follow as usual;
+# with samples.shared_start_remade = false its first stage is the first stress, compressed from STATE.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 study=$ROOT/studies/paper.toml; packing=""; S_q=""; stresses=""; out=""; np=1; replace=(); sizes=(); start=""
 while [ $# -gt 0 ]; do
   case $1 in
-    -h|--help) sed -n 2,17p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,25p "$0"; exit 0 ;;
     --replace) replace=(--replace); shift; continue ;;
   esac
   [ $# -ge 2 ] || die "option $1 needs a value (see --help)"
@@ -73,6 +74,7 @@ previous=(); path=""
 if [ -n "$start" ]; then
   [ -f "$start.manifest.toml" ] || die "--start $start: no finished state there (no $start.manifest.toml)"
   stages=("1e3" $stresses); previous=(--previous "$start")
+  [ "$("$BUILD/study-plan" get "$study" samples.shared_start_remade)" = true ] || stages=($stresses)
 fi
 total=${#stages[@]}
 started=$SECONDS

@@ -23,9 +23,16 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
     echo "its start, and its compression to 1 kPa (RDP: frictionless; RLP: mu = $(get friction.preparation)), are made once, with the law of"
     echo "the roughness that makes it (true: the first roughness; a list: its first); the paths that share it (true: every"
     echo "other roughness; a roughness: those listed after it in particles.roughness; a list: the others in it) start from that"
-    echo "state, make their 1 kPa state with their own law and mu = $(get friction.preparation), and are their own from there; any other"
+    if [ "$(get samples.shared_start_remade)" = true ]; then
+      echo "state, make their 1 kPa state with their own law and mu = $(get friction.preparation), and are their own from there; any other"
+    else
+      echo "state and are compressed from it with their own law and mu = $(get friction.preparation) straight to the first stress"
+      echo "(samples.shared_start_remade = false: no 1 kPa state of their own), and are their own from there; any other"
+    fi
     echo "path makes its own start (README, shared start)."
   fi
+  echo "Re-seating of the random states on the wave's mesh walls before the pulse: $(get wave.reseat_time) s of viscous"
+  echo "damping with a time constant of $(get wave.reseat_damping_time) s (wave.reseat_time, wave.reseat_damping_time)." 
   echo "Picking rules and the analytical model: README.md (Picking rules) and docs/wave_analytic.md."
   echo
   echo "## The paper's conclusions, held against this study"

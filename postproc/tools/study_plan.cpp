@@ -309,7 +309,11 @@ int get(const std::string &path, const std::string &key) {
   else if (key == "wave.critical_fraction" || key == "wave.speed_bound") {
     const auto &per = key == "wave.speed_bound" ? s.speed_bound : s.critical_fraction;
     for (const auto &p : s.packings) v += (v.empty() ? "" : ", ") + p + " " + readable(per.at(p));
-  } else if (key == "wave.frequency")
+  } else if (key == "wave.reseat_time" || key == "wave.reseat_damping_time")
+    v = per_random_packing(key == "wave.reseat_time" ? s.reseat_time : s.reseat_damping_time,
+                           [](double x) { return readable(x); });
+  else if (key == "samples.shared_start_remade")
+    v = s.shared_start_remade ? "true" : "false"; else if (key == "wave.frequency")
     v = join(s.frequencies);
   else if (key == "samples.shared_start") {
     // "true" (the first roughness for all), "false", the roughness shared with those after it, or
@@ -783,7 +787,7 @@ int plan_wave(const WaveOptions &o) {
   // V_S,dL/dt: what is quiet enough depends on the receiver, not on the pulse (docs/paper/runs.md,
   // fourteenth session).
   const double reseat_max =
-      number(o.reseat_max, kind == "random" ? s.reseat_time : 0, "--reseat-max-time", 0, 1);
+      number(o.reseat_max, kind == "random" ? s.reseat_time.at(packing) : 0, "--reseat-max-time", 0, 1);
   const double reseat_quiet = number(o.reseat_quiet, 0, "--reseat-quiet", 0, 1);
   // The re-seating's step rule (wave/reseat_step.h): half_critical by default; "damping", the rule
   // of the waves made before it, is written as they have it, without the key.
@@ -791,7 +795,7 @@ int plan_wave(const WaveOptions &o) {
   if (!wave::is_reseat_rule(reseat_step))
     throw study::Error("--reseat-step must be half_critical or damping, got '" + reseat_step + "'");
   const double reseat_tau =
-      number(o.reseat_tau, s.reseat_damping_time, "--reseat-damping-time", 1e-6, 1e-3);
+      number(o.reseat_tau, s.reseat_damping_time.at(packing), "--reseat-damping-time", 1e-6, 1e-3);
   if (reseat_max > 0 && reseat_tau > 0.1 * reseat_max)
     throw study::Error("--reseat-damping-time " + readable(reseat_tau) +
                        " s is more than a tenth of the re-seating (" + readable(reseat_max) +

@@ -6,7 +6,10 @@
 # delta_1 = 1.2 um more per contact, delta/D = 4.6e-4, a volumetric strain of 1.4e-3 and (1 + e)/e times
 # that in e, 0.4 %; measured on 2,000 spheres: -0.1 %), the report says what is shared, a rerun keeps
 # everything, with --jobs 2 the rough path waits for the shared state and gives the same results, and
-# the study's records give its tables.
+# the study's records give its tables. With samples.shared_start_remade = false the rough path has no
+# 1 kPa state of its own: its 0.1 MPa state is compressed from the shared state (its manifest names that
+# digest), the report says so, and its void ratio is within 0.5 % of the remade path's (the same bound
+# as the fabric kept above: both follow the same shared fabric).
 set -euo pipefail
 build=$1; work=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -49,5 +52,16 @@ echo "a user's file" > bad/states/rdp_Sq0/rdp_sigma1e3_frictionless.log
 { bash "$root/bench/paper_records.sh" --run st --to records && bash "$root/scripts/study-postprocess.sh" records --records; } > records.txt 2>&1 &&
   grep -q '| rdp | 1e-06 | 1000 |' records/states.md && cmp -s st/states.md records/states.md && cmp -s st/results.csv records/results.csv &&
   ok "its records give the study's state table (the 1 kPa starts' rows included) and results" || tail -3 records.txt
+# straight from the shared state to the first stress
+bash "$root/scripts/study.sh" shared.toml --out straight --packings rdp --S_q '0 1e-6' --sigma 1e5 --n 500 --vtk-dt 0 \
+  --set samples.shared_start_remade=false > straight.txt
+shared=straight/states/rdp_Sq0/rdp_sigma1e3_frictionless; direct=straight/states/rdp_Sq1e-6
+digest=$(grep '^atoms_digest' "$shared.manifest.toml" | cut -d"'" -f2)
+[ ! -e "$direct/rdp_sigma1e3.manifest.toml" ] && grep -q "^previous_state = '$digest'" "$direct/rdp_sigma1e5.manifest.toml" &&
+  ok "shared_start_remade = false: no 1 kPa state of the rough path's own, its 0.1 MPa state compressed from the shared one"
+e_remade=$(csv_value "$rough/rdp_sigma1e5.summary.csv" void_ratio); e_direct=$(csv_value "$direct/rdp_sigma1e5.summary.csv" void_ratio)
+awk -v a="$e_remade" -v b="$e_direct" 'BEGIN { d = b / a - 1; printf "e at 0.1 MPa %.4f (1 kPa remade) -> %.4f (straight): %.3f %%\n", a, b, 100 * d; exit !(d < 0.005 && d > -0.005) }' &&
+  grep -q "straight to the first stress" straight/report.md && [ -f straight/waves/rdp_Sq1e-6_sigma1e5.velocity.csv ] &&
+  ok "its state keeps the fabric, its wave ran and the report says it has no 1 kPa state of its own"
 echo "$checks checks passed"
-[ "$checks" -eq 10 ]
+[ "$checks" -eq 12 ]

@@ -93,10 +93,16 @@ struct Study {
   // pulse [s] (100 damping times of 2e-5 s by default; the lattice's restart carries its meshes and
   // has none). At paper scale 1 ms moved V_S,P-P by at most 0.031 % up to 1 MPa and by +0.38 % at
   // 10 MPa (docs/paper/runs.md, fourteenth session).
+  // One number, or per random packing ({ rdp = 2e-3, rlp = 4e-3 }).
   static constexpr double default_reseat_time = 2e-3;
-  double reseat_time = default_reseat_time;
-  // wave.reseat_damping_time: the re-seating's damping time constant tau [s] (wave/reseat_step.h).
-  double reseat_damping_time = wave::default_reseat_tau;
+  std::map<std::string, double> reseat_time{
+      {"fcc", default_reseat_time}, {"rdp", default_reseat_time}, {"rlp", default_reseat_time}};
+  // wave.reseat_damping_time: the re-seating's damping time constant tau [s] (wave/reseat_step.h),
+  // one number or per random packing.
+  // (an "fcc" entry is accepted and unused: the lattice is not re-seated)
+  std::map<std::string, double> reseat_damping_time{{"fcc", wave::default_reseat_tau},
+                                                    {"rdp", wave::default_reseat_tau},
+                                                    {"rlp", wave::default_reseat_tau}};
   // samples.shared_start, per random packing: the path (its position in particles.roughness) whose
   // 1 kPa start other paths start from, and those paths (README, "Shared start"). true: the first
   // roughness', for all the others; false: none; a roughness: its start, for the roughnesses listed
@@ -149,6 +155,12 @@ struct Study {
   // 3 %; the creeping packing's stress relaxes by half within two or three updates of each rise, so
   // that a rise rarely ends within 3 % of 1 kPa.
   std::string frictionless_end = "held";
+  // samples.shared_start_remade: whether a path that starts from another path's 1 kPa start
+  // (shared_start) first makes the 1 kPa state again with its own law (true, the default, every
+  // state made before the key existed: the stage, 17-35 s at the paper-fit size, holds 1 kPa until
+  // the new law's contacts are in equilibrium) or compresses from the shared state straight to the
+  // first stress (false; its servo starts there from the affine gain like any later stage).
+  bool shared_start_remade = true;
 
   bool has_packing(const std::string &p) const {
     for (const auto &q : packings)
@@ -201,7 +213,8 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"friction", {"preparation", "wave"}},
       {"samples",
        {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed",
-        "shared_start", "preparation_step", "compression_step", "frictionless_end"}},
+        "shared_start", "preparation_step", "compression_step", "frictionless_end",
+        "shared_start_remade"}},
       {"stress", {"mean", "ratios"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
@@ -645,16 +658,6 @@ inline Study read_study(const std::string &path) {
     r.fail(r.find("wave.double_amplitude"), "wave.double_amplitude",
            "above D/1000: not a small-strain wave");
   s.pulse = r.text("wave.pulse", {"cosine", "hann"}, false, "cosine");
-  s.reseat_time = r.number_or("wave.reseat_time", Study::default_reseat_time, 1e-4, 1e-2,
-                              "[1e-4, 1e-2] s (damped re-seating of a random state before the pulse)");
-  // At most a tenth of the re-seating: a damping that has not acted ten times leaves the wall's start.
-  s.reseat_damping_time =
-      r.number_or("wave.reseat_damping_time", wave::default_reseat_tau, 1e-6, 1e-3,
-                  "[1e-6, 1e-3] s (damping time constant of the re-seating)");
-  if (r.find("wave.reseat_damping_time") && s.reseat_damping_time > 0.1 * s.reseat_time)
-    r.fail(r.find("wave.reseat_damping_time"), "wave.reseat_damping_time",
-           readable(s.reseat_damping_time) + " s is more than a tenth of wave.reseat_time (" +
-               readable(s.reseat_time) + " s): the damping would not act long enough to settle the sample");
   s.cycles = static_cast<int>(r.integer("wave.cycles", 1, 100, false, 3));
   s.time_step = r.auto_or("wave.time_step", 1e-14, 1e-3, "[1e-14, 1e-3] s", true);
   // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20
@@ -690,6 +693,19 @@ inline Study read_study(const std::string &path) {
   // At least 0.1: a tenth of the analytic V would simulate ten transits; at most 1 (the lattice's
   // dispersion slows it; a random packing is slower than the homogeneous model, wave/plan.h).
   per_packing("wave.speed_bound", 0.1, 1.0, "[0.1, 1] (of the analytic V)", s.speed_bound);
+  // The random states' re-seating (the lattice's restart carries its meshes and has none).
+  per_packing("wave.reseat_time", 1e-4, 1e-2,
+              "[1e-4, 1e-2] s (damped re-seating of a random state before the pulse)", s.reseat_time);
+  per_packing("wave.reseat_damping_time", 1e-6, 1e-3,
+              "[1e-6, 1e-3] s (damping time constant of the re-seating)", s.reseat_damping_time);
+  // At most a tenth of the re-seating: a damping that has not acted ten times leaves the walls' start.
+  if (const toml::node *n = r.find("wave.reseat_damping_time"))
+    for (const auto &[p, tau] : s.reseat_damping_time)
+      if (tau > 0.1 * s.reseat_time.at(p))
+        r.fail(n, "wave.reseat_damping_time",
+               readable(tau) + " s is more than a tenth of wave.reseat_time (" +
+                   readable(s.reseat_time.at(p)) + " s" + (n->is_table() ? " for " + p : "") +
+                   "): the damping would not act long enough to settle the sample");
   per_random_packing(
       "samples.shared_start", "true, false, a roughness or a list of them, or a table of them",
       false,
@@ -797,6 +813,7 @@ inline Study read_study(const std::string &path) {
                                    "[0.01, 0.2] (fraction of sqrt(m / k_N), as preparation_step)");
   s.frictionless_end =
       r.text("samples.frictionless_end", {"held", "reached", "at_least"}, false, "held");
+  s.shared_start_remade = r.boolean("samples.shared_start_remade", true);
   return s;
 }
 
