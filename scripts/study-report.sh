@@ -31,8 +31,11 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
     fi
     echo "path makes its own start (README, shared start)."
   fi
-  echo "Re-seating of the random states on the wave's mesh walls before the pulse: $(get wave.reseat_time) s of viscous"
-  echo "damping with a time constant of $(get wave.reseat_damping_time) s (wave.reseat_time, wave.reseat_damping_time)." 
+  reseat=$(get wave.reseat_time)   # empty without random packings (the lattice is not re-seated)
+  if [ -n "$reseat" ]; then
+    echo "Re-seating of the random states on the wave's mesh walls before the pulse: $reseat s of viscous"
+    echo "damping with a time constant of $(get wave.reseat_damping_time) s (wave.reseat_time, wave.reseat_damping_time)."
+  fi
   echo "Picking rules and the analytical model: README.md (Picking rules) and docs/wave_analytic.md."
   echo
   echo "## The paper's conclusions, held against this study"

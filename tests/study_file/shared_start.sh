@@ -62,6 +62,7 @@ digest=$(grep '^atoms_digest' "$shared.manifest.toml" | cut -d"'" -f2)
 e_remade=$(csv_value "$rough/rdp_sigma1e5.summary.csv" void_ratio); e_direct=$(csv_value "$direct/rdp_sigma1e5.summary.csv" void_ratio)
 awk -v a="$e_remade" -v b="$e_direct" 'BEGIN { d = b / a - 1; printf "e at 0.1 MPa %.4f (1 kPa remade) -> %.4f (straight): %.3f %%\n", a, b, 100 * d; exit !(d < 0.005 && d > -0.005) }' &&
   grep -q "straight to the first stress" straight/report.md && [ -f straight/waves/rdp_Sq1e-6_sigma1e5.velocity.csv ] &&
-  ok "its state keeps the fabric, its wave ran and the report says it has no 1 kPa state of its own"
+  grep -q "before the pulse: rdp 0.002 s of viscous" straight/report.md &&
+  ok "its state keeps the fabric, its wave ran and the report says it has no 1 kPa state of its own (and names the re-seating)"
 echo "$checks checks passed"
 [ "$checks" -eq 12 ]
