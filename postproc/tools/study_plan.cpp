@@ -313,7 +313,8 @@ int get(const std::string &path, const std::string &key) {
     v = per_random_packing(key == "wave.reseat_time" ? s.reseat_time : s.reseat_damping_time,
                            [](double x) { return readable(x); });
   else if (key == "samples.shared_start_remade")
-    v = s.shared_start_remade ? "true" : "false"; else if (key == "wave.frequency")
+    v = s.shared_start_remade ? "true" : "false";
+  else if (key == "wave.frequency")
     v = join(s.frequencies);
   else if (key == "samples.shared_start") {
     // "true" (the first roughness for all), "false", the roughness shared with those after it, or
@@ -796,7 +797,7 @@ int plan_wave(const WaveOptions &o) {
     throw study::Error("--reseat-step must be half_critical or damping, got '" + reseat_step + "'");
   const double reseat_tau =
       number(o.reseat_tau, s.reseat_damping_time.at(packing), "--reseat-damping-time", 1e-6, 1e-3);
-  if (reseat_max > 0 && reseat_tau > 0.1 * reseat_max)
+  if (reseat_max > 0 && !wave::reseat_settles(reseat_tau, reseat_max))
     throw study::Error("--reseat-damping-time " + readable(reseat_tau) +
                        " s is more than a tenth of the re-seating (" + readable(reseat_max) +
                        " s): the damping would not act long enough to settle the sample");

@@ -701,7 +701,7 @@ inline Study read_study(const std::string &path) {
   // At most a tenth of the re-seating: a damping that has not acted ten times leaves the walls' start.
   if (const toml::node *n = r.find("wave.reseat_damping_time"))
     for (const auto &[p, tau] : s.reseat_damping_time)
-      if (tau > 0.1 * s.reseat_time.at(p))
+      if (!wave::reseat_settles(tau, s.reseat_time.at(p)))
         r.fail(n, "wave.reseat_damping_time",
                readable(tau) + " s is more than a tenth of wave.reseat_time (" +
                    readable(s.reseat_time.at(p)) + " s" + (n->is_table() ? " for " + p : "") +

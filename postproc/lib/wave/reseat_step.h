@@ -27,6 +27,10 @@ namespace wave {
 // the default, so the waves made before the key existed are the same inputs.
 constexpr double default_reseat_tau = 2e-5;
 
+// Whether a re-seating of `time` seconds at damping time constant tau lasts the ten damping times
+// that settle the walls' start (the study file's and the planner's check of the same rule).
+inline bool reseat_settles(double tau, double time) { return tau <= 0.1 * time; }
+
 inline bool is_reseat_rule(const std::string &rule) {
   return rule == "half_critical" || rule == "damping";
 }
