@@ -35,6 +35,11 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
   if [ -n "$reseat" ]; then
     echo "Re-seating of the random states on the wave's mesh walls before the pulse: $reseat s of viscous"
     echo "damping with a time constant of $(get wave.reseat_damping_time) s (wave.reseat_time, wave.reseat_damping_time)."
+    relax=$(get wave.reseat_relax_time)   # empty without a relaxation of the slow modes
+    if [ -n "$relax" ]; then
+      echo "Before it, the slow modes' relaxation: $relax s at a milder damping time constant of"
+      echo "$(get wave.reseat_relax_damping_time) s (wave.reseat_relax_time, wave.reseat_relax_damping_time)."
+    fi
   fi
   echo "Picking rules and the analytical model: README.md (Picking rules) and docs/wave_analytic.md."
   echo

@@ -312,6 +312,14 @@ int get(const std::string &path, const std::string &key) {
   } else if (key == "wave.reseat_time" || key == "wave.reseat_damping_time")
     v = per_random_packing(key == "wave.reseat_time" ? s.reseat_time : s.reseat_damping_time,
                            [](double x) { return readable(x); });
+  else if (key == "wave.reseat_relax_time" || key == "wave.reseat_relax_damping_time") {
+    // only the random packings that have a relaxation (empty: none has)
+    const auto &per =
+        key == "wave.reseat_relax_time" ? s.reseat_relax_time : s.reseat_relax_damping_time;
+    for (const auto &p : s.packings)
+      if (p != "fcc" && s.reseat_relax_time.at(p) > 0)
+        v += (v.empty() ? "" : ", ") + p + " " + readable(per.at(p));
+  }
   else if (key == "samples.shared_start_remade")
     v = s.shared_start_remade ? "true" : "false";
   else if (key == "wave.frequency")
@@ -724,7 +732,7 @@ int random_stage(const StateOptions &o) {
 // made).
 struct WaveOptions {
   std::string state, out, study, packing, S_q, sigma, direction, dt, vtk_dt, pulse, f, A, cycles,
-      mu, reseat_max, reseat_quiet, reseat_step, reseat_tau, energy_dt;
+      mu, reseat_max, reseat_quiet, reseat_step, reseat_tau, relax_time, relax_tau, energy_dt;
   bool replace = false;
 };
 
@@ -801,6 +809,16 @@ int plan_wave(const WaveOptions &o) {
     throw study::Error("--reseat-damping-time " + readable(reseat_tau) +
                        " s is more than a tenth of the re-seating (" + readable(reseat_max) +
                        " s): the damping would not act long enough to settle the sample");
+  // The slow modes' relaxation before it (wave/reseat_step.h), only where there is a re-seating.
+  const double relax_time = reseat_max > 0 ? number(o.relax_time, s.reseat_relax_time.at(packing),
+                                                    "--reseat-relax-time", 0, 1e-2)
+                                           : 0;
+  const double relax_tau = number(o.relax_tau, s.reseat_relax_damping_time.at(packing),
+                                  "--reseat-relax-damping-time", 1e-6, 1e-3);
+  if (relax_time > 0 && !wave::reseat_settles(relax_tau, relax_time))
+    throw study::Error("--reseat-relax-damping-time " + readable(relax_tau) +
+                       " s is more than a tenth of the relaxation (" + readable(relax_time) +
+                       " s): the damping would not act long enough to relax the sample");
   const double energy_dt = number(o.energy_dt, 0, "--energy-dt", 0, 1);
   const auto auto_or = [&](const std::string &text, const study::AutoOr &fallback, const char *flag,
                            double lo, double hi) {
@@ -846,6 +864,10 @@ int plan_wave(const WaveOptions &o) {
     t["wave"].as_table()->insert("reseat_step", reseat_step);
   if (reseat_max > 0 && reseat_tau != wave::default_reseat_tau)  // (wave/reseat_step.h)
     t["wave"].as_table()->insert("reseat_damping_time", reseat_tau);
+  if (relax_time > 0) {  // named only where there is one: the waves without it stay the same inputs
+    t["wave"].as_table()->insert("reseat_relax_time", relax_time);
+    t["wave"].as_table()->insert("reseat_relax_damping_time", relax_tau);
+  }
   // the simulated time: two transits at this fraction of the analytic V (wave-plan)
   t["wave"].as_table()->insert("speed_bound", s.speed_bound.at(packing));
   if (dt == "auto")  // the step is this fraction of the state's critical step (wave-plan)
@@ -1078,6 +1100,10 @@ int main(int argc, char **argv) {
                 "step of the relaxation: half_critical (half the critical step, at most tau / 20; default) or damping (tau / 40, at most a third of the critical step: the waves before the fifteenth session)");
   w->add_option("--reseat-damping-time", wo.reseat_tau,
                 "damping time constant tau of the relaxation [s] (default: the study's wave.reseat_damping_time, 2e-5)");
+  w->add_option("--reseat-relax-time", wo.relax_time,
+                "a first, milder damping that relaxes the slow modes before it [s] (default: the study's wave.reseat_relax_time, 0: none)");
+  w->add_option("--reseat-relax-damping-time", wo.relax_tau,
+                "its damping time constant [s] (default: the study's wave.reseat_relax_damping_time, 1e-4)");
   w->add_option("--energy-dt", wo.energy_dt, "energy record interval [s] (0: none)");
   w->add_flag("--replace", wo.replace,
               "remove a finished run made from other inputs and make it again");

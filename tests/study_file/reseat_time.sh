@@ -6,7 +6,7 @@
 # step. A copy with reseat_damping_time = 1e-4 plans that tau (and the steps of half the critical step
 # it allows): its manifest names it, the default's does not (the waves made before the key existed stay
 # the same inputs), and study-plan refuses to take one wave for the other.
-# Planner only: no wave run. (Out of range: bad_study_files.sh.)
+# reseat_relax_time adds the slow modes' relaxation before it (below). Planner only: no wave run. (Out of range: bad_study_files.sh.)
 set -euo pipefail
 build=$1; work=$2; state=$3
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -48,4 +48,28 @@ if "$build/study-plan" wave --study "$root/studies/paper.toml" --state "$state" 
   echo "the milder wave was taken for the paper's: $(cat "$work/refused.txt")"; status=1
 elif grep -q reseat_damping_time "$work/refused.txt"; then echo "ok: the milder wave is refused for the paper's study, the difference named"
 else echo "refused without naming reseat_damping_time: $(cat "$work/refused.txt")"; status=1; fi
+# the slow modes' relaxation before the re-seating: none by default (study-plan get prints nothing), and
+# a copy with reseat_relax_time = { rlp = 4e-3 } relaxes RLP only: the RDP wave plans none and its
+# manifest is the paper's; one with reseat_relax_time = 4e-3 plans 4 ms at tau 1e-4 s in the
+# re-seating's steps, and its manifest names both keys.
+sed -E 's/^(vtk_interval = .*)$/\1\nreseat_relax_time = { rlp = 4e-3 }/' "$root/studies/paper.toml" > "$work/relax_rlp.toml"
+sed -E 's/^(vtk_interval = .*)$/\1\nreseat_relax_time = 4e-3/' "$root/studies/paper.toml" > "$work/relaxed.toml"
+for study in "$work/relax_rlp.toml" "$work/relaxed.toml"; do
+  out=$work/$(basename "$study" .toml)
+  "$build/study-plan" wave --study "$study" --state "$state" --out "$out" > /dev/null
+  "$build/wave-plan" --inputs "$out.inputs.toml" --critical "$work/critical.csv" --include "$out.plan.liggghts" > /dev/null
+done
+got() { "$build/study-plan" get "$1" "$2"; }
+if [ -z "$(got "$root/studies/paper.toml" wave.reseat_relax_time)" ] && [ "$(got "$work/relax_rlp.toml" wave.reseat_relax_time)" = "rlp 0.004" ] &&
+   [ "$(got "$work/relaxed.toml" wave.reseat_relax_damping_time)" = "rdp 0.0001, rlp 0.0001" ]; then
+  echo "ok: study-plan get names the relaxation of the packings that have one only"
+else echo "study-plan get wave.reseat_relax_time: paper '$(got "$root/studies/paper.toml" wave.reseat_relax_time)', rlp only '$(got "$work/relax_rlp.toml" wave.reseat_relax_time)'"; status=1; fi
+rr=$(planned "$work/relax_rlp" reseat_relax_steps); rs=$(planned "$work/relaxed" reseat_relax_steps)
+rt=$(planned "$work/relaxed" reseat_relax_tau); rd=$(planned "$work/relaxed" reseat_dt)
+if [ "$rr" = 0 ] && ! grep -q reseat_relax "$work/relax_rlp.inputs.toml" && grep -q '^reseat_relax_time = 0.004' "$work/relaxed.inputs.toml" &&
+   grep -q '^reseat_relax_damping_time = 0.0001' "$work/relaxed.inputs.toml"; then
+  echo "ok: the RDP wave of the RLP-only relaxation has none; the relaxed study's manifest names both keys"
+else echo "relaxation: RLP-only plans $rr steps ($(grep -c reseat_relax "$work/relax_rlp.inputs.toml") manifest lines); relaxed: $(grep reseat_relax "$work/relaxed.inputs.toml" | tr '\n' ' ')"; status=1; fi
+awk -v n="$rs" -v d="$rd" -v d0="$da" -v t="$rt" 'BEGIN { x = n * d; ok = d == d0 && t == 1e-4 && x >= 4e-3 && x < 4e-3 + d
+  printf "relaxation: %s steps of %s s at tau %s s: %s\n", n, d, t, ok ? "ok" : "WRONG"; exit !ok }' || status=1
 exit $status

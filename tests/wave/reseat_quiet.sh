@@ -11,7 +11,7 @@
 # paper-scale RDP states 1 % of the work and a 4 ms re-seating differ by at most 0.03 %, but a weakly
 # received 2,000-sphere RLP wave picked a false arrival after it, docs/paper/runs.md, so it is not the
 # default). 3. A criterion the time cap cannot reach stops at the cap with a warning that names the
-# option, and the wave still runs.
+# option, and the wave still runs. 4. A relaxation of the slow modes before it (below).
 set -euo pipefail
 build=$1; state=$2; work=$3
 here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
@@ -81,4 +81,28 @@ awk -v s="$steps3" -v m="$most3" 'BEGIN { exit !(s >= m) }' && ok "the re-seatin
 grep -q "WARNING: the re-seating left .*(raise --reseat-max-time)" "$c.log" && ok "the log warns and names --reseat-max-time" \
   || bad "no warning in $c.log"
 [ -s "$c.velocity.csv" ] && ok "the wave ran after the capped re-seating" || bad "no velocities of the capped run"
+
+# 4. --reseat-relax-time first relaxes the slow modes at the milder damping time (1e-4 s by default) in
+# the same steps, then the re-seating runs its whole 2 ms: the description records the relaxation's
+# steps, the log names it, the manifest both keys, and V_S,P-P stays within 0.5 % of the default's.
+bash "$root/scripts/wave.sh" --state "$state" --vtk-dt 0 --reseat-relax-time 1e-3 --out "$work/relaxed" > /dev/null
+r=$work/relaxed
+relax=$(key "$r.wave.txt" reseat_relax_steps); planned_r=$(plan "$r.plan.liggghts" reseat_relax_steps)
+dt_r=$(plan "$r.plan.liggghts" reseat_dt); tau_r=$(plan "$r.plan.liggghts" reseat_relax_tau); steps4=$(key "$r.wave.txt" reseat_steps_run)
+echo "relaxed: $relax steps of $dt_r s at tau $tau_r s, then $steps4 damped steps"
+awk -v n="$relax" -v p="$planned_r" -v d="$dt_r" -v d0="$dt0" -v t="$tau_r" -v s="$steps4" -v s0="$steps0" \
+  'BEGIN { x = n * d; exit !(n == p && d == d0 && t == 1e-4 && x > 0.999e-3 && x < 1.001e-3 + d && s == s0) }' \
+  && ok "the relaxation ran 1 ms at tau 1e-4 s in the re-seating's steps, then the whole re-seating" \
+  || bad "relaxation: $relax steps (planned $planned_r) of $dt_r s at $tau_r s, then $steps4 (default $steps0)"
+grep -q "wave: relaxing the slow modes of .* $planned_r steps of" "$r.log" && ok "the log names the relaxation" \
+  || bad "no relaxation line in $r.log"
+grep -q '^reseat_relax_time = 0.001' "$r.manifest.toml" && grep -q '^reseat_relax_damping_time = 0.0001' "$r.manifest.toml" \
+  && ! grep -q reseat_relax "$f.manifest.toml" && ok "only the relaxed wave's manifest names the relaxation" \
+  || bad "manifests: $(grep reseat_relax "$r.manifest.toml" "$f.manifest.toml" | tr '\n' ' ')"
+[ "$(key "$f.wave.txt" reseat_relax_steps)" = 0 ] && ok "the default wave records no relaxation" || bad "the default wave records a relaxation"
+vr=$("$here/velocity_of.sh" "$r.velocity.csv" p-p)
+awk -v a="$va" -v b="$vr" 'BEGIN { d = b / a - 1; exit !(d < 5e-3 && d > -5e-3) }' \
+  && ok "V_S,P-P $vr m/s within 0.5 % of the default's $va" || bad "V_S,P-P $vr against $va m/s"
+out=$(bash "$root/scripts/wave.sh" --state "$state" --vtk-dt 0 --out "$r" 2>&1) && bad "the relaxed wave was taken for the default one: $out" \
+  || { grep -q "reseat_relax" <<<"$out" && ok "the relaxed wave is not taken for the default one (the difference named)" || bad "refusal without reseat_relax: $out"; }
 exit $fail

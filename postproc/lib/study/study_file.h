@@ -103,6 +103,13 @@ struct Study {
   std::map<std::string, double> reseat_damping_time{{"fcc", wave::default_reseat_tau},
                                                     {"rdp", wave::default_reseat_tau},
                                                     {"rlp", wave::default_reseat_tau}};
+  // wave.reseat_relax_time and wave.reseat_relax_damping_time: a first stage of the re-seating, with
+  // a milder damping that lets the slowest modes relax before the re-seating's own (wave/reseat_step.h);
+  // none by default. One number each, or per random packing.
+  std::map<std::string, double> reseat_relax_time{{"fcc", 0.0}, {"rdp", 0.0}, {"rlp", 0.0}};
+  std::map<std::string, double> reseat_relax_damping_time{{"fcc", wave::default_relax_tau},
+                                                          {"rdp", wave::default_relax_tau},
+                                                          {"rlp", wave::default_relax_tau}};
   // samples.shared_start, per random packing: the path (its position in particles.roughness) whose
   // 1 kPa start other paths start from, and those paths (README, "Shared start"). true: the first
   // roughness', for all the others; false: none; a roughness: its start, for the roughnesses listed
@@ -218,7 +225,8 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"stress", {"mean", "ratios"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
-        "figures", "critical_fraction", "speed_bound", "reseat_time", "reseat_damping_time"}},
+        "figures", "critical_fraction", "speed_bound", "reseat_time", "reseat_damping_time",
+        "reseat_relax_time", "reseat_relax_damping_time"}},
   };
   return keys;
 }
@@ -706,6 +714,26 @@ inline Study read_study(const std::string &path) {
                readable(tau) + " s is more than a tenth of wave.reseat_time (" +
                    readable(s.reseat_time.at(p)) + " s" + (n->is_table() ? " for " + p : "") +
                    "): the damping would not act long enough to settle the sample");
+  per_packing("wave.reseat_relax_time", 0, 1e-2,
+              "[0, 1e-2] s (the slow modes' relaxation before the re-seating; 0: none)",
+              s.reseat_relax_time);
+  per_packing("wave.reseat_relax_damping_time", 1e-6, 1e-3,
+              "[1e-6, 1e-3] s (damping time constant of the slow modes' relaxation)",
+              s.reseat_relax_damping_time);
+  // The same ten damping times for the relaxation, where there is one.
+  for (const char *key : {"wave.reseat_relax_damping_time", "wave.reseat_relax_time"})
+    if (const toml::node *n = r.find(key)) {
+      for (const auto &[p, tau] : s.reseat_relax_damping_time) {
+        const double time = s.reseat_relax_time.at(p);
+        if (time > 0 && !wave::reseat_settles(tau, time))
+          r.fail(n, key,
+                 "the relaxation's damping time " + readable(tau) +
+                     " s is more than a tenth of its time (" + readable(time) + " s" +
+                     (n->is_table() ? " for " + p : "") +
+                     "): the damping would not act long enough to relax the sample");
+      }
+      break;  // named once, at the first of the two keys given
+    }
   per_random_packing(
       "samples.shared_start", "true, false, a roughness or a list of them, or a table of them",
       false,

@@ -27,6 +27,14 @@ namespace wave {
 // the default, so the waves made before the key existed are the same inputs.
 constexpr double default_reseat_tau = 2e-5;
 
+// The slow modes' relaxation before it (wave.reseat_relax_time, none by default; its time constant
+// wave.reseat_relax_damping_time): a milder damping that lets the slowest modes relax within a few ms
+// (overdamped modes at omega^2 tau, underdamped ones at 1 / (2 tau)), after which the re-seating's own
+// damping stops the creep the milder one leaves (at 10 MPa 5 times faster under a 5 times milder
+// damping). 1e-4 s: 4 ms of it left 12-13 Pa of the swing's 16-70 Pa at the receiver of two 0.1 MPa
+// RLP states (docs/paper/fit.md, twenty-seventh session).
+constexpr double default_relax_tau = 1e-4;
+
 // Whether a re-seating of `time` seconds at damping time constant tau lasts the ten damping times
 // that settle the walls' start (the study file's and the planner's check of the same rule).
 inline bool reseat_settles(double tau, double time) { return tau <= 0.1 * time; }
