@@ -9,7 +9,8 @@
 # the study's records give its tables. With samples.shared_start_remade = false the rough path has no
 # 1 kPa state of its own: its 0.1 MPa state is compressed from the shared state (its manifest names that
 # digest), the report says so, and its void ratio is within 0.5 % of the remade path's (the same bound
-# as the fabric kept above: both follow the same shared fabric).
+# as the fabric kept above: both follow the same shared fabric). That study's waves also relax the slow
+# modes first (wave.reseat_relax_time), which their manifests, logs and its report name.
 set -euo pipefail
 build=$1; work=$2
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -54,7 +55,7 @@ echo "a user's file" > bad/states/rdp_Sq0/rdp_sigma1e3_frictionless.log
   ok "its records give the study's state table (the 1 kPa starts' rows included) and results" || tail -3 records.txt
 # straight from the shared state to the first stress
 bash "$root/scripts/study.sh" shared.toml --out straight --packings rdp --S_q '0 1e-6' --sigma 1e5 --n 500 --vtk-dt 0 \
-  --set samples.shared_start_remade=false > straight.txt
+  --set samples.shared_start_remade=false --set wave.reseat_relax_time=1e-3 > straight.txt
 shared=straight/states/rdp_Sq0/rdp_sigma1e3_frictionless; direct=straight/states/rdp_Sq1e-6
 digest=$(grep '^atoms_digest' "$shared.manifest.toml" | cut -d"'" -f2)
 [ ! -e "$direct/rdp_sigma1e3.manifest.toml" ] && grep -q "^previous_state = '$digest'" "$direct/rdp_sigma1e5.manifest.toml" &&
@@ -64,5 +65,10 @@ awk -v a="$e_remade" -v b="$e_direct" 'BEGIN { d = b / a - 1; printf "e at 0.1 M
   grep -q "straight to the first stress" straight/report.md && [ -f straight/waves/rdp_Sq1e-6_sigma1e5.velocity.csv ] &&
   grep -q "before the pulse: rdp 0.002 s of viscous" straight/report.md &&
   ok "its state keeps the fabric, its wave ran and the report says it has no 1 kPa state of its own (and names the re-seating)"
+# (that study also relaxes the slow modes before the re-seating: the wave's manifest and the report say so)
+grep -q '^reseat_relax_time = 0.001' straight/waves/rdp_Sq1e-6_sigma1e5.manifest.toml &&
+  grep -q "^Before it, the slow modes' relaxation: rdp 0.001 s at a milder damping time constant of" straight/report.md &&
+  grep -q "wave: relaxing the slow modes of" straight/waves/rdp_Sq1e-6_sigma1e5.log &&
+  ok "wave.reseat_relax_time reaches the study's waves (manifest, log) and its report"
 echo "$checks checks passed"
-[ "$checks" -eq 12 ]
+[ "$checks" -eq 13 ]
