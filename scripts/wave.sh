@@ -8,7 +8,7 @@
 # --out may not be the state.
 #   scripts/wave.sh --state PREFIX --out PREFIX [--study FILE] [--direction x|z] [--dt S|auto] [--np 1]
 #                   [--f HZ] [--A M] [--pulse cosine|hann] [--cycles N] [--vtk-dt S|auto|0] [--mu X]
-#                   [--reseat-max-time S] [--reseat-quiet X] [--reseat-step half_critical|damping]
+#                   [--reseat-max-time S] [--reseat-quiet X] [--reseat-step half_critical|wave|damping]
 #                   [--reseat-damping-time S] [--reseat-relax-time S] [--reseat-relax-damping-time S]
 #                   [--energy-dt S]
 #                   [--no-figures] [--replace]
@@ -19,7 +19,7 @@
 # Random states were saved on primitive walls: they are first re-seated on the wave deck's mesh walls
 # (--reseat-max-time seconds of damped relaxation, default 2e-3 for random, 0 for FCC, whose restart
 # carries its meshes; --reseat-quiet X ends it once the kinetic energy is below X of the pulse's work;
-# --reseat-step: in steps of half the critical step, or, damping, in the first rule's smaller ones;
+# --reseat-step: in steps of half the critical step, of the wave's own (wave), or, damping, in the first rule's smaller ones;
 # --reseat-damping-time: its time constant tau, default 2e-5 s; --reseat-relax-time S first relaxes the
 # slow modes for S seconds at the milder --reseat-relax-damping-time, default 1e-4 s).
 # --no-figures (the study's wave.figures = false): the records and V_S without the wave's own PNGs,

@@ -800,9 +800,9 @@ int plan_wave(const WaveOptions &o) {
   const double reseat_quiet = number(o.reseat_quiet, 0, "--reseat-quiet", 0, 1);
   // The re-seating's step rule (wave/reseat_step.h): half_critical by default; "damping", the rule
   // of the waves made before it, is written as they have it, without the key.
-  const std::string reseat_step = o.reseat_step.empty() ? "half_critical" : o.reseat_step;
+  const std::string reseat_step = o.reseat_step.empty() ? s.reseat_step : o.reseat_step;
   if (!wave::is_reseat_rule(reseat_step))
-    throw study::Error("--reseat-step must be half_critical or damping, got '" + reseat_step + "'");
+    throw study::Error("--reseat-step must be half_critical, damping or wave, got '" + reseat_step + "'");
   const double reseat_tau =
       number(o.reseat_tau, s.reseat_damping_time.at(packing), "--reseat-damping-time", 1e-6, 1e-3);
   if (reseat_max > 0 && !wave::reseat_settles(reseat_tau, reseat_max))
@@ -860,7 +860,7 @@ int plan_wave(const WaveOptions &o) {
   } else {
     t["wave"].as_table()->insert("reseat_time", reseat_max);
   }
-  if (reseat_max > 0 && reseat_step == "half_critical")
+  if (reseat_max > 0 && reseat_step != "damping")
     t["wave"].as_table()->insert("reseat_step", reseat_step);
   if (reseat_max > 0 && reseat_tau != wave::default_reseat_tau)  // (wave/reseat_step.h)
     t["wave"].as_table()->insert("reseat_damping_time", reseat_tau);
@@ -1097,7 +1097,7 @@ int main(int argc, char **argv) {
   w->add_option("--reseat-quiet", wo.reseat_quiet,
                 "end the relaxation once the kinetic energy is below this fraction of the pulse's work (default 0: the whole time)");
   w->add_option("--reseat-step", wo.reseat_step,
-                "step of the relaxation: half_critical (half the critical step, at most tau / 20; default) or damping (tau / 40, at most a third of the critical step: the waves before the fifteenth session)");
+                "step of the relaxation: half_critical (half the critical step, at most tau / 20; default), wave (the wave's own step, at most tau / 20, at least half the critical step) or damping (tau / 40, at most a third of the critical step: the waves before the fifteenth session); default: the study's wave.reseat_step");
   w->add_option("--reseat-damping-time", wo.reseat_tau,
                 "damping time constant tau of the relaxation [s] (default: the study's wave.reseat_damping_time, 2e-5)");
   w->add_option("--reseat-relax-time", wo.relax_time,

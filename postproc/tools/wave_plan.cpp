@@ -220,14 +220,14 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
                reseat_max = need(quiet_criterion ? "reseat_max_time" : "reseat_time");
   const std::string reseat_rule = w["reseat_step"].value_or<std::string>("damping");
   if (!wave::is_reseat_rule(reseat_rule))
-    throw std::runtime_error(inputs_path + ": wave.reseat_step must be half_critical or damping, got '" +
+    throw std::runtime_error(inputs_path + ": wave.reseat_step must be half_critical, damping or wave, got '" +
                              reseat_rule + "'");
   // The slow modes' relaxation before it (wave.reseat_relax_time, absent: none), in the same steps,
   // those of the stiffer of the two dampings.
   const double relax_time = reseat_max > 0 ? w["reseat_relax_time"].value_or(0.0) : 0.0,
                relax_tau = w["reseat_relax_damping_time"].value_or(wave::default_relax_tau);
   const double reseat_dt = three_digits(wave::reseat_step(
-      reseat_rule, relax_time > 0 ? std::fmin(reseat_tau, relax_tau) : reseat_tau, dt_crit));
+      reseat_rule, relax_time > 0 ? std::fmin(reseat_tau, relax_tau) : reseat_tau, dt_crit, dt));
   number("reseat_tau", reseat_tau, "damping time constant of the re-seating [s]");
   number("reseat_relax_tau", relax_tau, "damping time constant of the slow modes' relaxation [s]");
   number("reseat_relax_steps", relax_time > 0 ? std::ceil(relax_time / reseat_dt - 1e-9) : 0.0,

@@ -94,6 +94,7 @@ case_of relax_damping_slow 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_r
 case_of relax_damping_slow_rlp 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_relax_time = { rlp = 4e-3 }\nreseat_relax_damping_time = { rlp = 5e-4 }/' "${f}relax_damping_slow_rlp.toml:[0-9]+: key 'wave.reseat_relax_damping_time': the relaxation's damping time 0.0005 s is more than a tenth of its time \(0.004 s for rlp\)"
 case_of relax_unknown_packing 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_relax_time = { rlq = 4e-3 }/' "${f}relax_unknown_packing.toml:[0-9]+: key 'wave.reseat_relax_time': 'rlq' is not a packing"
 case_of relax_short 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_relax_time = 5e-4/' "${f}relax_short.toml:[0-9]+: key 'wave.reseat_relax_time': the relaxation's damping time 0.0001 s is more than a tenth of its time \(0.0005 s\)"
+case_of reseat_step_unknown 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_step = "fast"/' "${f}reseat_step_unknown.toml:[0-9]+: key 'wave.reseat_step'"
 case_of reseat_time_packing 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_time = { rdp = 2e-3, rpl = 4e-3 }/' "${f}reseat_time_packing.toml:[0-9]+: key 'wave.reseat_time': 'rpl' is not a packing"
 case_of remade_word 's/^packings = .*/&\nshared_start_remade = "no"/' "${f}remade_word.toml:[0-9]+: key 'samples.shared_start_remade': must be true or false, got a string"
 case_of figures_word 's/^vtk_interval = .*/vtk_interval = "auto"\nfigures = "no"/' "${f}figures_word.toml:[0-9]+: key 'wave.figures': must be true or false, got a string"

@@ -72,4 +72,15 @@ if [ "$rr" = 0 ] && ! grep -q reseat_relax "$work/relax_rlp.inputs.toml" && grep
 else echo "relaxation: RLP-only plans $rr steps ($(grep -c reseat_relax "$work/relax_rlp.inputs.toml") manifest lines); relaxed: $(grep reseat_relax "$work/relaxed.inputs.toml" | tr '\n' ' ')"; status=1; fi
 awk -v n="$rs" -v d="$rd" -v d0="$da" -v t="$rt" 'BEGIN { x = n * d; ok = d == d0 && t == 1e-4 && x >= 4e-3 && x < 4e-3 + d
   printf "relaxation: %s steps of %s s at tau %s s: %s\n", n, d, t, ok ? "ok" : "WRONG"; exit !ok }' || status=1
+# wave.reseat_step = "wave": the re-seating in the wave's own step (0.7 of the critical step for the
+# paper's random waves), at most tau / 20 = 1e-6 s, at least half the critical step; the manifest names it
+sed -E 's/^(vtk_interval = .*)$/\1\nreseat_step = "wave"/' "$root/studies/paper.toml" > "$work/wave_step.toml"
+"$build/study-plan" wave --study "$work/wave_step.toml" --state "$state" --out "$work/wave_step" > /dev/null
+"$build/wave-plan" --inputs "$work/wave_step.inputs.toml" --critical "$work/critical.csv" --include "$work/wave_step.plan.liggghts" > /dev/null
+dw=$(planned "$work/wave_step" reseat_dt); dtw=$(planned "$work/wave_step" dt); sw=$(planned "$work/wave_step" reseat_steps)
+crit=$("$root/tests/csv_value.sh" "$work/critical.csv" dt_critical)
+grep -q "^reseat_step = 'wave'" "$work/wave_step.inputs.toml" || { echo "no reseat_step = 'wave' in $work/wave_step.inputs.toml"; status=1; }
+awk -v d="$dw" -v w="$dtw" -v c="$crit" -v s="$sw" -v d0="$da" -v s0="$a" 'BEGIN { e = w; if (e < c / 2) e = c / 2; if (e > 1e-6) e = 1e-6
+  ok = d > 0.995 * e && d < 1.005 * e && d >= d0 && s <= s0
+  printf "reseat_step wave: %s steps of %s s (wave step %s s, critical %s s; half_critical: %s of %s s): %s\n", s, d, w, c, s0, d0, ok ? "ok" : "WRONG"; exit !ok }' || status=1
 exit $status

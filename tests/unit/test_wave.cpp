@@ -549,11 +549,17 @@ TEST(PhaseVelocity, RecoversAKnownPhaseVelocity) {
 // has dt_crit = 1.70e-6 s: 8.5e-7 s and 5e-7 s); an unknown rule is refused by name.
 TEST(ReseatStep, RulesAsDefined) {
   const double tau = 2e-5;
-  EXPECT_DOUBLE_EQ(wave::reseat_step("half_critical", tau, 1.70e-6), 8.5e-7);
-  EXPECT_DOUBLE_EQ(wave::reseat_step("damping", tau, 1.70e-6), 5e-7);
-  EXPECT_DOUBLE_EQ(wave::reseat_step("half_critical", tau, 1e-5), 1e-6);
-  EXPECT_DOUBLE_EQ(wave::reseat_step("damping", tau, 9e-7), 3e-7);
+  EXPECT_DOUBLE_EQ(wave::reseat_step("half_critical", tau, 1.70e-6, 1.19e-6), 8.5e-7);
+  EXPECT_DOUBLE_EQ(wave::reseat_step("damping", tau, 1.70e-6, 1.19e-6), 5e-7);
+  EXPECT_DOUBLE_EQ(wave::reseat_step("half_critical", tau, 1e-5, 7e-6), 1e-6);
+  EXPECT_DOUBLE_EQ(wave::reseat_step("damping", tau, 9e-7, 6.3e-7), 3e-7);
+  // "wave": the wave's 0.7 of the critical step (8.4e-7 of 1.2e-6 s), capped at tau / 20, and not
+  // below half the critical step when the wave's step is finer
+  EXPECT_DOUBLE_EQ(wave::reseat_step("wave", tau, 1.2e-6, 8.4e-7), 8.4e-7);
+  EXPECT_DOUBLE_EQ(wave::reseat_step("wave", tau, 1.70e-6, 1.19e-6), 1e-6);
+  EXPECT_DOUBLE_EQ(wave::reseat_step("wave", tau, 1.2e-6, 2e-8), 6e-7);
   EXPECT_TRUE(wave::is_reseat_rule("damping"));
+  EXPECT_TRUE(wave::is_reseat_rule("wave"));
   EXPECT_FALSE(wave::is_reseat_rule("fast"));
-  EXPECT_THROW(wave::reseat_step("fast", tau, 1e-6), std::invalid_argument);
+  EXPECT_THROW(wave::reseat_step("fast", tau, 1e-6, 7e-7), std::invalid_argument);
 }

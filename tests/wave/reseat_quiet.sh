@@ -48,7 +48,7 @@ awk -v a="$va" -v b="$vb" 'BEGIN { d = a / b - 1; exit !(d < 5e-4 && d > -5e-4) 
   && ok "V_S,P-P $va m/s within 0.05 % of the first rule's $vb" || bad "V_S,P-P $va against $vb m/s"
 out=$(bash "$root/scripts/wave.sh" --state "$state" --vtk-dt 0 --out "$g" 2>&1) && bad "a wave with the other step was taken: $out" \
   || { grep -q "reseat_step" <<<"$out" && ok "the damping wave is not taken for the default one (the difference named)" || bad "refusal without reseat_step: $out"; }
-"$root/tests/expect_error.sh" "reseat-step must be half_critical or damping, got 'fast'" \
+"$root/tests/expect_error.sh" "reseat-step must be half_critical, damping or wave, got 'fast'" \
   bash "$root/scripts/wave.sh" --state "$state" --vtk-dt 0 --reseat-step fast --out "$work/fast" > /dev/null \
   && ok "an unknown --reseat-step is refused by name" || bad "--reseat-step fast was not refused"
 

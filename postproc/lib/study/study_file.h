@@ -103,6 +103,9 @@ struct Study {
   std::map<std::string, double> reseat_damping_time{{"fcc", wave::default_reseat_tau},
                                                     {"rdp", wave::default_reseat_tau},
                                                     {"rlp", wave::default_reseat_tau}};
+  // wave.reseat_step: the re-seating's (and the relaxation's) step rule (wave/reseat_step.h):
+  // "half_critical" by default, "wave" the wave's own step, "damping" the first rule.
+  std::string reseat_step = "half_critical";
   // wave.reseat_relax_time and wave.reseat_relax_damping_time: a first stage of the re-seating, with
   // a milder damping that lets the slowest modes relax before the re-seating's own (wave/reseat_step.h);
   // none by default. One number each, or per random packing.
@@ -226,7 +229,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
         "figures", "critical_fraction", "speed_bound", "reseat_time", "reseat_damping_time",
-        "reseat_relax_time", "reseat_relax_damping_time"}},
+        "reseat_relax_time", "reseat_relax_damping_time", "reseat_step"}},
   };
   return keys;
 }
@@ -666,6 +669,7 @@ inline Study read_study(const std::string &path) {
     r.fail(r.find("wave.double_amplitude"), "wave.double_amplitude",
            "above D/1000: not a small-strain wave");
   s.pulse = r.text("wave.pulse", {"cosine", "hann"}, false, "cosine");
+  s.reseat_step = r.text("wave.reseat_step", {"half_critical", "wave", "damping"}, false, "half_critical");
   s.cycles = static_cast<int>(r.integer("wave.cycles", 1, 100, false, 3));
   s.time_step = r.auto_or("wave.time_step", 1e-14, 1e-3, "[1e-14, 1e-3] s", true);
   // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20

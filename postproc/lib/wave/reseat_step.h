@@ -9,6 +9,12 @@
 //     --dt 2e-8 would re-seat in 100,000 steps.
 //   "damping": the first rule, tau / 40 and at most a third of the critical step; the waves made
 //     before the fifteenth session (their manifests have no reseat_step).
+//   "wave": the wave's own step, at most tau / 20 and at least half the critical step (so that a
+//     wave run with a fine --dt re-seats as "half_critical" does): with the random waves' 0.7 of the
+//     critical step it takes 25-30 % fewer steps than "half_critical", and on 53 RLP waves of the
+//     paper-fit size (4 ms of relaxation and the 2 ms re-seating) it moved V_S,P-P by -0.12..+0.27 %
+//     (mean +0.004 %) and V_S,dL/dt by 0.012 % at most, with no answer lost or gained
+//     (docs/paper/fit.md, twenty-eighth session).
 #ifndef LIGGGHTS_ROUGH_WAVE_RESEAT_STEP_H
 #define LIGGGHTS_ROUGH_WAVE_RESEAT_STEP_H
 
@@ -40,14 +46,16 @@ constexpr double default_relax_tau = 1e-4;
 inline bool reseat_settles(double tau, double time) { return tau <= 0.1 * time; }
 
 inline bool is_reseat_rule(const std::string &rule) {
-  return rule == "half_critical" || rule == "damping";
+  return rule == "half_critical" || rule == "damping" || rule == "wave";
 }
 
-// The step [s] before the planner's rounding.
-inline double reseat_step(const std::string &rule, double tau, double dt_critical) {
+// The step [s] before the planner's rounding (dt_wave: the wave's own step, for "wave").
+inline double reseat_step(const std::string &rule, double tau, double dt_critical, double dt_wave) {
   if (rule == "half_critical") return std::fmin(tau / 20, dt_critical / 2);
   if (rule == "damping") return std::fmin(tau / 40, dt_critical / 3);
-  throw std::invalid_argument("wave.reseat_step must be half_critical or damping, got '" + rule + "'");
+  if (rule == "wave") return std::fmin(tau / 20, std::fmax(dt_wave, dt_critical / 2));
+  throw std::invalid_argument("wave.reseat_step must be half_critical, damping or wave, got '" + rule +
+                              "'");
 }
 
 }  // namespace wave
