@@ -11,10 +11,11 @@
 //     before the fifteenth session (their manifests have no reseat_step).
 //   "wave": the wave's own step, at most tau / 20 and at least half the critical step (so that a
 //     wave run with a fine --dt re-seats as "half_critical" does): with the random waves' 0.7 of the
-//     critical step it takes 25-30 % fewer steps than "half_critical", and on 53 RLP waves of the
-//     paper-fit size (4 ms of relaxation and the 2 ms re-seating) it moved V_S,P-P by -0.12..+0.27 %
-//     (mean +0.004 %) and V_S,dL/dt by 0.012 % at most, with no answer lost or gained
-//     (docs/paper/fit.md, twenty-eighth session).
+//     critical step it takes a fifth fewer steps than "half_critical" (0.79 of them on 54 RLP waves
+//     of the paper-fit size, where tau / 20 caps the low stresses' step), and on those waves (4 ms
+//     of relaxation and the 2 ms re-seating) it moved V_S,P-P by -0.12..+0.27 % (mean +0.004 %) and
+//     V_S,dL/dt by 0.012 % at most, with no answer lost or gained (docs/paper/fit.md, twenty-eighth
+//     session).
 #ifndef LIGGGHTS_ROUGH_WAVE_RESEAT_STEP_H
 #define LIGGGHTS_ROUGH_WAVE_RESEAT_STEP_H
 
