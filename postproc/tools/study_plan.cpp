@@ -798,8 +798,9 @@ int plan_wave(const WaveOptions &o) {
   const double reseat_max =
       number(o.reseat_max, kind == "random" ? s.reseat_time.at(packing) : 0, "--reseat-max-time", 0, 1);
   const double reseat_quiet = number(o.reseat_quiet, 0, "--reseat-quiet", 0, 1);
-  // The re-seating's step rule (wave/reseat_step.h): half_critical by default; "damping", the rule
-  // of the waves made before it, is written as they have it, without the key.
+  // The re-seating's step rule (wave/reseat_step.h): the study's wave.reseat_step, half_critical by
+  // default; "damping", the rule of the waves made before it, is written as they have it, without
+  // the key.
   const std::string reseat_step = o.reseat_step.empty() ? s.reseat_step : o.reseat_step;
   if (!wave::is_reseat_rule(reseat_step))
     throw study::Error("--reseat-step must be half_critical, damping or wave, got '" + reseat_step + "'");
