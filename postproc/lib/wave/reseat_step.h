@@ -28,18 +28,19 @@ namespace wave {
 // The re-seating's damping time constant tau [s] (wave.reseat_damping_time; each sphere is damped by
 // m / tau): 2e-5 s by default, with which every wave of the paper-scale runs was made. It damps the
 // contacts' vibrations within a few steps, but it overdamps the sample's slowest modes: a shear mode
-// of angular frequency omega relaxes at omega^2 tau, so a 143 D column's first mode (about 200 Hz at
-// 0.1 MPa) relaxes by about a quarter in 2 ms and swings, once the damping is removed, under the pulse
-// (docs/paper/fit.md, twenty-seventh session). A wave's manifest names tau only when it differs from
-// the default, so the waves made before the key existed are the same inputs.
+// of angular frequency omega relaxes at omega^2 tau, so a 143 D column's first mode (about 400 Hz at
+// 0.1 MPa, V / 2L) relaxes by about a quarter in 2 ms and swings, once the damping is removed, under
+// the pulse (derived in docs/reseat_relaxation.md; measured in docs/paper/fit.md, twenty-seventh
+// session). A wave's manifest names tau only when it differs from the default, so the waves made
+// before the key existed are the same inputs.
 constexpr double default_reseat_tau = 2e-5;
 
 // The slow modes' relaxation before it (wave.reseat_relax_time, none by default; its time constant
 // wave.reseat_relax_damping_time): a milder damping that lets the slowest modes relax within a few ms
-// (overdamped modes at omega^2 tau, underdamped ones at 1 / (2 tau)), after which the re-seating's own
-// damping stops the creep the milder one leaves (at 10 MPa 5 times faster under a 5 times milder
-// damping). 1e-4 s: 4 ms of it left 12-13 Pa of the swing's 16-70 Pa at the receiver of two 0.1 MPa
-// RLP states (docs/paper/fit.md, twenty-seventh session).
+// (overdamped modes at omega^2 tau, underdamped ones at 1 / (2 tau); docs/reseat_relaxation.md),
+// after which the re-seating's own damping stops the creep the milder one leaves (at 10 MPa 5 times
+// faster under a 5 times milder damping). 1e-4 s: 4 ms of it left 12-13 Pa of the swing's 16-70 Pa
+// at the receiver of two 0.1 MPa RLP states (docs/paper/fit.md, twenty-seventh session).
 constexpr double default_relax_tau = 1e-4;
 
 // Whether a re-seating of `time` seconds at damping time constant tau lasts the ten damping times
