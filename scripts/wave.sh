@@ -9,7 +9,8 @@
 #   scripts/wave.sh --state PREFIX --out PREFIX [--study FILE] [--direction x|z] [--dt S|auto] [--np 1]
 #                   [--f HZ] [--A M] [--pulse cosine|hann] [--cycles N] [--vtk-dt S|auto|0] [--mu X]
 #                   [--reseat-max-time S] [--reseat-quiet X] [--reseat-step half_critical|wave|damping]
-#                   [--reseat-damping-time S] [--reseat-relax-time S] [--reseat-relax-damping-time S]
+#                   [--reseat-damping-time S] [--reseat-relax-time S | --reseat-relax-transits N]
+#                   [--reseat-relax-damping-time S]
 #                   [--energy-dt S]
 #                   [--no-figures] [--replace]
 # Wave parameters default to the study file's (default: studies/paper.toml). --packing, --S_q and
@@ -21,7 +22,8 @@
 # carries its meshes; --reseat-quiet X ends it once the kinetic energy is below X of the pulse's work;
 # --reseat-step: in steps of half the critical step, of the wave's own (wave), or, damping, in the first rule's smaller ones;
 # --reseat-damping-time: its time constant tau, default 2e-5 s; --reseat-relax-time S first relaxes the
-# slow modes for S seconds at the milder --reseat-relax-damping-time, default 1e-4 s).
+# slow modes for S seconds, or for N transits L / V of the state's analytic V, at the milder
+# --reseat-relax-damping-time, default 1e-4 s).
 # --no-figures (the study's wave.figures = false): the records and V_S without the wave's own PNGs,
 # and none of an earlier run's left beside them.
 set -euo pipefail
@@ -29,14 +31,14 @@ source "$(dirname "$0")/lib.sh"
 state=; out=; np=1; plan_args=(); figures=yes
 while [ $# -gt 0 ]; do
   case $1 in
-    -h|--help) sed -n 2,26p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,28p "$0"; exit 0 ;;
     --replace) plan_args+=(--replace); shift; continue ;;
     --no-figures) figures=no; shift; continue ;;
   esac
   [ $# -ge 2 ] || die "option $1 needs a value (see --help)"
   case $1 in
     --state) state=$2 ;; --out) out=$2 ;; --np) np=$2 ;;
-    --study|--packing|--S_q|--sigma|--direction|--dt|--f|--A|--pulse|--cycles|--vtk-dt|--mu|--reseat-max-time|--reseat-quiet|--reseat-step|--reseat-damping-time|--reseat-relax-time|--reseat-relax-damping-time|--energy-dt) plan_args+=("$1" "$2") ;;
+    --study|--packing|--S_q|--sigma|--direction|--dt|--f|--A|--pulse|--cycles|--vtk-dt|--mu|--reseat-max-time|--reseat-quiet|--reseat-step|--reseat-damping-time|--reseat-relax-time|--reseat-relax-transits|--reseat-relax-damping-time|--energy-dt) plan_args+=("$1" "$2") ;;
     *) die "unknown option $1 (see --help)" ;;
   esac
   shift 2

@@ -312,12 +312,16 @@ int get(const std::string &path, const std::string &key) {
   } else if (key == "wave.reseat_time" || key == "wave.reseat_damping_time")
     v = per_random_packing(key == "wave.reseat_time" ? s.reseat_time : s.reseat_damping_time,
                            [](double x) { return readable(x); });
-  else if (key == "wave.reseat_relax_time" || key == "wave.reseat_relax_damping_time") {
-    // only the random packings that have a relaxation (empty: none has)
-    const auto &per =
-        key == "wave.reseat_relax_time" ? s.reseat_relax_time : s.reseat_relax_damping_time;
+  else if (key == "wave.reseat_relax_time" || key == "wave.reseat_relax_damping_time" ||
+           key == "wave.reseat_relax_transits") {
+    // only the random packings that have a relaxation of that kind (empty: none has)
+    const auto &per = key == "wave.reseat_relax_time"      ? s.reseat_relax_time
+                      : key == "wave.reseat_relax_transits" ? s.reseat_relax_transits
+                                                            : s.reseat_relax_damping_time;
     for (const auto &p : s.packings)
-      if (p != "fcc" && s.reseat_relax_time.at(p) > 0)
+      if (p != "fcc" && (key == "wave.reseat_relax_damping_time"
+                             ? s.reseat_relax_time.at(p) > 0 || s.reseat_relax_transits.at(p) > 0
+                             : per.at(p) > 0))
         v += (v.empty() ? "" : ", ") + p + " " + readable(per.at(p));
   }
   else if (key == "samples.shared_start_remade")
@@ -732,7 +736,8 @@ int random_stage(const StateOptions &o) {
 // made).
 struct WaveOptions {
   std::string state, out, study, packing, S_q, sigma, direction, dt, vtk_dt, pulse, f, A, cycles,
-      mu, reseat_max, reseat_quiet, reseat_step, reseat_tau, relax_time, relax_tau, energy_dt;
+      mu, reseat_max, reseat_quiet, reseat_step, reseat_tau, relax_time, relax_transits, relax_tau,
+      energy_dt;
   bool replace = false;
 };
 
@@ -814,6 +819,15 @@ int plan_wave(const WaveOptions &o) {
   const double relax_time = reseat_max > 0 ? number(o.relax_time, s.reseat_relax_time.at(packing),
                                                     "--reseat-relax-time", 0, 1e-2)
                                            : 0;
+  const double relax_transits =
+      reseat_max > 0 ? number(o.relax_transits, s.reseat_relax_transits.at(packing),
+                              "--reseat-relax-transits", 0, 20)
+                     : 0;
+  if (relax_time > 0 && relax_transits > 0)
+    throw study::Error("the relaxation is given in seconds (" + readable(relax_time) +
+                       ") and in transits (" + readable(relax_transits) +
+                       "): give one of --reseat-relax-time and --reseat-relax-transits (or of the "
+                       "study's wave.reseat_relax_time and wave.reseat_relax_transits)");
   const double relax_tau = number(o.relax_tau, s.reseat_relax_damping_time.at(packing),
                                   "--reseat-relax-damping-time", 1e-6, 1e-3);
   if (relax_time > 0 && !wave::reseat_settles(relax_tau, relax_time))
@@ -865,8 +879,10 @@ int plan_wave(const WaveOptions &o) {
     t["wave"].as_table()->insert("reseat_step", reseat_step);
   if (reseat_max > 0 && reseat_tau != wave::default_reseat_tau)  // (wave/reseat_step.h)
     t["wave"].as_table()->insert("reseat_damping_time", reseat_tau);
-  if (relax_time > 0) {  // named only where there is one: the waves without it stay the same inputs
-    t["wave"].as_table()->insert("reseat_relax_time", relax_time);
+  if (relax_time > 0 || relax_transits > 0) {  // named only where there is one: the waves without
+                                               // it stay the same inputs
+    if (relax_time > 0) t["wave"].as_table()->insert("reseat_relax_time", relax_time);
+    if (relax_transits > 0) t["wave"].as_table()->insert("reseat_relax_transits", relax_transits);
     t["wave"].as_table()->insert("reseat_relax_damping_time", relax_tau);
   }
   // the simulated time: two transits at this fraction of the analytic V (wave-plan)
@@ -1103,6 +1119,8 @@ int main(int argc, char **argv) {
                 "damping time constant tau of the relaxation [s] (default: the study's wave.reseat_damping_time, 2e-5)");
   w->add_option("--reseat-relax-time", wo.relax_time,
                 "a first, milder damping that relaxes the slow modes before it [s] (default: the study's wave.reseat_relax_time, 0: none)");
+  w->add_option("--reseat-relax-transits", wo.relax_transits,
+                "the relaxation's length in transits L / V of the state's analytic V, instead of --reseat-relax-time (default: the study's wave.reseat_relax_transits, 0: none)");
   w->add_option("--reseat-relax-damping-time", wo.relax_tau,
                 "its damping time constant [s] (default: the study's wave.reseat_relax_damping_time, 1e-4)");
   w->add_option("--energy-dt", wo.energy_dt, "energy record interval [s] (0: none)");

@@ -224,8 +224,19 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
                              reseat_rule + "'");
   // The slow modes' relaxation before it (wave.reseat_relax_time, absent: none), in the same steps,
   // those of the stiffer of the two dampings.
-  const double relax_time = reseat_max > 0 ? w["reseat_relax_time"].value_or(0.0) : 0.0,
-               relax_tau = w["reseat_relax_damping_time"].value_or(wave::default_relax_tau);
+  // Given in transits (wave.reseat_relax_transits), its time is that many L / V_estimate, and it must
+  // still last ten of its damping times (wave/reseat_step.h).
+  const double relax_transits = reseat_max > 0 ? w["reseat_relax_transits"].value_or(0.0) : 0.0,
+               relax_tau = w["reseat_relax_damping_time"].value_or(wave::default_relax_tau),
+               relax_time = reseat_max <= 0      ? 0.0
+                            : relax_transits > 0 ? relax_transits * (plan.z_top - plan.z_bottom) / plan.V
+                                                 : w["reseat_relax_time"].value_or(0.0);
+  if (relax_transits > 0 && !wave::reseat_settles(relax_tau, relax_time))
+    throw std::runtime_error(inputs_path + ": wave.reseat_relax_transits = " +
+                             study::readable(relax_transits) + " is " + study::readable(relax_time) +
+                             " s at this state's V estimate " + study::readable(plan.V) +
+                             " m/s, less than ten of its damping times (" + study::readable(relax_tau) +
+                             " s): raise it");
   const double reseat_dt = three_digits(wave::reseat_step(
       reseat_rule, relax_time > 0 ? std::fmin(reseat_tau, relax_tau) : reseat_tau, dt_crit, dt));
   number("reseat_tau", reseat_tau, "damping time constant of the re-seating [s]");

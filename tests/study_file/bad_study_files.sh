@@ -95,6 +95,8 @@ case_of relax_damping_slow_rlp 's/^vtk_interval = .*/vtk_interval = "auto"\nrese
 case_of relax_unknown_packing 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_relax_time = { rlq = 4e-3 }/' "${f}relax_unknown_packing.toml:[0-9]+: key 'wave.reseat_relax_time': 'rlq' is not a packing"
 case_of relax_short 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_relax_time = 5e-4/' "${f}relax_short.toml:[0-9]+: key 'wave.reseat_relax_time': the relaxation's damping time 0.0001 s is more than a tenth of its time \(0.0005 s\)"
 case_of reseat_step_unknown 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_step = "fast"/' "${f}reseat_step_unknown.toml:[0-9]+: key 'wave.reseat_step'"
+case_of relax_transits_negative 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_relax_transits = -2/' "${f}relax_transits_negative.toml:[0-9]+: key 'wave.reseat_relax_transits': -2 is outside \[0, 20\]"
+case_of relax_time_and_transits 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_relax_time = 4e-3\nreseat_relax_transits = 4/' "${f}relax_time_and_transits.toml:[0-9]+: key 'wave.reseat_relax_transits': the relaxation is given in seconds too \(wave.reseat_relax_time\): give one of the two"
 case_of reseat_time_packing 's/^vtk_interval = .*/vtk_interval = "auto"\nreseat_time = { rdp = 2e-3, rpl = 4e-3 }/' "${f}reseat_time_packing.toml:[0-9]+: key 'wave.reseat_time': 'rpl' is not a packing"
 case_of remade_word 's/^packings = .*/&\nshared_start_remade = "no"/' "${f}remade_word.toml:[0-9]+: key 'samples.shared_start_remade': must be true or false, got a string"
 case_of figures_word 's/^vtk_interval = .*/vtk_interval = "auto"\nfigures = "no"/' "${f}figures_word.toml:[0-9]+: key 'wave.figures': must be true or false, got a string"

@@ -72,6 +72,25 @@ if [ "$rr" = 0 ] && ! grep -q reseat_relax "$work/relax_rlp.inputs.toml" && grep
 else echo "relaxation: RLP-only plans $rr steps ($(grep -c reseat_relax "$work/relax_rlp.inputs.toml") manifest lines); relaxed: $(grep reseat_relax "$work/relaxed.inputs.toml" | tr '\n' ' ')"; status=1; fi
 awk -v n="$rs" -v d="$rd" -v d0="$da" -v t="$rt" 'BEGIN { x = n * d; ok = d == d0 && t == 1e-4 && x >= 4e-3 && x < 4e-3 + d
   printf "relaxation: %s steps of %s s at tau %s s: %s\n", n, d, t, ok ? "ok" : "WRONG"; exit !ok }' || status=1
+# wave.reseat_relax_transits = 8: the relaxation lasts eight transits L / V_estimate of the state (the
+# plan's walls and analytic V), in the re-seating's steps; the manifest names the transits, not a time.
+# Four transits of this short sample (0.78 ms) are fewer than ten damping times: wave-plan refuses them.
+sed -E 's/^(vtk_interval = .*)$/\1\nreseat_relax_transits = 4/' "$root/studies/paper.toml" > "$work/four.toml"
+"$build/study-plan" wave --study "$work/four.toml" --state "$state" --out "$work/four" > /dev/null
+"$root/tests/expect_error.sh" "four.inputs.toml: wave.reseat_relax_transits = 4 is 0.000782.* s at this state's V estimate .* m/s, less than ten of its damping times \(0.0001 s\): raise it" \
+  "$build/wave-plan" --inputs "$work/four.inputs.toml" --critical "$work/critical.csv" --include "$work/four.plan.liggghts" > /dev/null \
+  && echo "ok: four transits of this sample are refused by wave-plan, the key and the times named" || status=1
+sed -E 's/^(vtk_interval = .*)$/\1\nreseat_relax_transits = 8/' "$root/studies/paper.toml" > "$work/transits.toml"
+"$build/study-plan" wave --study "$work/transits.toml" --state "$state" --out "$work/transits" > /dev/null
+"$build/wave-plan" --inputs "$work/transits.inputs.toml" --critical "$work/critical.csv" --include "$work/transits.plan.liggghts" > /dev/null
+tn=$(planned "$work/transits" reseat_relax_steps); td=$(planned "$work/transits" reseat_dt)
+tv=$(planned "$work/transits" V_estimate); tb=$(planned "$work/transits" z_bottom); tt=$(planned "$work/transits" z_top)
+if grep -q '^reseat_relax_transits = 8' "$work/transits.inputs.toml" && ! grep -q '^reseat_relax_time' "$work/transits.inputs.toml" &&
+   [ "$(got "$work/transits.toml" wave.reseat_relax_transits)" = "rdp 8, rlp 8" ] && [ -z "$(got "$work/transits.toml" wave.reseat_relax_time)" ]; then
+  echo "ok: the transits study's manifest and study-plan get name the transits, not a time"
+else echo "transits: $(grep reseat_relax "$work/transits.inputs.toml" | tr '\n' ' '), get '$(got "$work/transits.toml" wave.reseat_relax_transits)'"; status=1; fi
+awk -v n="$tn" -v d="$td" -v v="$tv" -v b="$tb" -v t="$tt" 'BEGIN { want = 8 * (t - b) / v; x = n * d; ok = n > 0 && x >= want && x < want + d
+  printf "relaxation in transits: %s steps of %s s = %.4g s for 8 L / V = %.4g s (L %.4g m, V %s m/s): %s\n", n, d, x, want, t - b, v, ok ? "ok" : "WRONG"; exit !ok }' || status=1
 # wave.reseat_step = "wave": the re-seating in the wave's own step (0.7 of the critical step for the
 # paper's random waves), at most tau / 20 = 1e-6 s, at least half the critical step; the manifest names it
 sed -E 's/^(vtk_interval = .*)$/\1\nreseat_step = "wave"/' "$root/studies/paper.toml" > "$work/wave_step.toml"

@@ -110,6 +110,10 @@ struct Study {
   // a milder damping that lets the slowest modes relax before the re-seating's own (wave/reseat_step.h);
   // none by default. One number each, or per random packing.
   std::map<std::string, double> reseat_relax_time{{"fcc", 0.0}, {"rdp", 0.0}, {"rlp", 0.0}};
+  // wave.reseat_relax_transits: the relaxation's length in transits of the state's analytic V,
+  // L / V_estimate (wave-plan), instead of in seconds: the slow modes' period is two transits
+  // (docs/reseat_relaxation.md). One number or per random packing; not with reseat_relax_time.
+  std::map<std::string, double> reseat_relax_transits{{"fcc", 0.0}, {"rdp", 0.0}, {"rlp", 0.0}};
   std::map<std::string, double> reseat_relax_damping_time{{"fcc", wave::default_relax_tau},
                                                           {"rdp", wave::default_relax_tau},
                                                           {"rlp", wave::default_relax_tau}};
@@ -229,7 +233,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
         "figures", "critical_fraction", "speed_bound", "reseat_time", "reseat_damping_time",
-        "reseat_relax_time", "reseat_relax_damping_time", "reseat_step"}},
+        "reseat_relax_time", "reseat_relax_damping_time", "reseat_relax_transits", "reseat_step"}},
   };
   return keys;
 }
@@ -721,6 +725,15 @@ inline Study read_study(const std::string &path) {
   per_packing("wave.reseat_relax_time", 0, 1e-2,
               "[0, 1e-2] s (the slow modes' relaxation before the re-seating; 0: none)",
               s.reseat_relax_time);
+  per_packing("wave.reseat_relax_transits", 0, 20,
+              "[0, 20] (the relaxation's length in transits L / V of the state's analytic V; 0: none)",
+              s.reseat_relax_transits);
+  if (const toml::node *n = r.find("wave.reseat_relax_transits"))
+    for (const auto &[p, transits] : s.reseat_relax_transits)
+      if (transits > 0 && s.reseat_relax_time.at(p) > 0)
+        r.fail(n, "wave.reseat_relax_transits",
+               "the relaxation is given in seconds too (wave.reseat_relax_time" +
+                   (n->is_table() ? " for " + p : std::string()) + "): give one of the two");
   per_packing("wave.reseat_relax_damping_time", 1e-6, 1e-3,
               "[1e-6, 1e-3] s (damping time constant of the slow modes' relaxation)",
               s.reseat_relax_damping_time);
