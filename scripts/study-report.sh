@@ -36,13 +36,11 @@ get() { "$BUILD/study-plan" get "$effective" "$1"; }
     echo "Re-seating of the random states on the wave's mesh walls before the pulse: $reseat s of viscous"
     echo "damping with a time constant of $(get wave.reseat_damping_time) s (wave.reseat_time, wave.reseat_damping_time)."
     relax=$(get wave.reseat_relax_time); transits=$(get wave.reseat_relax_transits)   # empty: none
-    if [ -n "$relax" ]; then
-      echo "Before it, the slow modes' relaxation: $relax s at a milder damping time constant of"
-      echo "$(get wave.reseat_relax_damping_time) s (wave.reseat_relax_time, wave.reseat_relax_damping_time)."
-    fi
-    if [ -n "$transits" ]; then
-      echo "Before it, the slow modes' relaxation: $transits transits L / V of each state's analytic V at a milder"
-      echo "damping time constant of $(get wave.reseat_relax_damping_time) s (wave.reseat_relax_transits, wave.reseat_relax_damping_time)."
+    length=${relax:+$relax s}
+    [ -n "$transits" ] && length="${length:+$length; }$transits transits L / V of each state's analytic V"
+    if [ -n "$length" ]; then
+      echo "Before it, the slow modes' relaxation: $length at a milder damping time constant of"
+      echo "$(get wave.reseat_relax_damping_time) s (wave.reseat_relax_time or wave.reseat_relax_transits, wave.reseat_relax_damping_time)."
     fi
   fi
   echo "Picking rules and the analytical model: README.md (Picking rules) and docs/wave_analytic.md."

@@ -314,15 +314,17 @@ int get(const std::string &path, const std::string &key) {
                            [](double x) { return readable(x); });
   else if (key == "wave.reseat_relax_time" || key == "wave.reseat_relax_damping_time" ||
            key == "wave.reseat_relax_transits") {
-    // only the random packings that have a relaxation of that kind (empty: none has)
-    const auto &per = key == "wave.reseat_relax_time"      ? s.reseat_relax_time
-                      : key == "wave.reseat_relax_transits" ? s.reseat_relax_transits
-                                                            : s.reseat_relax_damping_time;
-    for (const auto &p : s.packings)
-      if (p != "fcc" && (key == "wave.reseat_relax_damping_time"
-                             ? s.reseat_relax_time.at(p) > 0 || s.reseat_relax_transits.at(p) > 0
-                             : per.at(p) > 0))
+    // only the random packings whose relaxation is given so (the damping time: given at all; empty:
+    // none is)
+    const bool in_seconds = key == "wave.reseat_relax_time", in_transits = key == "wave.reseat_relax_transits";
+    const auto &per = in_seconds ? s.reseat_relax_time
+                      : in_transits ? s.reseat_relax_transits
+                                    : s.reseat_relax_damping_time;
+    for (const auto &p : s.packings) {
+      const bool seconds = s.reseat_relax_time.at(p) > 0, transits = s.reseat_relax_transits.at(p) > 0;
+      if (p != "fcc" && (in_seconds ? seconds : in_transits ? transits : seconds || transits))
         v += (v.empty() ? "" : ", ") + p + " " + readable(per.at(p));
+    }
   }
   else if (key == "samples.shared_start_remade")
     v = s.shared_start_remade ? "true" : "false";

@@ -223,9 +223,8 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
     throw std::runtime_error(inputs_path + ": wave.reseat_step must be half_critical, damping or wave, got '" +
                              reseat_rule + "'");
   // The slow modes' relaxation before it (wave.reseat_relax_time, absent: none), in the same steps,
-  // those of the stiffer of the two dampings.
-  // Given in transits (wave.reseat_relax_transits), its time is that many L / V_estimate, and it must
-  // still last ten of its damping times (wave/reseat_step.h).
+  // those of the stiffer of the two dampings. Given in transits (wave.reseat_relax_transits), its time
+  // is that many L / V_estimate, and it must still last ten of its damping times (wave/reseat_step.h).
   const double relax_transits = reseat_max > 0 ? w["reseat_relax_transits"].value_or(0.0) : 0.0,
                relax_tau = w["reseat_relax_damping_time"].value_or(wave::default_relax_tau),
                relax_time = reseat_max <= 0      ? 0.0

@@ -737,19 +737,19 @@ inline Study read_study(const std::string &path) {
   per_packing("wave.reseat_relax_damping_time", 1e-6, 1e-3,
               "[1e-6, 1e-3] s (damping time constant of the slow modes' relaxation)",
               s.reseat_relax_damping_time);
-  // The same ten damping times for the relaxation, where there is one.
-  for (const char *key : {"wave.reseat_relax_damping_time", "wave.reseat_relax_time"})
-    if (const toml::node *n = r.find(key)) {
-      for (const auto &[p, tau] : s.reseat_relax_damping_time) {
-        const double time = s.reseat_relax_time.at(p);
-        if (time > 0 && !wave::reseat_settles(tau, time))
-          r.fail(n, key,
-                 "the relaxation's damping time " + readable(tau) +
-                     " s is more than a tenth of its time (" + readable(time) + " s" +
-                     (n->is_table() ? " for " + p : "") +
-                     "): the damping would not act long enough to relax the sample");
-      }
-      break;  // named once, at the first of the two keys given
+  // The same ten damping times for the relaxation given in seconds (named at its damping time when
+  // that is given, else at its time; given in transits, wave-plan checks it against the state's V).
+  const char *relax_key = r.find("wave.reseat_relax_damping_time") ? "wave.reseat_relax_damping_time"
+                                                                   : "wave.reseat_relax_time";
+  if (const toml::node *n = r.find(relax_key))
+    for (const auto &[p, tau] : s.reseat_relax_damping_time) {
+      const double time = s.reseat_relax_time.at(p);
+      if (time > 0 && !wave::reseat_settles(tau, time))
+        r.fail(n, relax_key,
+               "the relaxation's damping time " + readable(tau) +
+                   " s is more than a tenth of its time (" + readable(time) + " s" +
+                   (n->is_table() ? " for " + p : "") +
+                   "): the damping would not act long enough to relax the sample");
     }
   per_random_packing(
       "samples.shared_start", "true, false, a roughness or a list of them, or a table of them",
