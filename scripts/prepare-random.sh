@@ -92,7 +92,7 @@ for i in "${!stages[@]}"; do
     watch_servo "$state.log.screen" & watcher=$!
     run_liggghts "$np" "$state.log" "$DECKS/prepare_random.liggghts" -var inputs "$state.inputs.liggghts" -var state "$state"
     kill "$watcher" 2>/dev/null; watcher=""
-    grep -h "servo update\|saved:\|undamped steps:" "$state.log" | tail -3 | sed 's/^/    /'
+    grep -h "servo update\|saved:\|undamped steps:\|no undamped check" "$state.log" | tail -3 | sed 's/^/    /'
     if [ -f "$state.unstable.txt" ]; then   # the deck's guard stopped the stage (it ends normally then)
       echo "prepare-random.sh: stage sigma' = $name Pa stopped: $(cat "$state.unstable.txt")" >&2; exit 3
     fi

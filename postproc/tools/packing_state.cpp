@@ -3,6 +3,7 @@
 // quasi-static).
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -59,7 +60,13 @@ int main(int argc, char **argv) {
       ratios = {k.x, k.y};
       tol = t["acceptance"]["tolerance"].value_or(tol);
       max_unbalanced = t["acceptance"]["max_unbalanced"].value_or(max_unbalanced);
-      if (equilibrium) {  // the deck's hold: the saved state kept its stresses over undamped steps
+      // the deck's hold: the saved state kept its stresses over undamped steps (none when the study
+      // leaves the check out, samples.undamped_check_steps = 0)
+      if (equilibrium && t["acceptance"]["undamped_check"].value_or(true)) {
+        if (!std::filesystem::exists(prefix + ".undamped.txt"))
+          throw std::runtime_error(prefix + ".undamped.txt: no undamped hold was recorded, but " +
+                                   acceptance + " asks for it (a state made with "
+                                   "samples.undamped_check_steps = 0?)");
         const keyvalue::File held(prefix + ".undamped.txt");
         if (held.number("held") != 1)
           throw std::runtime_error(prefix +

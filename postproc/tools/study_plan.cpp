@@ -566,6 +566,11 @@ int random_stage(const StateOptions &o) {
   // only then, so the states held there before stay valid
   const bool end_on_reaching = frictionless && s.frictionless_end != "held";
   if (end_on_reaching) sample.insert("frictionless_end", s.frictionless_end);
+  // the undamped check's length (samples.undamped_check_steps): the same state, but checked
+  // otherwise, so recorded when it is not the 2,000 steps every earlier state was checked with
+  const bool undamped_check = s.undamped_check_steps > 0;
+  if (s.undamped_check_steps != study::Study::default_undamped_check_steps)
+    sample.insert("undamped_check_steps", s.undamped_check_steps);
   const rough::Stages st = m.stages_pair();
   // Relaxation steps per servo update: about 1.2 transits of a shear wave through the sample.
   // Length at aspect ratio a and solid fraction 0.62 (packing/random_sample.h): L/D = (a^2 n (pi/6) / 0.62)^(1/3); with the
@@ -708,8 +713,11 @@ int random_stage(const StateOptions &o) {
     inc.number("settle_tolerance", settle, "relative stress error allowed over the undamped steps");
     // the undamped check after saving keeps its physical length as the step changes (the state is
     // saved before it, so it checks, it does not make)
-    inc.number("settle_steps", static_cast<double>(std::lround(2000 * per_step * steps_per_dt)),
-               "undamped steps after saving that must keep the stresses (2,000 at 0.15)");
+    inc.number("settle_steps",
+               static_cast<double>(std::lround(static_cast<double>(s.undamped_check_steps) *
+                                               per_step * steps_per_dt)),
+               "undamped steps after saving that must keep the stresses (samples.undamped_check_steps "
+               "at 0.15; 0: no check)");
     if (frictionless) {
       inc.number("max_unbalanced", 5e-2, "net contact force / mean contact force accepted");
       inc.number("max_ke_ratio", 1e300, "kinetic / elastic energy accepted (none: a start)");
@@ -722,9 +730,11 @@ int random_stage(const StateOptions &o) {
       }
     }
     inc.write(o.out + ".inputs.liggghts");
-    inputs.insert("acceptance", toml::table{{"equilibrium", !frictionless},
-                                            {"tolerance", check_tolerance},
-                                            {"max_unbalanced", 1e-3}});
+    toml::table acceptance{{"equilibrium", !frictionless},
+                           {"tolerance", check_tolerance},
+                           {"max_unbalanced", 1e-3}};
+    if (!undamped_check) acceptance.insert("undamped_check", false);
+    inputs.insert("acceptance", acceptance);
     study::write_toml(o.out + ".inputs.toml", inputs,
                       "inputs of an unfinished state (study-plan finish makes it the manifest)");
     std::fprintf(stderr, "stage %s: mu = %s, dt = %s s, %ld steps per servo update, %ld spheres\n",

@@ -55,6 +55,9 @@ set_tests_properties(study_file.frictionless_end PROPERTIES FIXTURES_REQUIRED rd
 # samples.frictionless_end = "at_least" on the same path, against the reached one
 add_test(NAME study_file.frictionless_at_least COMMAND ${STUDY_TESTS}/frictionless_at_least.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/frictionless_at_least ${STUDY_WORK}/frictionless_end)
 set_tests_properties(study_file.frictionless_at_least PROPERTIES FIXTURES_REQUIRED "rdp_small;frictionless_reached" LABELS "study_file;preparation" TIMEOUT 1200)
+# samples.undamped_check_steps = 0 on the same path: the same saved states, no check
+add_test(NAME study_file.undamped_check COMMAND ${STUDY_TESTS}/undamped_check.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/undamped_check ${RDP_DIR})
+set_tests_properties(study_file.undamped_check PROPERTIES FIXTURES_REQUIRED rdp_small LABELS "study_file;preparation" TIMEOUT 1200)
 add_test(NAME study_file.reseat_time COMMAND ${STUDY_TESTS}/reseat_time.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/reseat_time ${RDP_DIR}/rdp_sigma1e5)
 set_tests_properties(study_file.reseat_time PROPERTIES FIXTURES_REQUIRED rdp_small LABELS "study_file")
 add_test(NAME study_file.packing_sizes COMMAND ${STUDY_TESTS}/packing_sizes.sh ${CMAKE_BINARY_DIR} ${STUDY_WORK}/packing_sizes)

@@ -169,6 +169,13 @@ struct Study {
   // 3 %; the creeping packing's stress relaxes by half within two or three updates of each rise, so
   // that a rise rarely ends within 3 % of 1 kPa.
   std::string frictionless_end = "held";
+  // samples.undamped_check_steps: the undamped steps after each random stage's saving that must keep
+  // its stresses (at preparation_step 0.15; scaled like the servo's relaxation to keep its physical
+  // length). The state is saved before them, so they check it and do not make it: 0 leaves the check
+  // out (the saved state is then judged by packing-state's equilibrium limits alone) and makes the
+  // same states (docs/paper/fit.md, twenty-ninth session).
+  long undamped_check_steps = default_undamped_check_steps;
+  static constexpr long default_undamped_check_steps = 2000;
   // samples.shared_start_remade: whether a path that starts from another path's 1 kPa start
   // (shared_start) first makes the 1 kPa state again with its own law (true, the default, every
   // state made before the key existed: the stage, 17-35 s at the paper-fit size, holds 1 kPa until
@@ -228,7 +235,7 @@ inline const std::map<std::string, std::set<std::string>> &schema() {
       {"samples",
        {"packings", "fcc_layers", "random_particles", "random_aspect", "random_seed",
         "shared_start", "preparation_step", "compression_step", "frictionless_end",
-        "shared_start_remade"}},
+        "shared_start_remade", "undamped_check_steps"}},
       {"stress", {"mean", "ratios"}},
       {"wave",
        {"kind", "frequency", "double_amplitude", "pulse", "cycles", "time_step", "vtk_interval",
@@ -859,6 +866,8 @@ inline Study read_study(const std::string &path) {
   s.frictionless_end =
       r.text("samples.frictionless_end", {"held", "reached", "at_least"}, false, "held");
   s.shared_start_remade = r.boolean("samples.shared_start_remade", true);
+  s.undamped_check_steps = r.integer("samples.undamped_check_steps", 0, 1000000, false,
+                                     Study::default_undamped_check_steps);
   return s;
 }
 
