@@ -322,7 +322,9 @@ int get(const std::string &path, const std::string &key) {
                                     : s.reseat_relax_damping_time;
     for (const auto &p : s.packings) {
       const bool seconds = s.reseat_relax_time.at(p) > 0, transits = s.reseat_relax_transits.at(p) > 0;
-      if (p != "fcc" && (in_seconds ? seconds : in_transits ? transits : seconds || transits))
+      // (the seconds' map lists the packings given in seconds, the transits' those in transits, the
+      // damping time's both)
+      if (p != "fcc" && ((!in_transits && seconds) || (!in_seconds && transits)))
         v += (v.empty() ? "" : ", ") + p + " " + readable(per.at(p));
     }
   }
@@ -820,7 +822,8 @@ int plan_wave(const WaveOptions &o) {
   // the key.
   const std::string reseat_step = o.reseat_step.empty() ? s.reseat_step : o.reseat_step;
   if (!wave::is_reseat_rule(reseat_step))
-    throw study::Error("--reseat-step must be half_critical, damping or wave, got '" + reseat_step + "'");
+    throw study::Error(std::string("--reseat-step must be ") + wave::reseat_rule_names + ", got '" +
+                       reseat_step + "'");
   const double reseat_tau =
       number(o.reseat_tau, s.reseat_damping_time.at(packing), "--reseat-damping-time", 1e-6, 1e-3);
   if (reseat_max > 0 && !wave::reseat_settles(reseat_tau, reseat_max))

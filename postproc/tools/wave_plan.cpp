@@ -220,8 +220,8 @@ int write_include(const std::string &inputs_path, const std::string &critical_pa
                reseat_max = need(quiet_criterion ? "reseat_max_time" : "reseat_time");
   const std::string reseat_rule = w["reseat_step"].value_or<std::string>("damping");
   if (!wave::is_reseat_rule(reseat_rule))
-    throw std::runtime_error(inputs_path + ": wave.reseat_step must be half_critical, damping or wave, got '" +
-                             reseat_rule + "'");
+    throw std::runtime_error(inputs_path + ": wave.reseat_step must be " + wave::reseat_rule_names +
+                             ", got '" + reseat_rule + "'");
   // The slow modes' relaxation before it (wave.reseat_relax_time, absent: none), in the same steps,
   // those of the stiffer of the two dampings. Given in transits (wave.reseat_relax_transits), its time
   // is that many L / V_estimate, and it must still last ten of its damping times (wave/reseat_step.h).

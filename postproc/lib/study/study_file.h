@@ -680,7 +680,7 @@ inline Study read_study(const std::string &path) {
     r.fail(r.find("wave.double_amplitude"), "wave.double_amplitude",
            "above D/1000: not a small-strain wave");
   s.pulse = r.text("wave.pulse", {"cosine", "hann"}, false, "cosine");
-  s.reseat_step = r.text("wave.reseat_step", {"half_critical", "wave", "damping"}, false, "half_critical");
+  s.reseat_step = r.text("wave.reseat_step", wave::reseat_rules(), false, "half_critical");
   s.cycles = static_cast<int>(r.integer("wave.cycles", 1, 100, false, 3));
   s.time_step = r.auto_or("wave.time_step", 1e-14, 1e-3, "[1e-14, 1e-3] s", true);
   // 20 steps per period of the pulse at least (velocity Verlet resolves a sine to 1 % with 20

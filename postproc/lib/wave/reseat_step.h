@@ -20,6 +20,7 @@
 #define LIGGGHTS_ROUGH_WAVE_RESEAT_STEP_H
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -47,17 +48,22 @@ constexpr double default_relax_tau = 1e-4;
 // that settle the walls' start (the study file's and the planner's check of the same rule).
 inline bool reseat_settles(double tau, double time) { return tau <= 0.1 * time; }
 
-inline bool is_reseat_rule(const std::string &rule) {
-  return rule == "half_critical" || rule == "damping" || rule == "wave";
+// The rules' names, one list for the study file (wave.reseat_step), the planners (--reseat-step) and
+// their messages.
+inline const std::set<std::string> &reseat_rules() {
+  static const std::set<std::string> rules{"half_critical", "damping", "wave"};
+  return rules;
 }
+constexpr const char *reseat_rule_names = "half_critical, damping or wave";
+inline bool is_reseat_rule(const std::string &rule) { return reseat_rules().count(rule) > 0; }
 
 // The step [s] before the planner's rounding (dt_wave: the wave's own step, for "wave").
 inline double reseat_step(const std::string &rule, double tau, double dt_critical, double dt_wave) {
   if (rule == "half_critical") return std::fmin(tau / 20, dt_critical / 2);
   if (rule == "damping") return std::fmin(tau / 40, dt_critical / 3);
   if (rule == "wave") return std::fmin(tau / 20, std::fmax(dt_wave, dt_critical / 2));
-  throw std::invalid_argument("wave.reseat_step must be half_critical, damping or wave, got '" + rule +
-                              "'");
+  throw std::invalid_argument(std::string("wave.reseat_step must be ") + reseat_rule_names +
+                              ", got '" + rule + "'");
 }
 
 }  // namespace wave
